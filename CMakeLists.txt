@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.18)
+project(granularRheologyToolkit VERSION 0.1.0 LANGUAGES CXX)
+
+# Plain C++ parts of the toolkit: the constitutive core, the DEM engine, the
+# fitter, their command-line tools and tests. The OpenFOAM library is built by
+# wmake (see Allwmake) and links the core built here.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)   # the core is linked into an OpenFOAM .so
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Outputs where the OpenFOAM side (FOAM_USER_LIBBIN/APPBIN) and users find them.
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_SOURCE_DIR}/platforms/lib)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_SOURCE_DIR}/platforms/lib)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_SOURCE_DIR}/platforms/bin)
+
+find_package(Threads REQUIRED)
+find_package(GTest REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+enable_testing()
+
+add_subdirectory(src)
+add_subdirectory(applications)
+add_subdirectory(tests)

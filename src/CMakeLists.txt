@@ -1,0 +1,6 @@
+add_subdirectory(granularRheology)
+foreach(part dem fit)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+        add_subdirectory(${part})
+    endif()
+endforeach()
