@@ -1,0 +1,46 @@
+#include "localRheology.hpp"
+
+#include "dimensionlessGroups.hpp"
+#include "invalidParameter.hpp"
+#include "stressRatioLaw.hpp"
+
+#include <algorithm>
+
+namespace granular
+{
+
+LocalState localState(double shearRate, double pressure, const Material& material, const ModelConstants& c)
+{
+    LocalState s;
+    s.inertialNumber = inertialNumber(shearRate, pressure, material);
+    s.gammaHat = dimensionlessShearRate(shearRate, material);
+    s.pHat = dimensionlessPressure(pressure, material);
+    s.eta = stressRatio(s.inertialNumber, s.gammaHat, c);
+    s.phi = volumeFraction(s.pHat, s.gammaHat, c);
+    s.regime = regime(std::min(s.phi, 1.0), s.gammaHat, c);
+    return s;
+}
+
+void validate(const Regularisation& r)
+{
+    requirePositive("shearRateMin", r.shearRateMin);
+    requireNonNegative("nuMin", r.nuMin);
+    requirePositive("nuMax", r.nuMax);
+    if (!(r.nuMax > r.nuMin)) throw InvalidParameter("nuMax", r.nuMax, "(nuMin, inf)");
+}
+
+double kinematicViscosity(double shearRate, double pressure, double bulkDensity, const Material& material,
+                          const ModelConstants& c, const Regularisation& r)
+{
+    const double gammaDot = std::max(shearRate, r.shearRateMin);
+    const double p = std::max(pressure, 0.0);
+    if (p == 0.0) return r.nuMin;
+    const double eta = std::max(
+        stressRatio(inertialNumber(gammaDot, p, material), dimensionlessShearRate(gammaDot, material), c), 0.0);
+    // Compare before dividing so that a huge p over a tiny gammaDot cannot overflow.
+    const double stress = eta * p;
+    if (stress >= r.nuMax * bulkDensity * gammaDot) return r.nuMax;
+    return std::max(stress / (bulkDensity * gammaDot), r.nuMin);
+}
+
+}  // namespace granular

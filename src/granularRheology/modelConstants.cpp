@@ -1,0 +1,53 @@
+#include "modelConstants.hpp"
+
+#include "invalidParameter.hpp"
+
+namespace granular
+{
+
+const double tableIIFriction[tableIISize] = {0.0, 0.1, 0.3, 0.5, 1.0};
+const double tableIPhiC[tableIISize] = {0.636, 0.613, 0.596, 0.587, 0.581};
+const double tableIIEtaS[tableIISize] = {0.105, 0.268, 0.357, 0.382, 0.405};
+const double tableIIAlphaQS[tableIISize] = {0.095, 0.083, 0.14, 0.20, 0.25};
+
+ModelConstants tableII(double mu)
+{
+    if (!(mu >= tableIIFriction[0] && mu <= tableIIFriction[tableIISize - 1]))
+    {
+        throw InvalidParameter("mu", mu, "[0, 1] (the range of the paper's Table II; outside it give phiC, etaS and alphaQS explicitly)");
+    }
+    int upper = 1;
+    while (upper < tableIISize - 1 && mu > tableIIFriction[upper]) ++upper;
+    const int lower = upper - 1;
+    const double w = (mu - tableIIFriction[lower]) / (tableIIFriction[upper] - tableIIFriction[lower]);
+    auto interpolate = [&](const double* values) { return (1.0 - w) * values[lower] + w * values[upper]; };
+
+    ModelConstants constants;
+    constants.phiC = interpolate(tableIPhiC);
+    constants.etaS = interpolate(tableIIEtaS);
+    constants.alphaQS = interpolate(tableIIAlphaQS);
+    return constants;
+}
+
+void validate(const ModelConstants& c)
+{
+    // A random close packing bound would be tighter, but any phiC below the
+    // densest packing is admissible for a fitted law.
+    requirePositive("phiC", c.phiC);
+    requireInRange("phiC", c.phiC, 0.0, 0.7405);
+    requireNonNegative("etaS", c.etaS);
+    requirePositive("alphaQS", c.alphaQS);
+    requirePositive("alphaInert", c.alphaInert);
+    requirePositive("alphaInt", c.alphaInt);
+    requirePositive("I0", c.I0);
+    requireNonNegative("alpha1", c.alpha1);
+    requirePositive("beta1", c.beta1);
+    requirePositive("gammaHat0", c.gammaHat0);
+    requireNonNegative("alpha2", c.alpha2);
+    requirePositive("beta2", c.beta2);
+    requirePositive("exponentQS", c.exponentQS);
+    requirePositive("exponentInt", c.exponentInt);
+    requirePositive("exponentInert", c.exponentInert);
+}
+
+}  // namespace granular

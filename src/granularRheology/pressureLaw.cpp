@@ -1,0 +1,115 @@
+#include "pressureLaw.hpp"
+
+#include "invalidParameter.hpp"
+
+#include <cmath>
+
+namespace granular
+{
+
+namespace
+{
+void requireState(double phi, double gammaHat)
+{
+    requireInRange("phi", phi, 0.0, 1.0);
+    requireNonNegative("gammaHat", gammaHat);
+}
+
+// Written without 1/|phi - phiC|, so phi = phiC and gammaHat = 0 produce no
+// infinity or NaN (OpenFOAM traps floating-point exceptions).
+struct DiluteBlend
+{
+    double deltaPower;  // |phi - phiC|^exponentInert
+    double inertialNumerator;  // alphaInert gammaHat^2
+};
+
+DiluteBlend diluteBlend(double phi, double gammaHat, const ModelConstants& c)
+{
+    return {std::pow(c.phiC - phi, c.exponentInert), c.alphaInert * gammaHat * gammaHat};
+}
+}  // namespace
+
+const char* regimeName(Regime regime)
+{
+    switch (regime)
+    {
+        case Regime::quasiStatic: return "quasi-static";
+        case Regime::intermediate: return "intermediate";
+        case Regime::inertial: return "inertial";
+    }
+    return "unknown";
+}
+
+PressureContributions pressureContributions(double phi, double gammaHat, const ModelConstants& c)
+{
+    requireState(phi, gammaHat);
+    PressureContributions p{0.0, c.alphaInt * std::pow(gammaHat, c.exponentInt), 0.0, 0.0};
+    if (phi >= c.phiC)
+    {
+        p.quasiStatic = c.alphaQS * std::pow(phi - c.phiC, c.exponentQS);
+        p.blended = p.quasiStatic + p.intermediate;
+        return p;
+    }
+    const DiluteBlend b = diluteBlend(phi, gammaHat, c);
+    p.inertial = b.inertialNumerator / b.deltaPower;
+    // (1/pInert + 1/pInt)^-1 multiplied through by pInert pInt |phi - phiC|^2.
+    const double denominator = b.inertialNumerator + p.intermediate * b.deltaPower;
+    p.blended = denominator > 0.0 ? b.inertialNumerator * p.intermediate / denominator : 0.0;
+    return p;
+}
+
+double blendedPressure(double phi, double gammaHat, const ModelConstants& c)
+{
+    return pressureContributions(phi, gammaHat, c).blended;
+}
+
+double volumeFraction(double pHat, double gammaHat, const ModelConstants& c)
+{
+    requireNonNegative("pHat", pHat);
+    requireNonNegative("gammaHat", gammaHat);
+    const double intermediate = c.alphaInt * std::pow(gammaHat, c.exponentInt);
+    if (pHat >= intermediate)
+    {
+        return c.phiC + std::pow((pHat - intermediate) / c.alphaQS, 1.0 / c.exponentQS);
+    }
+    if (pHat == 0.0) return 0.0;
+    // pInert = pHat pInt / (pInt - pHat), and |phi - phiC| = (alphaInert gammaHat^2 / pInert)^(1/exponentInert).
+    const double delta = std::pow(c.alphaInert * gammaHat * gammaHat * (intermediate - pHat) / (pHat * intermediate),
+                                  1.0 / c.exponentInert);
+    return delta < c.phiC ? c.phiC - delta : 0.0;
+}
+
+RegimeWeights regimeWeights(double phi, double gammaHat, const ModelConstants& c)
+{
+    const PressureContributions p = pressureContributions(phi, gammaHat, c);
+    if (phi >= c.phiC)
+    {
+        // At phiC with gammaHat = 0 both vanish: the paper's limit there is intermediate.
+        if (p.blended == 0.0) return {0.0, 1.0, 0.0};
+        const double quasiStatic = p.quasiStatic / p.blended;
+        return {quasiStatic, 1.0 - quasiStatic, 0.0};
+    }
+    // Harmonic weight of the inertial part: pHat/pInert = pInt |dphi|^2 / (alphaInert gammaHat^2 + pInt |dphi|^2),
+    // divided through by gammaHat^exponentInt so that gammaHat -> 0 gives the inertial limit 1.
+    const DiluteBlend b = diluteBlend(phi, gammaHat, c);
+    const double intermediateOverRate = c.alphaInt * b.deltaPower;
+    const double inertial = intermediateOverRate
+        / (c.alphaInert * std::pow(gammaHat, 2.0 - c.exponentInt) + intermediateOverRate);
+    return {0.0, 1.0 - inertial, inertial};
+}
+
+Regime regime(double phi, double gammaHat, const ModelConstants& c)
+{
+    const RegimeWeights w = regimeWeights(phi, gammaHat, c);
+    if (w.quasiStatic > w.intermediate) return Regime::quasiStatic;
+    if (w.inertial > w.intermediate) return Regime::inertial;
+    return Regime::intermediate;
+}
+
+double pressureRateExponent(double phi, double gammaHat, const ModelConstants& c)
+{
+    const RegimeWeights w = regimeWeights(phi, gammaHat, c);
+    return w.intermediate * c.exponentInt + w.inertial * 2.0;
+}
+
+}  // namespace granular

@@ -1,0 +1,61 @@
+#ifndef GRANULAR_PRESSURE_LAW_HPP
+#define GRANULAR_PRESSURE_LAW_HPP
+
+#include "modelConstants.hpp"
+
+namespace granular
+{
+
+// The blended three-regime pressure law, Eqs. (blend_p)-(stress_Inert) of the
+// paper, in the paper's units: pHat = p d/k as a function of the volume
+// fraction phi and gammaHat = gammaDot d/sqrt(k/(rho_s d)).
+//   phi >= phiC: pHat = pQS + pInt             (additive blend)
+//   phi <  phiC: pHat = (1/pInert + 1/pInt)^-1  (harmonic blend)
+// Both blends give pInt at phiC, so the law is continuous there.
+
+enum class Regime { quasiStatic, intermediate, inertial };
+const char* regimeName(Regime regime);
+
+// The contributions that enter the blend at (phi, gammaHat). A contribution
+// that does not enter on this side of phiC is zero (pQS below phiC, pInert at
+// and above it), so none is ever infinite.
+struct PressureContributions
+{
+    double quasiStatic;  // alphaQS |phi - phiC|^(2/3)
+    double intermediate; // alphaInt gammaHat^(1/2)
+    double inertial;     // alphaInert gammaHat^2 / |phi - phiC|^2
+    double blended;      // the model's pHat
+};
+
+PressureContributions pressureContributions(double phi, double gammaHat, const ModelConstants& constants);
+
+// pHat(phi, gammaHat).
+double blendedPressure(double phi, double gammaHat, const ModelConstants& constants);
+
+// The inverse (dilatancy law): the phi at which the model gives pHat at
+// gammaHat. Closed form on both sides of phiC, so it is exact up to rounding
+// near phiC; clamped at 0 where pHat is too small for any positive phi.
+double volumeFraction(double pHat, double gammaHat, const ModelConstants& constants);
+
+// Share of each regime in the blend (they sum to 1): for phi >= phiC the
+// additive weights pQS/pHat and pInt/pHat, below phiC the harmonic weights
+// pHat/pInert and pHat/pInt. The local exponent d ln pHat / d ln gammaHat is
+// the weighted mean of the regimes' exponents (0, 1/2, 2).
+struct RegimeWeights
+{
+    double quasiStatic;
+    double intermediate;
+    double inertial;
+};
+
+RegimeWeights regimeWeights(double phi, double gammaHat, const ModelConstants& constants);
+
+// The regime with the largest weight (the dominant contribution of the blend).
+Regime regime(double phi, double gammaHat, const ModelConstants& constants);
+
+// d ln pHat / d ln gammaHat at fixed phi: 0 quasi-static, 1/2 intermediate, 2 inertial.
+double pressureRateExponent(double phi, double gammaHat, const ModelConstants& constants);
+
+}  // namespace granular
+
+#endif

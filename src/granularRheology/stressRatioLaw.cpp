@@ -1,0 +1,181 @@
+#include "stressRatioLaw.hpp"
+
+#include "invalidParameter.hpp"
+
+#include <cmath>
+#include <functional>
+#include <limits>
+
+namespace granular
+{
+
+namespace
+{
+// s = x^b / (x^b + x0^b) in a form that neither overflows nor divides by zero.
+double saturation(double x, double x0, double b)
+{
+    if (std::isinf(x)) return 1.0;
+    const double r = x / x0;
+    if (r <= 1.0)
+    {
+        const double u = std::pow(r, b);
+        return u / (1.0 + u);
+    }
+    return 1.0 / (1.0 + std::pow(1.0 / r, b));
+}
+
+// x d/dx [alpha s(x)] = alpha b s (1 - s).
+double saturationLogSlope(double x, double x0, double b, double alpha)
+{
+    const double s = saturation(x, x0, b);
+    return alpha * b * s * (1.0 - s);
+}
+
+// Where f changes sign on a log grid in [a, b], refined by bisection in log x.
+std::vector<double> signChanges(const std::function<double(double)>& f, double a, double b)
+{
+    constexpr int pointsPerDecade = 40;
+    const double logA = std::log(a), logB = std::log(b);
+    const int n = std::max(2, static_cast<int>(pointsPerDecade * (logB - logA) / std::log(10.0)));
+    std::vector<double> roots;
+    double xPrev = a, fPrev = f(a);
+    for (int i = 1; i <= n; ++i)
+    {
+        const double x = std::exp(logA + (logB - logA) * i / n);
+        const double fx = f(x);
+        if ((fPrev < 0.0) != (fx < 0.0))
+        {
+            double lo = std::log(xPrev), hi = std::log(x);
+            const bool loNegative = fPrev < 0.0;
+            while (hi - lo > 1e-12)
+            {
+                const double mid = 0.5 * (lo + hi);
+                ((f(std::exp(mid)) < 0.0) == loNegative ? lo : hi) = mid;
+            }
+            roots.push_back(std::exp(0.5 * (lo + hi)));
+        }
+        xPrev = x;
+        fPrev = fx;
+    }
+    return roots;
+}
+
+// The intervals of [a, b] where f < 0, bounded by its sign changes.
+std::vector<Interval> negativeIntervals(const std::function<double(double)>& f, double a, double b)
+{
+    std::vector<Interval> intervals;
+    const std::vector<double> roots = signChanges(f, a, b);
+    double start = a;
+    bool negative = f(a) < 0.0;
+    for (double root : roots)
+    {
+        if (negative) intervals.push_back({start, root});
+        start = root;
+        negative = !negative;
+    }
+    if (negative) intervals.push_back({start, b});
+    return intervals;
+}
+}  // namespace
+
+double etaHard(double I, const ModelConstants& c)
+{
+    requireNonNegative("I", std::isinf(I) ? 0.0 : I);
+    return c.etaS + c.alpha1 * saturation(I, c.I0, c.beta1);
+}
+
+double etaSoft(double gammaHat, const ModelConstants& c)
+{
+    requireNonNegative("gammaHat", gammaHat);
+    if (c.alpha2 == 0.0) return 0.0;  // hard-particle law: skip the pow
+    return c.alpha2 * saturation(gammaHat, c.gammaHat0, c.beta2);
+}
+
+double stressRatio(double I, double gammaHat, const ModelConstants& c)
+{
+    return etaHard(I, c) - etaSoft(gammaHat, c);
+}
+
+double etaHardLogSlope(double I, const ModelConstants& c)
+{
+    requireNonNegative("I", std::isinf(I) ? 0.0 : I);
+    return saturationLogSlope(I, c.I0, c.beta1, c.alpha1);
+}
+
+double etaSoftLogSlope(double gammaHat, const ModelConstants& c)
+{
+    requireNonNegative("gammaHat", gammaHat);
+    return saturationLogSlope(gammaHat, c.gammaHat0, c.beta2, c.alpha2);
+}
+
+double stressRatioRateSlope(double I, double pHat, const ModelConstants& c)
+{
+    requireNonNegative("pHat", pHat);
+    return etaHardLogSlope(I, c) - etaSoftLogSlope(std::sqrt(pHat) * I, c);
+}
+
+std::vector<Interval> rateWeakeningIntervals(double pHat, const ModelConstants& c, double minI, double maxI)
+{
+    requireNonNegative("pHat", pHat);
+    requirePositive("minI", minI);
+    requireInRange("maxI", maxI, minI, std::numeric_limits<double>::max());
+    return negativeIntervals([&](double I) { return stressRatioRateSlope(I, pHat, c); }, minI, maxI);
+}
+
+InertialNumberSolution solveInertialNumber(double eta, double pHat, const ModelConstants& c)
+{
+    requireNonNegative("pHat", pHat);
+    if (std::isnan(eta)) throw InvalidParameter("eta", eta, "a number");
+    constexpr double infinity = std::numeric_limits<double>::infinity();
+    const double rootPHat = std::sqrt(pHat);
+
+    if (c.alpha2 == 0.0 || pHat == 0.0)
+    {
+        // Hard-particle law: invert etaHard in closed form.
+        const double x = c.alpha1 > 0.0 ? (eta - c.etaS) / c.alpha1 : (eta > c.etaS ? 1.0 : 0.0);
+        if (x <= 0.0) return {false, 0.0};
+        if (x >= 1.0) return {true, infinity};
+        return {true, c.I0 * std::pow(x / (1.0 - x), 1.0 / c.beta1)};
+    }
+
+    // The first rate-strengthening branch: from the end of the low-I
+    // weakening branch to the start of the next one (or the search bound).
+    constexpr double minI = 1e-12, maxI = 1e3;
+    const std::vector<Interval> weakening = rateWeakeningIntervals(pHat, c, minI, maxI);
+    double lower = minI, upper = maxI;
+    std::size_t next = 0;
+    if (!weakening.empty() && weakening[0].lower <= minI) lower = weakening[next++].upper;
+    if (next < weakening.size()) upper = weakening[next].lower;
+
+    auto f = [&](double I) { return stressRatio(I, rootPHat * I, c) - eta; };
+    if (f(lower) >= 0.0) return {false, 0.0};  // below the branch's smallest stress ratio: static
+    if (f(upper) <= 0.0) return {true, infinity};
+    double lo = std::log(lower), hi = std::log(upper);
+    while (hi - lo > 1e-14 * std::max(1.0, std::fabs(hi)))
+    {
+        const double mid = 0.5 * (lo + hi);
+        (f(std::exp(mid)) < 0.0 ? lo : hi) = mid;
+    }
+    return {true, std::exp(0.5 * (lo + hi))};
+}
+
+double barkerCoefficient(double I, const ModelConstants& c)
+{
+    const double eta = etaHard(I, c);
+    const double nu = etaHardLogSlope(I, c) / eta;
+    return 4.0 * nu * nu - 4.0 * nu + eta * eta * (1.0 - 0.5 * nu) * (1.0 - 0.5 * nu);
+}
+
+Interval wellPosedRange(const ModelConstants& c, double minI, double maxI)
+{
+    requirePositive("minI", minI);
+    requireInRange("maxI", maxI, minI, std::numeric_limits<double>::max());
+    Interval widest{0.0, 0.0};
+    for (const Interval& i : negativeIntervals([&](double I) { return barkerCoefficient(I, c); }, minI, maxI))
+    {
+        if (widest.upper == 0.0 || i.upper / i.lower > widest.upper / widest.lower) widest = i;
+    }
+    return widest;
+}
+
+}  // namespace granular

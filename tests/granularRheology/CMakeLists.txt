@@ -1,0 +1,10 @@
+include(GoogleTest)
+add_executable(granularRheologyTests
+    pressureLawTest.cpp
+    stressRatioLawTest.cpp
+    constantsAndGroupsTest.cpp
+    stressTensorTest.cpp
+    localRheologyTest.cpp
+)
+target_link_libraries(granularRheologyTests PRIVATE granularRheology GTest::gtest_main)
+gtest_discover_tests(granularRheologyTests)

@@ -1,0 +1,79 @@
+#include "localRheology.hpp"
+
+#include "dimensionlessGroups.hpp"
+#include "invalidParameter.hpp"
+#include "stressRatioLaw.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace granular;
+
+namespace
+{
+const Material glassBeads{1e-3, 2500.0, 7e7};
+const ModelConstants mu05 = tableII(0.5);
+const Regularisation regularisation{1e-6, 0.0, 10.0};
+}  // namespace
+
+TEST(LocalRheology, ViscosityIsEtaPOverRhoGammaDot)
+{
+    const double gammaDot = 20.0, p = 400.0, rho = 1500.0;
+    const double eta = stressRatio(inertialNumber(gammaDot, p, glassBeads),
+                                   dimensionlessShearRate(gammaDot, glassBeads), mu05);
+    EXPECT_NEAR(kinematicViscosity(gammaDot, p, rho, glassBeads, mu05, regularisation), eta * p / (rho * gammaDot),
+                1e-15);
+}
+
+TEST(LocalRheology, RegularisationBoundsTheViscosity)
+{
+    EXPECT_EQ(kinematicViscosity(0.0, 400.0, 1500.0, glassBeads, mu05, regularisation), regularisation.nuMax);
+    EXPECT_EQ(kinematicViscosity(10.0, 0.0, 1500.0, glassBeads, mu05, regularisation), regularisation.nuMin);
+    EXPECT_EQ(kinematicViscosity(10.0, -50.0, 1500.0, glassBeads, mu05, regularisation), regularisation.nuMin);
+    const Regularisation floor{1e-6, 1e-3, 10.0};
+    EXPECT_EQ(kinematicViscosity(1e4, 1e-3, 1500.0, glassBeads, mu05, floor), floor.nuMin);
+}
+
+TEST(LocalRheology, ViscosityFiniteOverExtremeInputs)
+{
+    // Dense random sample of valid inputs, log-uniform over the extremes:
+    // gammaDot 1e-12..1e4 1/s, p 0..1e7 Pa, for every tabulated friction and with softness off.
+    std::mt19937_64 random(12345);
+    std::uniform_real_distribution<double> logRate(-12.0, 4.0), logPressure(-12.0, 7.0);
+    for (double mu : {0.0, 0.1, 0.3, 0.5, 1.0})
+    {
+        for (double alpha2 : {0.2, 0.0})
+        {
+            ModelConstants c = tableII(mu);
+            c.alpha2 = alpha2;
+            for (int i = 0; i < 20000; ++i)
+            {
+                const double gammaDot = i % 97 == 0 ? 0.0 : std::pow(10.0, logRate(random));
+                const double p = i % 89 == 0 ? 0.0 : std::pow(10.0, logPressure(random));
+                const double nu = kinematicViscosity(gammaDot, p, 1500.0, glassBeads, c, regularisation);
+                ASSERT_TRUE(std::isfinite(nu)) << gammaDot << " " << p;
+                ASSERT_GE(nu, regularisation.nuMin);
+                ASSERT_LE(nu, regularisation.nuMax);
+                const LocalState s = localState(gammaDot, p, glassBeads, c);
+                ASSERT_TRUE(std::isfinite(s.eta) && std::isfinite(s.phi) && std::isfinite(s.gammaHat)) << gammaDot << " " << p;
+            }
+        }
+    }
+}
+
+TEST(LocalRheology, StateInfersTheSolidFraction)
+{
+    const LocalState s = localState(50.0, 300.0, glassBeads, mu05);
+    EXPECT_NEAR(blendedPressure(s.phi, s.gammaHat, mu05), s.pHat, 1e-12 * s.pHat);
+    EXPECT_LT(s.phi, mu05.phiC);  // a glass-bead flow at I ~ 0.1 is below jamming
+    EXPECT_EQ(s.regime, Regime::inertial);
+}
+
+TEST(LocalRheology, RejectsInvalidRegularisation)
+{
+    EXPECT_THROW(validate(Regularisation{0.0, 0.0, 1.0}), InvalidParameter);
+    EXPECT_THROW(validate(Regularisation{1e-6, 2.0, 1.0}), InvalidParameter);
+    EXPECT_NO_THROW(validate(regularisation));
+}
