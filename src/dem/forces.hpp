@@ -1,0 +1,47 @@
+#pragma once
+// Pair-force loop over the neighbour list. Each thread accumulates into its
+// own force/torque buffer (no atomics, no races); buffers are summed in a fixed
+// order afterwards, so a run is bit-reproducible for a given thread count.
+#include "contactLaw.hpp"
+#include "leesEdwardsBox.hpp"
+#include "neighbourList.hpp"
+#include "particles.hpp"
+
+#include <vector>
+
+namespace dem {
+
+struct ForceBuffers {
+    std::vector<std::vector<Vec3>> force;  // [thread][particle]
+    std::vector<std::vector<Vec3>> torque;
+
+    void resize(int nThreads, std::size_t n)
+    {
+        force.assign(nThreads, std::vector<Vec3>(n, Vec3{0, 0, 0}));
+        torque.assign(nThreads, std::vector<Vec3>(n, Vec3{0, 0, 0}));
+    }
+};
+
+// Contact sums needed by the measurements (Eq. 2 contact part, Z, overlap).
+struct ContactSums {
+    Tensor3 virial;          // sum over contacts of r_ij F_ij
+    std::size_t contacts = 0;
+    double overlapSum = 0.0;
+    double overlapMax = 0.0;
+
+    void merge(const ContactSums& o)
+    {
+        virial += o.virial;
+        contacts += o.contacts;
+        overlapSum += o.overlapSum;
+        overlapMax = overlapMax > o.overlapMax ? overlapMax : o.overlapMax;
+    }
+};
+
+// Computes forces of the pairs owned by thread `thread` into its buffers
+// (zeroed here first). With `sums` non-null the contact sums are accumulated.
+void computePairForces(const Particles& particles, NeighbourList& list,
+                       const LeesEdwardsBox& box, const ContactParameters& contact,
+                       double dt, ForceBuffers& buffers, int thread, ContactSums* sums);
+
+} // namespace dem

@@ -1,0 +1,27 @@
+#pragma once
+// Velocity Verlet for translation and rotation (as LAMMPS' fix nve/sphere):
+//   v += dt/2 F/m, w += dt/2 T/I, x += dt v   (kickDrift)
+//   forces at the new positions with the half-step velocities
+//   v += dt/2 F/m, w += dt/2 T/I               (kick)
+// Both halves work on a particle range so threads can split the arrays.
+#include "forces.hpp"
+#include "leesEdwardsBox.hpp"
+#include "particles.hpp"
+
+namespace dem {
+
+// First half-kick and drift of particles [begin, end) using the total force
+// in buffer 0; wraps them into the box. Returns the largest speed relative to
+// the streaming flow (feeds the neighbour-list rebuild criterion).
+double kickDrift(Particles& particles, const ForceBuffers& buffers, const LeesEdwardsBox& box,
+                 double dt, std::size_t begin, std::size_t end);
+
+// Sums the per-thread buffers into buffer 0 for [begin, end) (fixed order, so
+// deterministic) and applies the second half-kick to those particles.
+void reduceAndKick(Particles& particles, ForceBuffers& buffers, double dt,
+                   std::size_t begin, std::size_t end);
+
+// Only the reduction (used after a fresh force evaluation without a step).
+void reduceForces(ForceBuffers& buffers, std::size_t begin, std::size_t end);
+
+} // namespace dem

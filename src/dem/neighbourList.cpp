@@ -1,0 +1,204 @@
+#include "neighbourList.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dem {
+
+namespace {
+
+struct CellGrid {
+    int n[3];
+    double size[3];
+};
+
+CellGrid makeGrid(const LeesEdwardsBox& box, double cutoff)
+{
+    CellGrid g;
+    const double len[3] = {box.length.x, box.length.y, box.length.z};
+    for (int d = 0; d < 3; ++d) {
+        g.n[d] = std::max(1, static_cast<int>(std::floor(len[d] / cutoff)));
+        g.size[d] = len[d] / g.n[d];
+    }
+    return g;
+}
+
+int cellIndex(const CellGrid& g, Vec3 r)
+{
+    const int ix = std::min(g.n[0] - 1, static_cast<int>(r.x / g.size[0]));
+    const int iy = std::min(g.n[1] - 1, static_cast<int>(r.y / g.size[1]));
+    const int iz = std::min(g.n[2] - 1, static_cast<int>(r.z / g.size[2]));
+    return (iz * g.n[1] + iy) * g.n[0] + ix;
+}
+
+int wrapIndex(int i, int n) { return ((i % n) + n) % n; }
+
+template <class T>
+void permute(std::vector<T>& data, const std::vector<std::uint32_t>& order, std::vector<T>& scratch)
+{
+    scratch.resize(data.size());
+    for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = data[order[k]];
+    data.swap(scratch);
+}
+
+// Collects the non-zero springs of the old list in the new numbering, each as
+// (a < b, u_ab), grouped by a in compressed rows.
+void saveHistory(NeighbourList& list, std::size_t n)
+{
+    list.oldPairs.clear();
+    if (list.valid) {
+        for (std::size_t o = 0; o + 1 < list.start.size(); ++o) {
+            for (std::uint32_t k = list.start[o]; k < list.start[o + 1]; ++k) {
+                const Vec3 h = list.history[k];
+                if (norm2(h) == 0.0) continue;
+                const std::uint32_t a = list.newIndex[o];
+                const std::uint32_t b = list.newIndex[list.partner[k]];
+                // u_ij is antisymmetric in (i, j).
+                if (a < b) list.oldPairs.push_back({a, b, h});
+                else list.oldPairs.push_back({b, a, -h});
+            }
+        }
+    }
+    list.oldStart.assign(n + 1, 0);
+    for (const auto& p : list.oldPairs) ++list.oldStart[p.a + 1];
+    for (std::size_t i = 0; i < n; ++i) list.oldStart[i + 1] += list.oldStart[i];
+    list.oldSorted.resize(list.oldPairs.size());
+    std::vector<std::uint32_t>& fill = list.cellOf; // reuse as cursor
+    fill.assign(list.oldStart.begin(), list.oldStart.end() - 1);
+    for (const auto& p : list.oldPairs) list.oldSorted[fill[p.a]++] = p;
+}
+
+Vec3 oldHistory(const NeighbourList& list, std::uint32_t a, std::uint32_t b)
+{
+    for (std::uint32_t k = list.oldStart[a]; k < list.oldStart[a + 1]; ++k)
+        if (list.oldSorted[k].b == b) return list.oldSorted[k].h;
+    return Vec3{0, 0, 0};
+}
+
+void addIfNear(NeighbourList& list, const Particles& particles, const LeesEdwardsBox& box,
+               std::uint32_t i, std::uint32_t j, double cut2)
+{
+    int image;
+    const Vec3 r = separation(box, particles.position[i], particles.position[j], image);
+    if (norm2(r) < cut2) {
+        list.partner.push_back(j);
+        list.history.push_back(oldHistory(list, i, j));
+    }
+}
+
+void buildWithCells(NeighbourList& list, const Particles& particles, const LeesEdwardsBox& box,
+                    const CellGrid& g)
+{
+    const double cut2 = list.cutoff * list.cutoff;
+    const std::size_t n = particles.size();
+    for (std::uint32_t i = 0; i < n; ++i) {
+        list.start[i] = static_cast<std::uint32_t>(list.partner.size());
+        const Vec3 ri = particles.position[i];
+        const int ix = std::min(g.n[0] - 1, static_cast<int>(ri.x / g.size[0]));
+        const int iy = std::min(g.n[1] - 1, static_cast<int>(ri.y / g.size[1]));
+        const int iz = std::min(g.n[2] - 1, static_cast<int>(ri.z / g.size[2]));
+        for (int dz = -1; dz <= 1; ++dz) {
+            int jz = iz + dz;
+            // Across a z face the image row is shifted by the Lees-Edwards
+            // offset, so four x cells are needed to cover the stencil.
+            int xFirst = ix - 1, xCount = 3;
+            if (jz < 0) {
+                jz += g.n[2];
+                xFirst = static_cast<int>(std::floor(ix - 1 + box.offset / g.size[0]));
+                xCount = 4;
+            } else if (jz >= g.n[2]) {
+                jz -= g.n[2];
+                xFirst = static_cast<int>(std::floor(ix - 1 - box.offset / g.size[0]));
+                xCount = 4;
+            }
+            for (int dy = -1; dy <= 1; ++dy) {
+                const int jy = wrapIndex(iy + dy, g.n[1]);
+                for (int cx = 0; cx < xCount; ++cx) {
+                    const int jx = wrapIndex(xFirst + cx, g.n[0]);
+                    const int c = (jz * g.n[1] + jy) * g.n[0] + jx;
+                    for (std::uint32_t j = list.cellStart[c]; j < list.cellStart[c + 1]; ++j)
+                        if (j > i) addIfNear(list, particles, box, i, j, cut2);
+                }
+            }
+        }
+    }
+    list.start[n] = static_cast<std::uint32_t>(list.partner.size());
+}
+
+void buildAllPairs(NeighbourList& list, const Particles& particles, const LeesEdwardsBox& box)
+{
+    const double cut2 = list.cutoff * list.cutoff;
+    const std::size_t n = particles.size();
+    for (std::uint32_t i = 0; i < n; ++i) {
+        list.start[i] = static_cast<std::uint32_t>(list.partner.size());
+        for (std::uint32_t j = i + 1; j < n; ++j) addIfNear(list, particles, box, i, j, cut2);
+    }
+    list.start[n] = static_cast<std::uint32_t>(list.partner.size());
+}
+
+void splitOwners(NeighbourList& list, std::size_t n, int nThreads)
+{
+    list.ownerSplit.assign(nThreads + 1, static_cast<std::uint32_t>(n));
+    list.ownerSplit[0] = 0;
+    const double total = static_cast<double>(list.partner.size());
+    int t = 1;
+    for (std::uint32_t i = 0; i < n && t < nThreads; ++i)
+        while (t < nThreads && list.start[i] >= total * t / nThreads) list.ownerSplit[t++] = i;
+}
+
+} // namespace
+
+void setSkin(NeighbourList& list, double diameter, double skin)
+{
+    list.skin = skin;
+    list.cutoff = diameter + skin;
+    list.valid = false;
+}
+
+void rebuildNeighbourList(Particles& particles, NeighbourList& list,
+                          const LeesEdwardsBox& box, int nThreads)
+{
+    const std::size_t n = particles.size();
+    const CellGrid g = makeGrid(box, list.cutoff);
+    list.usedCells = g.n[0] >= 4 && g.n[1] >= 4 && g.n[2] >= 4;
+
+    // Sort by cell with a stable counting sort (deterministic order).
+    list.order.resize(n);
+    if (list.usedCells) {
+        const std::size_t nCells = static_cast<std::size_t>(g.n[0]) * g.n[1] * g.n[2];
+        list.cellStart.assign(nCells + 1, 0);
+        std::vector<std::uint32_t>& cellOfParticle = list.idScratch;
+        cellOfParticle.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            cellOfParticle[i] = static_cast<std::uint32_t>(cellIndex(g, particles.position[i]));
+            ++list.cellStart[cellOfParticle[i] + 1];
+        }
+        for (std::size_t c = 0; c < nCells; ++c) list.cellStart[c + 1] += list.cellStart[c];
+        list.cellOf.assign(list.cellStart.begin(), list.cellStart.end() - 1);
+        for (std::size_t i = 0; i < n; ++i) list.order[list.cellOf[cellOfParticle[i]]++] = static_cast<std::uint32_t>(i);
+    } else {
+        for (std::size_t i = 0; i < n; ++i) list.order[i] = static_cast<std::uint32_t>(i);
+    }
+    list.newIndex.resize(n);
+    for (std::size_t k = 0; k < n; ++k) list.newIndex[list.order[k]] = static_cast<std::uint32_t>(k);
+
+    saveHistory(list, n);
+
+    permute(particles.position, list.order, list.permuteScratch);
+    permute(particles.velocity, list.order, list.permuteScratch);
+    permute(particles.omega, list.order, list.permuteScratch);
+    permute(particles.id, list.order, list.idScratch);
+
+    list.start.assign(n + 1, 0);
+    list.partner.clear();
+    list.history.clear();
+    if (list.usedCells) buildWithCells(list, particles, box, g);
+    else buildAllPairs(list, particles, box);
+
+    splitOwners(list, n, std::max(1, nThreads));
+    list.travelled = 0.0;
+    list.valid = true;
+    ++list.builds;
+}
+
+} // namespace dem

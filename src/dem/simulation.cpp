@@ -1,0 +1,139 @@
+#include "simulation.hpp"
+
+#include "integrator.hpp"
+
+#include <algorithm>
+
+#ifdef DEM_HAVE_OPENMP
+#include <omp.h>
+#endif
+
+namespace dem {
+
+namespace {
+
+struct Range {
+    std::size_t begin, end;
+};
+
+Range particleRange(std::size_t n, int thread, int threads)
+{
+    return {n * thread / threads, n * (thread + 1) / threads};
+}
+
+void rebuildIfNeeded(Simulation& sim)
+{
+    double maxSpeed = 0.0;
+    for (int t = 0; t < sim.threads; ++t) maxSpeed = std::max(maxSpeed, sim.threadMaxSpeed[t]);
+    accountMotion(sim.list, maxSpeed, sim.box.shearRate, sim.dt);
+    if (needsRebuild(sim.list)) rebuildNeighbourList(sim.particles, sim.list, sim.box, sim.threads);
+}
+
+// The work of thread t in one step, between the synchronisation points that
+// the caller provides (serially or inside an OpenMP region).
+void firstHalf(Simulation& sim, int t)
+{
+    const Range r = particleRange(sim.particles.size(), t, sim.threads);
+    sim.threadMaxSpeed[t] = kickDrift(sim.particles, sim.buffers, sim.box, sim.dt, r.begin, r.end);
+}
+
+void forcesOf(Simulation& sim, int t, bool measure)
+{
+    ContactSums* s = nullptr;
+    if (measure) {
+        sim.threadSums[t] = ContactSums{};
+        s = &sim.threadSums[t];
+    }
+    computePairForces(sim.particles, sim.list, sim.box, sim.contact, sim.dt, sim.buffers, t, s);
+}
+
+void secondHalf(Simulation& sim, int t)
+{
+    const Range r = particleRange(sim.particles.size(), t, sim.threads);
+    reduceAndKick(sim.particles, sim.buffers, sim.dt, r.begin, r.end);
+}
+
+void collectSums(const Simulation& sim, ContactSums* sums)
+{
+    if (!sums) return;
+    *sums = ContactSums{};
+    for (int t = 0; t < sim.threads; ++t) sums->merge(sim.threadSums[t]);
+}
+
+} // namespace
+
+int availableThreads(int requested)
+{
+#ifdef DEM_HAVE_OPENMP
+    return std::max(1, requested);
+#else
+    (void)requested;
+    return 1;
+#endif
+}
+
+void setThreads(Simulation& sim, int threads)
+{
+    sim.threads = availableThreads(threads);
+    sim.buffers.resize(sim.threads, sim.particles.size());
+    sim.threadMaxSpeed.assign(sim.threads, 0.0);
+    sim.threadSums.assign(sim.threads, ContactSums{});
+    sim.list.valid = false; // ownership split depends on the thread count
+}
+
+void refreshForces(Simulation& sim)
+{
+    rebuildNeighbourList(sim.particles, sim.list, sim.box, sim.threads);
+    // Thread order of the sums is irrelevant here: each buffer is separate.
+    for (int t = 0; t < sim.threads; ++t) forcesOf(sim, t, false);
+    reduceForces(sim.buffers, 0, sim.particles.size());
+}
+
+void step(Simulation& sim, ContactSums* sums)
+{
+    sim.box.advance(sim.dt);
+    const bool measure = sums != nullptr;
+#ifdef DEM_HAVE_OPENMP
+    if (sim.threads > 1) {
+#pragma omp parallel num_threads(sim.threads)
+        {
+            const int t = omp_get_thread_num();
+            firstHalf(sim, t);
+#pragma omp barrier
+#pragma omp single
+            rebuildIfNeeded(sim);
+            forcesOf(sim, t, measure);
+#pragma omp barrier
+            secondHalf(sim, t);
+        }
+        sim.time += sim.dt;
+        ++sim.steps;
+        collectSums(sim, sums);
+        return;
+    }
+#endif
+    firstHalf(sim, 0);
+    rebuildIfNeeded(sim);
+    forcesOf(sim, 0, measure);
+    secondHalf(sim, 0);
+    sim.time += sim.dt;
+    ++sim.steps;
+    collectSums(sim, sums);
+}
+
+void startShear(Simulation& sim, double shearRate)
+{
+    // Peculiar velocities are measured against the old profile before it changes.
+    for (std::size_t i = 0; i < sim.particles.size(); ++i) {
+        const double z = sim.particles.position[i].z;
+        sim.particles.velocity[i] -= streamingVelocity(sim.box, z);
+        sim.particles.omega[i] = Vec3{0, 0, 0};
+    }
+    sim.box.shearRate = shearRate;
+    sim.box.offset = 0.0;
+    for (std::size_t i = 0; i < sim.particles.size(); ++i)
+        sim.particles.velocity[i] += streamingVelocity(sim.box, sim.particles.position[i].z);
+    refreshForces(sim);
+}
+
+} // namespace dem

@@ -1,0 +1,50 @@
+#pragma once
+// The engine state and one time step. Units: particle diameter d, solid
+// density rho_s and normal stiffness k_n are the natural scales (set them to 1
+// and every quantity is in the paper's dimensionless form).
+#include "contactLaw.hpp"
+#include "forces.hpp"
+#include "leesEdwardsBox.hpp"
+#include "neighbourList.hpp"
+#include "particles.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace dem {
+
+struct Simulation {
+    Particles particles;
+    LeesEdwardsBox box;
+    NeighbourList list;
+    ForceBuffers buffers;
+    ContactParameters contact;
+    double dt = 0.0;
+    double time = 0.0;
+    std::uint64_t steps = 0;
+    int threads = 1;
+
+    // Per-thread scratch (sized once by setThreads).
+    std::vector<double> threadMaxSpeed;
+    std::vector<ContactSums> threadSums;
+};
+
+// Number of worker threads actually usable (1 without OpenMP).
+int availableThreads(int requested);
+
+// Sizes buffers and scratch for the particle count and thread count.
+void setThreads(Simulation& sim, int threads);
+
+// Evaluates the forces of the current state (rebuilding the neighbour list)
+// without moving anything; needed after any discontinuous change of state.
+void refreshForces(Simulation& sim);
+
+// One velocity-Verlet step; with `sums` non-null the contact sums of the new
+// configuration are returned (for the stress of Eq. 2).
+void step(Simulation& sim, ContactSums* sums = nullptr);
+
+// Sets the Lees-Edwards shear and the linear streaming profile u_x = rate*z
+// on top of the current peculiar velocities (spins are reset).
+void startShear(Simulation& sim, double shearRate);
+
+} // namespace dem
