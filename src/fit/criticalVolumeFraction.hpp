@@ -1,0 +1,60 @@
+#ifndef GRANULAR_FIT_CRITICAL_VOLUME_FRACTION_HPP
+#define GRANULAR_FIT_CRITICAL_VOLUME_FRACTION_HPP
+
+#include "dataSet.hpp"
+#include "levenbergMarquardt.hpp"
+
+#include "modelConstants.hpp"
+
+#include <limits>
+
+namespace granular::fit
+{
+
+// Two independent estimates of the critical volume fraction phiC for one
+// friction coefficient (the paper's section "Critical volume fraction").
+
+// (1) Separatrix of the low-rate isochores. Each isochore (fixed phi, at least
+// two shear rates) is put on the quasi-static side if its pressure grows more
+// slowly than gammaHat^(1/2) between its two lowest rates, on the inertial side
+// if faster (the blended law gives exactly 1/2 at phiC). phiC is then
+// interpolated between the two sides by fitting the blended pressure law
+// (core blendedPressure) with phiC, alphaQS, alphaInert and alphaInt free to
+// ln pHat of the states with gammaHat <= lowRateMax; the exponents are taken
+// from `fixed`. Throws FitDataError for a single volume fraction or no
+// isochore on one side.
+struct SeparatrixEstimate
+{
+    double mu = 0.0;
+    double phiC = 0.0;
+    double standardError = 0.0;
+    double highestInertialPhi = 0.0;     // the bracket given by the isochores' slopes
+    double lowestQuasiStaticPhi = 0.0;
+    bool insideBracket = false;          // the fitted phiC lies in the bracket
+    LeastSquaresResult fit;              // phiC, alphaQS, alphaInert, alphaInt
+};
+
+SeparatrixEstimate separatrixPhiC(const DataSet& oneFriction, const ModelConstants& fixed,
+                                  double lowRateMax = std::numeric_limits<double>::infinity());
+
+// (2) Peak of the relative pressure fluctuation sigma_p/p at the lowest shear
+// rate that has at least four volume fractions: ln(sigma_p/p) is fitted by a
+// parabola in phi through the largest value and up to two neighbours on each
+// side; the peak is its vertex, with the error propagated from the parabola's
+// covariance. Throws FitDataError if sigma_p/p is not measured, if there are
+// fewer than four volume fractions, or if the maximum is at an end of the phi
+// range (no interior peak).
+struct FluctuationPeakEstimate
+{
+    double mu = 0.0;
+    double phiPeak = 0.0;
+    double standardError = 0.0;
+    double gammaHat = 0.0;               // the shear rate used
+    int points = 0;
+};
+
+FluctuationPeakEstimate fluctuationPeakPhiC(const DataSet& oneFriction);
+
+}  // namespace granular::fit
+
+#endif

@@ -1,0 +1,35 @@
+#ifndef GRANULAR_FIT_PRESSURE_LAW_FIT_HPP
+#define GRANULAR_FIT_PRESSURE_LAW_FIT_HPP
+
+#include "constantsLayout.hpp"
+
+namespace granular::fit
+{
+
+// The blended pressure law fitted by nonlinear least squares in ln pHat:
+// alphaQS per friction coefficient, alphaInt and alphaInert shared (the paper
+// finds them mu-independent); optionally phiC per friction and the three
+// exponents (2/3, 1/2, 2) freed to test the paper's choice. Residuals are
+// ln pHat - ln blendedPressure(phi, gammaHat, constants).
+struct PressureLawSettings
+{
+    bool freeExponents = false;
+    bool freePhiC = false;
+};
+
+struct PressureLawFit
+{
+    LeastSquaresResult fit;
+    DataSet data;                          // the states, in residual order
+};
+
+// `constants` (one per friction in `frictions`) carries the start (phiC from
+// the separatrix, the rest initial guesses) and receives the fitted values;
+// `errors` receives their standard errors. Throws FitDataError for states with
+// pHat <= 0 or gammaHat <= 0, or too few/uninformative states.
+PressureLawFit fitPressureLaw(const DataSet& data, const std::vector<double>& frictions, const PressureLawSettings& settings,
+                              std::vector<ModelConstants>& constants, std::vector<ModelConstants>& errors);
+
+}  // namespace granular::fit
+
+#endif
