@@ -37,14 +37,16 @@ void firstHalf(Simulation& sim, int t)
     sim.threadMaxSpeed[t] = kickDrift(sim.particles, sim.buffers, sim.box, sim.dt, r.begin, r.end);
 }
 
-void forcesOf(Simulation& sim, int t, bool measure)
+// springDt: time over which the tangential springs advance (0 re-evaluates
+// the forces of the current springs without advancing them).
+void forcesOf(Simulation& sim, int t, bool measure, double springDt)
 {
     ContactSums* s = nullptr;
     if (measure) {
         sim.threadSums[t] = ContactSums{};
         s = &sim.threadSums[t];
     }
-    computePairForces(sim.particles, sim.list, sim.box, sim.contact, sim.dt, sim.buffers, t, s);
+    computePairForces(sim.particles, sim.list, sim.box, sim.contact, springDt, sim.buffers, t, s);
 }
 
 void secondHalf(Simulation& sim, int t)
@@ -78,14 +80,17 @@ void setThreads(Simulation& sim, int threads)
     sim.buffers.resize(sim.threads, sim.particles.size());
     sim.threadMaxSpeed.assign(sim.threads, 0.0);
     sim.threadSums.assign(sim.threads, ContactSums{});
-    sim.list.valid = false; // ownership split depends on the thread count
+    // The ownership split depends on the thread count: rebuild (keeping the
+    // contact history) before the next force evaluation. Callers follow with
+    // refreshForces(), since the resized buffers hold no forces.
+    sim.list.travelled = sim.list.skin;
 }
 
 void refreshForces(Simulation& sim)
 {
     rebuildNeighbourList(sim.particles, sim.list, sim.box, sim.threads);
     // Thread order of the sums is irrelevant here: each buffer is separate.
-    for (int t = 0; t < sim.threads; ++t) forcesOf(sim, t, false);
+    for (int t = 0; t < sim.threads; ++t) forcesOf(sim, t, false, 0.0);
     reduceForces(sim.buffers, 0, sim.particles.size());
 }
 
@@ -102,7 +107,7 @@ void step(Simulation& sim, ContactSums* sums)
 #pragma omp barrier
 #pragma omp single
             rebuildIfNeeded(sim);
-            forcesOf(sim, t, measure);
+            forcesOf(sim, t, measure, sim.dt);
 #pragma omp barrier
             secondHalf(sim, t);
         }
@@ -114,7 +119,7 @@ void step(Simulation& sim, ContactSums* sums)
 #endif
     firstHalf(sim, 0);
     rebuildIfNeeded(sim);
-    forcesOf(sim, 0, measure);
+    forcesOf(sim, 0, measure, sim.dt);
     secondHalf(sim, 0);
     sim.time += sim.dt;
     ++sim.steps;

@@ -36,7 +36,8 @@ int availableThreads(int requested);
 void setThreads(Simulation& sim, int threads);
 
 // Evaluates the forces of the current state (rebuilding the neighbour list)
-// without moving anything; needed after any discontinuous change of state.
+// without moving anything or advancing the tangential springs; needed after
+// any discontinuous change of state.
 void refreshForces(Simulation& sim);
 
 // One velocity-Verlet step; with `sums` non-null the contact sums of the new

@@ -1,0 +1,23 @@
+add_executable(demTests
+    contactLawTest.cpp
+    leesEdwardsTest.cpp
+    neighbourListTest.cpp
+    dynamicsTest.cpp
+    measurementsTest.cpp
+    shearRunTest.cpp
+)
+target_link_libraries(demTests PRIVATE dem GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(demTests TEST_PREFIX "dem." PROPERTIES TIMEOUT 120)
+
+# The command-line tool: bad arguments must fail naming the argument and range.
+if(TARGET granularShear)
+    add_test(NAME dem.cli.rejectsPhi COMMAND granularShear --phi 0.8 --quiet)
+    set_tests_properties(dem.cli.rejectsPhi PROPERTIES WILL_FAIL TRUE)
+    add_test(NAME dem.cli.rejectsPhiMessage COMMAND granularShear --phi 0.8 --quiet)
+    set_tests_properties(dem.cli.rejectsPhiMessage PROPERTIES
+        PASS_REGULAR_EXPRESSION "--phi must be in \\(0, 0.74\\)")
+    add_test(NAME dem.cli.rejectsContact COMMAND granularShear --contact jkr --quiet)
+    set_tests_properties(dem.cli.rejectsContact PROPERTIES
+        PASS_REGULAR_EXPRESSION "--contact must be one of hooke, hertz")
+endif()

@@ -1,0 +1,99 @@
+// Settings validation and reproducibility of a run.
+#include "shearRun.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+using namespace dem;
+
+namespace {
+
+// Expects validate() to reject the settings with a message naming `option`
+// and containing the allowed range `range`.
+void expectRejected(const ShearSettings& s, const std::string& option, const std::string& range)
+{
+    try {
+        validate(s);
+        ADD_FAILURE() << option << " was accepted";
+    } catch (const std::invalid_argument& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("--" + option), std::string::npos) << msg;
+        EXPECT_NE(msg.find(range), std::string::npos) << msg;
+    }
+}
+
+ShearSettings tinyRun(std::uint64_t seed)
+{
+    ShearSettings s;
+    s.particles = 250;
+    s.phi = 0.6;
+    s.seed = seed;
+    s.strain = 0.1;
+    s.transientStrain = 0.0;
+    s.compressionSteps = 1000;
+    s.relaxSteps = 100;
+    return s;
+}
+
+} // namespace
+
+TEST(Settings, DefaultsAreValid) { EXPECT_NO_THROW(validate(ShearSettings{})); }
+
+TEST(Settings, BadArgumentsNameOptionAndRange)
+{
+    ShearSettings s;
+    s.phi = 0.74;
+    expectRejected(s, "phi", "(0, 0.74)");
+    s = {};
+    s.phi = 0.0;
+    expectRejected(s, "phi", "(0, 0.74)");
+    s = {};
+    s.shearRate = 0.0;
+    expectRejected(s, "shear-rate", "> 0");
+    s = {};
+    s.mu = -0.1;
+    expectRejected(s, "mu", ">= 0");
+    s = {};
+    s.restitution = 0.0;
+    expectRejected(s, "restitution", "(0, 1]");
+    s.restitution = 1.01;
+    expectRejected(s, "restitution", "(0, 1]");
+    s = {};
+    s.particles = 20;
+    expectRejected(s, "particles", ">= ");
+    s = {};
+    s.transientStrain = s.strain;
+    expectRejected(s, "transient", "[0, strain)");
+}
+
+TEST(Reproducibility, SameSeedSameResultOtherSeedOther)
+{
+    const auto run = [](std::uint64_t seed) {
+        const ShearSettings s = tinyRun(seed);
+        Simulation sim = prepare(s);
+        return runShear(sim, s, {}).samples;
+    };
+    const std::vector<Sample> a = run(7), b = run(7), c = run(8);
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_FALSE(a.empty());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        ASSERT_EQ(a[k].pressure, b[k].pressure);
+        ASSERT_EQ(a[k].shearStress, b[k].shearStress);
+    }
+    EXPECT_NE(a.back().pressure, c.back().pressure);
+}
+
+TEST(Reproducibility, StopFlagEndsRunIncomplete)
+{
+    const ShearSettings s = tinyRun(1);
+    Simulation sim = prepare(s);
+    std::atomic<bool> stop{false};
+    ShearObserver obs;
+    obs.stop = &stop;
+    obs.onSample = [&](const Sample&) { stop = true; };
+    const ShearResult r = runShear(sim, s, obs);
+    EXPECT_FALSE(r.complete);
+    EXPECT_EQ(r.samples.size(), 1u);
+    EXPECT_EQ(r.steps, static_cast<std::uint64_t>(s.sampleEvery));
+}
