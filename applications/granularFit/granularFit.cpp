@@ -1,0 +1,156 @@
+// granularFit: fits every constant of the Chialvo-Sun-Sundaresan (2012) model
+// to a results table of steady simple-shear states (granularSweep output) and
+// writes the OpenFOAM dictionary fragment granularRheologyCoeffs, a Markdown
+// report with plots, and the fit as JSON.
+
+#include "coeffsDictionary.hpp"
+#include "fitDataError.hpp"
+#include "fitJson.hpp"
+#include "markdownReport.hpp"
+#include "resultsCsv.hpp"
+#include "rheologyFit.hpp"
+#include "wellPosedness.hpp"
+
+#include "invalidParameter.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+using namespace granular;
+using namespace granular::fit;
+
+namespace
+{
+const char* const plotNames[] = {"isochores.png", "collapse.png", "etaI.png",     "etaStar.png",
+                                  "regimeMap.png", "residuals.png", "barker.png", "fluctuations.png"};
+
+std::string utcNow()
+{
+    const std::time_t now = std::time(nullptr);
+    char b[32];
+    std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    return b;
+}
+
+DataSet readAll(const std::vector<std::string>& paths)
+{
+    DataSet all;
+    for (const std::string& path : paths)
+    {
+        const DataSet one = readResultsFile(path);
+        all.rows.insert(all.rows.end(), one.rows.begin(), one.rows.end());
+        all.source += (all.source.empty() ? "" : ", ") + path;
+    }
+    return all;
+}
+
+double chooseFriction(const DataSet& data, double requested)
+{
+    const std::vector<double> mus = frictions(data);
+    if (std::isfinite(requested)) return requested;
+    if (mus.size() == 1) return mus.front();
+    std::ostringstream os;
+    os << "the table has " << mus.size() << " friction coefficients; say with --mu which one the dictionary is for";
+    throw FitDataError(os.str());
+}
+
+std::string formatMu(double mu)
+{
+    std::ostringstream os;
+    os << mu;
+    return os.str();
+}
+
+void writeText(const std::filesystem::path& path, const std::string& text)
+{
+    std::ofstream out(path);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    std::vector<std::string> inputs;
+    std::string outputDir = "granularFit";
+    std::string python = "/usr/bin/python3";
+    double reportMu = std::nan("");
+    double reportPressure = 1e-4;
+    bool twoStep = false, noPlots = false;
+    RheologyFitSettings settings;
+
+    CLI::App app{"granularFit: fits phiC(mu), the pressure law and the stress-ratio law of Chialvo, Sun & Sundaresan\n"
+                 "(2012) to steady simple-shear results (CSV from granularSweep) by Levenberg-Marquardt, and writes\n"
+                 "  granularRheologyCoeffs  OpenFOAM dictionary fragment for ChialvoSunSundaresanCoeffs { #include ... }\n"
+                 "  report.md, *.png        tables vs the paper, well-posedness, plots (python3 + matplotlib)\n"
+                 "  fit.json                the fit, states with residuals and the model curves"};
+    app.add_option("results", inputs, "results table(s), CSV")->required()->check(CLI::ExistingFile);
+    app.add_option("--output-dir,-o", outputDir, "directory for the outputs (created)")->capture_default_str();
+    app.add_option("--mu", reportMu, "friction coefficient the dictionary and the well-posedness are for "
+                                     "(default: the only one in the table)");
+    app.add_option("--low-rate-max", settings.lowRateMax, "only states with gammaHat <= this enter the phiC separatrix "
+                                                          "(default: all)");
+    app.add_option("--hard-rate-max", settings.stressRatio.hardRateMax,
+                   "states with gammaHat <= this fix the hard-particle law etaHard(I)")->capture_default_str();
+    app.add_flag("--free-exponents", settings.pressure.freeExponents, "also fit the exponents 2/3, 1/2, 2 of the pressure law");
+    app.add_flag("--free-phic", settings.pressure.freePhiC, "refit phiC with the pressure law (default: the separatrix value)");
+    app.add_flag("--two-step", twoStep, "stress ratio as the paper's two steps only, without the joint refinement "
+                                        "(its softness errors are conditional on the hard law)");
+    app.add_option("--report-pressure", reportPressure, "pHat at which the rate-weakening range is reported, > 0")
+        ->capture_default_str();
+    app.add_flag("--no-plots", noPlots, "do not run the plotting script");
+    app.add_option("--python", python, "python3 with matplotlib for the plots")->capture_default_str();
+    CLI11_PARSE(app, argc, argv);
+    settings.stressRatio.joint = !twoStep;
+
+    try
+    {
+        requirePositive("--report-pressure", reportPressure);
+        const DataSet data = readAll(inputs);
+        const double mu = chooseFriction(data, reportMu);
+        std::cerr << "granularFit: " << data.rows.size() << " states from " << data.source << "\n";
+        const RheologyFit fit = fitRheology(data, settings);
+        const FrictionFit& reported = fit.friction(mu);
+        const WellPosedness w = assessWellPosedness(reported.constants, reportPressure);
+
+        const std::filesystem::path dir(outputDir);
+        std::filesystem::create_directories(dir);
+        std::ostringstream dictionary;
+        writeCoeffsDictionary(dictionary, reported.constants, reported.errors,
+                              {"granularRheologyCoeffs: constants of the Chialvo, Sun & Sundaresan (2012) rheology",
+                               "fitted by granularFit " GRANULAR_FIT_VERSION " on " + utcNow(),
+                               "from " + data.source + " (" + std::to_string(data.rows.size()) + " states)",
+                               "for friction coefficient mu = " + formatMu(mu) + "; phiC from the low-rate isochore separatrix",
+                               "use: ChialvoSunSundaresanCoeffs { d 1e-3; rhoS 2500; k 7e7; #include \"granularRheologyCoeffs\" }"});
+        writeText(dir / "granularRheologyCoeffs", dictionary.str());
+        writeText(dir / "fit.json", fitToJson(fit, mu, w).dump(1) + "\n");
+
+        std::vector<std::string> plots;
+        if (!noPlots)
+        {
+            const std::string command = python + " " GRANULAR_FIT_PLOT_SCRIPT " '" + (dir / "fit.json").string() + "' '" + dir.string() + "'";
+            if (std::system(command.c_str()) != 0) std::cerr << "granularFit: warning: the plotting script failed: " << command << "\n";
+            for (const char* p : plotNames)
+            {
+                if (std::filesystem::exists(dir / p)) plots.emplace_back(p);
+            }
+        }
+        std::ostringstream report;
+        writeMarkdownReport(report, fit, mu, w, plots);
+        writeText(dir / "report.md", report.str());
+        std::cerr << "granularFit: wrote " << (dir / "granularRheologyCoeffs").string() << ", report.md, fit.json and "
+                  << plots.size() << " plots in " << dir.string() << "\n";
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << "granularFit: error: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

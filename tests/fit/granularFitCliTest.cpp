@@ -1,0 +1,94 @@
+// The granularFit command end to end on a synthetic table: CSV in, dictionary,
+// report and JSON out.
+#include "coeffsDictionary.hpp"
+#include "resultsCsv.hpp"
+#include "syntheticData.hpp"
+
+#include "modelConstants.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using namespace granular;
+using namespace granular::fit;
+namespace fs = std::filesystem;
+
+namespace
+{
+std::string readText(const fs::path& p)
+{
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+fs::path freshDirectory(const std::string& name)
+{
+    const fs::path dir = fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+int run(const std::string& command)
+{
+    return std::system((command + " 2>/dev/null").c_str());
+}
+}  // namespace
+
+TEST(GranularFitCli, WritesADictionaryTheParserAcceptsAndAReport)
+{
+    const fs::path dir = freshDirectory("granularFitCli");
+    {
+        std::ofstream csv(dir / "results.csv");
+        csv << resultsHeader();
+        for (double mu : {0.1, 0.5})
+        {
+            for (const StateRow& row : test::syntheticStates(mu, tableII(mu)).rows) csv << formatResultsRow(row);
+        }
+    }
+    ASSERT_EQ(run(std::string(GRANULAR_FIT_EXE) + " " + (dir / "results.csv").string() + " --no-plots --mu 0.5 -o "
+                  + (dir / "out").string()),
+              0);
+
+    std::ifstream dictionary(dir / "out" / "granularRheologyCoeffs");
+    const ModelConstants fitted = constantsFromDictionary(parseCoeffsDictionary(dictionary, "granularRheologyCoeffs"), "d");
+    EXPECT_NEAR(fitted.phiC, 0.587, 0.002);
+    EXPECT_NEAR(fitted.alphaQS, 0.20, 0.03);
+
+    const std::string report = readText(dir / "out" / "report.md");
+    EXPECT_NE(report.find("| 0.5 | 0.58"), std::string::npos) << report;
+    EXPECT_NE(report.find("Well-posedness of the fitted law (mu = 0.5)"), std::string::npos);
+    EXPECT_NE(report.find("well posed for"), std::string::npos);
+
+    const auto json = nlohmann::json::parse(readText(dir / "out" / "fit.json"));
+    EXPECT_EQ(json["states"], 240);
+    EXPECT_EQ(json["frictions"].size(), 2u);
+    EXPECT_EQ(json["points"].size(), 240u);
+    EXPECT_FALSE(json["curves"]["isochores"][1]["lines"].empty());
+    fs::remove_all(dir);
+}
+
+TEST(GranularFitCli, SeveralFrictionsWithoutMuIsAnErrorThatSaysSo)
+{
+    const fs::path dir = freshDirectory("granularFitCliMu");
+    {
+        std::ofstream csv(dir / "results.csv");
+        csv << resultsHeader();
+        for (double mu : {0.1, 0.5})
+        {
+            for (const StateRow& row : test::syntheticStates(mu, tableII(mu)).rows) csv << formatResultsRow(row);
+        }
+    }
+    const std::string command = std::string(GRANULAR_FIT_EXE) + " " + (dir / "results.csv").string() + " --no-plots -o "
+                                + (dir / "out").string() + " 2>" + (dir / "err").string();
+    EXPECT_NE(std::system(command.c_str()), 0);
+    EXPECT_NE(readText(dir / "err").find("say with --mu"), std::string::npos);
+    fs::remove_all(dir);
+}
