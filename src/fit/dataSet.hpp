@@ -21,7 +21,7 @@ struct StateRow
     double mu = missing;           // interparticle friction coefficient
     double phi = missing;          // solid volume fraction
     double gammaHat = missing;     // gammaDot d / sqrt(k/(rho_s d))
-    std::string contact = "hooke"; // contact law
+    std::string contact;           // contact law (hooke, hertz; empty: not given)
     double restitution = missing;  // normal restitution coefficient e
 
     // Reproduction

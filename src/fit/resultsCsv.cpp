@@ -125,7 +125,7 @@ std::string formatResultsRow(const StateRow& row)
     return line + "\n";
 }
 
-DataSet readResults(std::istream& in, const std::string& sourceName)
+DataSet readResults(std::istream& in, const std::string& sourceName, bool requireResults)
 {
     DataSet data{{}, sourceName};
     std::string line;
@@ -143,9 +143,12 @@ DataSet readResults(std::istream& in, const std::string& sourceName)
 
     std::map<std::string, int> index;
     for (int i = 0; i < static_cast<int>(header.size()); ++i) index[header[i]] = i;
+    auto required = [requireResults](const NumberColumn& c) {
+        return c.required && (requireResults || c.member != &StateRow::pHat);
+    };
     for (const NumberColumn& c : numberColumns)
     {
-        if (c.required && !index.count(c.name))
+        if (required(c) && !index.count(c.name))
         {
             badCell(sourceName, lineNumber, c.name, "required column is missing from the header");
         }
@@ -172,7 +175,7 @@ DataSet readResults(std::istream& in, const std::string& sourceName)
             const std::string cell = trimmed(fields[at->second]);
             if (cell.empty())
             {
-                if (c.required) badCell(sourceName, lineNumber, c.name, "empty, but the column is required");
+                if (required(c)) badCell(sourceName, lineNumber, c.name, "empty, but the column is required");
                 continue;
             }
             char* end = nullptr;
@@ -191,11 +194,11 @@ DataSet readResults(std::istream& in, const std::string& sourceName)
     return data;
 }
 
-DataSet readResultsFile(const std::string& path)
+DataSet readResultsFile(const std::string& path, bool requireResults)
 {
     std::ifstream in(path);
     if (!in) throw FitDataError(path + ": cannot open the results table");
-    return readResults(in, path);
+    return readResults(in, path, requireResults);
 }
 
 }  // namespace granular::fit

@@ -26,9 +26,10 @@ std::string resultsHeader();
 std::string formatResultsRow(const StateRow& row);
 
 // Throws FitDataError naming the source, line and column of the first bad cell
-// or the missing required column.
-DataSet readResults(std::istream& in, const std::string& sourceName);
-DataSet readResultsFile(const std::string& path);
+// or the missing required column. With requireResults = false only the state
+// columns mu, phi, gammaHat are required (a list of states still to run).
+DataSet readResults(std::istream& in, const std::string& sourceName, bool requireResults = true);
+DataSet readResultsFile(const std::string& path, bool requireResults = true);
 
 }  // namespace granular::fit
 

@@ -6,8 +6,11 @@ add_executable(granularFitTests
     badDataTest.cpp
     outputTest.cpp
     granularFitCliTest.cpp
+    granularSweepTest.cpp
 )
-target_link_libraries(granularFitTests PRIVATE granularFit GTest::gtest_main)
-add_dependencies(granularFitTests granularFitApp)
-target_compile_definitions(granularFitTests PRIVATE GRANULAR_FIT_EXE="$<TARGET_FILE:granularFitApp>")
+target_link_libraries(granularFitTests PRIVATE granularFit granularSweepCore GTest::gtest_main)
+add_dependencies(granularFitTests granularFitApp granularSweep)
+target_compile_definitions(granularFitTests PRIVATE
+    GRANULAR_FIT_EXE="$<TARGET_FILE:granularFitApp>"
+    GRANULAR_SWEEP_EXE="$<TARGET_FILE:granularSweep>")
 gtest_discover_tests(granularFitTests)
