@@ -7,6 +7,7 @@
 // gran/hooke/history), so the restitution formula below is exact for LSD.
 #include "vec3.hpp"
 
+#include <algorithm>
 #include <string>
 
 namespace dem {
@@ -42,55 +43,60 @@ struct ContactForce {
 
 // Evaluates one contact. r = r_i - r_j with |r| = dist < d, n = r/dist,
 // dv = v_i - v_j (Lees-Edwards corrected), spinSum = omega_i + omega_j.
-// `history` is the tangential spring u_t of this pair; it is rotated into the
-// current tangent plane (magnitude kept: the spring turns with the contact),
-// advanced with the tangential slip and truncated on Coulomb sliding.
-inline ContactForce contactForce(const ContactParameters& p, Vec3 r, double dist,
-                                 Vec3 dv, Vec3 spinSum, Vec3& history, double dt)
+// `history` is the tangential spring u_t of this pair; it is projected onto the
+// current tangent plane, advanced with the tangential slip and truncated on
+// Coulomb sliding. The law is a template parameter so the linear model pays
+// nothing for f = sqrt(delta/d).
+template <ContactModel model>
+inline ContactForce contactForceOf(const ContactParameters& p, Vec3 r, double dist, Vec3 dv,
+                                   Vec3 spinSum, Vec3& history, double dt)
 {
     const double invDist = 1.0 / dist;
     const Vec3 n = invDist * r;
     const double overlap = p.diameter - dist;
-    const double f = (p.model == ContactModel::hertz) ? std::sqrt(overlap / p.diameter) : 1.0;
+    const double f = (model == ContactModel::hertz) ? std::sqrt(overlap / p.diameter) : 1.0;
 
     const double vn = dot(dv, n);
     // Slip velocity at the contact point: contact is at -d/2 n from i and
     // +d/2 n from j, hence the spin contribution -(d/2)(w_i + w_j) x n.
     const Vec3 vt = dv - vn * n - (0.5 * p.diameter) * cross(spinSum, n);
 
-    // Keep the stored spring in the tangent plane of the (rotated) contact.
+    // Keep the stored spring in the tangent plane of the (rotated) contact by
+    // projection, as LAMMPS' gran/*/history does. The length lost is second
+    // order in the rotation per step (negligible at dt = t_c/50) and skipping
+    // a rescale saves a sqrt and a division per contact.
     Vec3 u = history;
-    const double uOld2 = norm2(u);
-    if (uOld2 > 0.0) {
-        u -= dot(u, n) * n;
-        const double uNew2 = norm2(u);
-        if (uNew2 > 0.0) u = std::sqrt(uOld2 / uNew2) * u;
-    }
+    u -= dot(u, n) * n;
     u += dt * vt;
 
     const double fnMag = f * (p.kn * overlap - p.gammaN * p.meff * vn);
-    const Vec3 dampT = (p.gammaT * p.meff) * vt;
-    Vec3 ft = -f * ((p.kt * u) + dampT);
+    Vec3 dampT{0, 0, 0};
+    if (p.gammaT != 0.0) dampT = (p.gammaT * p.meff) * vt; // branch is the same for all pairs
+    const Vec3 ft = -f * ((p.kt * u) + dampT);
 
+    // Coulomb: scale the force down to mu |F_n| and shorten the spring to
+    // match, u' = s u + (s - 1) dampT / k_t (s = 1 leaves u bit-identical).
+    // Branch-free because sliding and sticking contacts are interleaved at
+    // random; the tiny constant only guards 0/0 when both forces vanish.
     const double ftMax = p.mu * std::fabs(fnMag);
-    const double ft2 = norm2(ft);
-    if (ft2 > ftMax * ftMax) {
-        if (ft2 > 0.0) {
-            // Sliding: cap the force and shorten the spring to match it.
-            ft = (ftMax / std::sqrt(ft2)) * ft;
-            u = (-1.0 / p.kt) * ((1.0 / f) * ft + dampT);
-        } else {
-            ft = Vec3{0, 0, 0};
-            u = Vec3{0, 0, 0};
-        }
-    }
-    history = u;
+    const double scale = std::min(1.0, ftMax / std::sqrt(norm2(ft) + 1e-300));
+    history = scale * u + ((scale - 1.0) / p.kt) * dampT;
 
     ContactForce c;
-    c.force = fnMag * n + ft;
-    c.torque = (-0.5 * p.diameter) * cross(n, ft);
+    const Vec3 fts = scale * ft;
+    c.force = fnMag * n + fts;
+    c.torque = (-0.5 * p.diameter) * cross(n, fts);
     c.overlap = overlap;
     return c;
+}
+
+// Runtime dispatch on the law (tests and one-off use; loops use contactForceOf).
+inline ContactForce contactForce(const ContactParameters& p, Vec3 r, double dist, Vec3 dv,
+                                 Vec3 spinSum, Vec3& history, double dt)
+{
+    return p.model == ContactModel::hertz
+               ? contactForceOf<ContactModel::hertz>(p, r, dist, dv, spinSum, history, dt)
+               : contactForceOf<ContactModel::hooke>(p, r, dist, dv, spinSum, history, dt);
 }
 
 } // namespace dem

@@ -6,9 +6,15 @@ namespace dem {
 
 namespace {
 
+// Pairs of one owner are handled in chunks: a first, branch-free pass finds
+// the touching pairs (about half of the list; an unpredictable test per pair
+// would cost a mispredicted branch each) and clears the springs of the others,
+// a second pass evaluates the contacts only.
+constexpr std::uint32_t chunk = 32;
+
 // The measuring variant is a separate instantiation so the common step pays
 // nothing for the stress bookkeeping.
-template <bool measure>
+template <ContactModel model, bool measure>
 void pairLoop(const Particles& particles, NeighbourList& list, const LeesEdwardsBox& box,
               const ContactParameters& contact, double dt, Vec3* force, Vec3* torque,
               std::uint32_t ownerBegin, std::uint32_t ownerEnd, ContactSums* sums)
@@ -18,37 +24,55 @@ void pairLoop(const Particles& particles, NeighbourList& list, const LeesEdwards
     const Vec3* spin = particles.omega.data();
     const std::uint32_t* start = list.start.data();
     const std::uint32_t* partner = list.partner.data();
+    const std::uint8_t* image = list.image.data();
     Vec3* history = list.history.data();
     const double contact2 = contact.diameter * contact.diameter;
+    const ImageTable images = imageTable(box);
+
+    std::uint32_t touching[chunk];
+    Vec3 separations[chunk];
+    double distances2[chunk];
 
     for (std::uint32_t i = ownerBegin; i < ownerEnd; ++i) {
         const Vec3 ri = pos[i];
+        const Vec3 vi = vel[i];
+        const Vec3 wi = spin[i];
         Vec3 fi{0, 0, 0};
         Vec3 ti{0, 0, 0};
-        for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
-            const std::uint32_t j = partner[k];
-            int image;
-            const Vec3 r = separation(box, ri, pos[j], image);
-            const double r2 = norm2(r);
-            if (r2 >= contact2) {
-                // Separated pairs forget their spring (history starts anew
-                // at the next touch, as in LAMMPS' gran/*/history).
-                history[k] = Vec3{0, 0, 0};
-                continue;
+        for (std::uint32_t k0 = start[i]; k0 < start[i + 1]; k0 += chunk) {
+            const std::uint32_t k1 = std::min(k0 + chunk, start[i + 1]);
+            std::uint32_t m = 0;
+            for (std::uint32_t k = k0; k < k1; ++k) {
+                const Vec3 r = ri - pos[partner[k]] - images.shift[image[k]];
+                const double r2 = norm2(r);
+                const bool touch = r2 < contact2;
+                touching[m] = k;
+                separations[m] = r;
+                distances2[m] = r2;
+                m += touch;
+                // Separated pairs forget their spring (history starts anew at
+                // the next touch, as in LAMMPS' gran/*/history).
+                const double keep = touch ? 1.0 : 0.0;
+                history[k] = keep * history[k];
             }
-            const double dist = std::sqrt(r2);
-            const Vec3 dv = relativeVelocity(box, vel[i], vel[j], image);
-            const ContactForce c =
-                contactForce(contact, r, dist, dv, spin[i] + spin[j], history[k], dt);
-            fi += c.force;
-            ti += c.torque;
-            force[j] -= c.force;
-            torque[j] += c.torque;
-            if constexpr (measure) {
-                sums->virial.addOuter(r, c.force);
-                ++sums->contacts;
-                sums->overlapSum += c.overlap;
-                sums->overlapMax = std::max(sums->overlapMax, c.overlap);
+            for (std::uint32_t q = 0; q < m; ++q) {
+                const std::uint32_t k = touching[q];
+                const std::uint32_t j = partner[k];
+                const Vec3 r = separations[q];
+                Vec3 dv = vi - vel[j];
+                dv.x -= images.velocityShift[image[k]];
+                const ContactForce c = contactForceOf<model>(contact, r, std::sqrt(distances2[q]),
+                                                             dv, wi + spin[j], history[k], dt);
+                fi += c.force;
+                ti += c.torque;
+                force[j] -= c.force;
+                torque[j] += c.torque;
+                if constexpr (measure) {
+                    sums->virial.addOuter(r, c.force);
+                    ++sums->contacts;
+                    sums->overlapSum += c.overlap;
+                    sums->overlapMax = std::max(sums->overlapMax, c.overlap);
+                }
             }
         }
         force[i] += fi;
@@ -68,10 +92,15 @@ void computePairForces(const Particles& particles, NeighbourList& list,
     std::fill(t.begin(), t.end(), Vec3{0, 0, 0});
     const std::uint32_t begin = list.ownerSplit[thread];
     const std::uint32_t end = list.ownerSplit[thread + 1];
-    if (sums)
-        pairLoop<true>(particles, list, box, contact, dt, f.data(), t.data(), begin, end, sums);
+    const bool hertz = contact.model == ContactModel::hertz;
+    if (sums && hertz)
+        pairLoop<ContactModel::hertz, true>(particles, list, box, contact, dt, f.data(), t.data(), begin, end, sums);
+    else if (sums)
+        pairLoop<ContactModel::hooke, true>(particles, list, box, contact, dt, f.data(), t.data(), begin, end, sums);
+    else if (hertz)
+        pairLoop<ContactModel::hertz, false>(particles, list, box, contact, dt, f.data(), t.data(), begin, end, nullptr);
     else
-        pairLoop<false>(particles, list, box, contact, dt, f.data(), t.data(), begin, end, nullptr);
+        pairLoop<ContactModel::hooke, false>(particles, list, box, contact, dt, f.data(), t.data(), begin, end, nullptr);
 }
 
 } // namespace dem

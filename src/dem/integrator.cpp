@@ -21,7 +21,6 @@ double kickDrift(Particles& particles, const ForceBuffers& buffers, const LeesEd
         const Vec3 peculiar = v[i] - streamingVelocity(box, x[i].z);
         maxSpeed2 = std::max(maxSpeed2, norm2(peculiar));
         x[i] += dt * v[i];
-        wrapIntoBox(box, x[i], v[i]);
     }
     return std::sqrt(maxSpeed2);
 }

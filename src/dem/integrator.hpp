@@ -11,8 +11,8 @@
 namespace dem {
 
 // First half-kick and drift of particles [begin, end) using the total force
-// in buffer 0; wraps them into the box. Returns the largest speed relative to
-// the streaming flow (feeds the neighbour-list rebuild criterion).
+// in buffer 0 (no wrapping: that waits for the next rebuild). Returns the
+// largest speed relative to the streaming flow (feeds the rebuild criterion).
 double kickDrift(Particles& particles, const ForceBuffers& buffers, const LeesEdwardsBox& box,
                  double dt, std::size_t begin, std::size_t end);
 

@@ -2,9 +2,8 @@
 
 namespace dem {
 
-void LeesEdwardsBox::advance(double dt)
+void LeesEdwardsBox::wrapOffset()
 {
-    offset += faceVelocity() * dt;
     offset -= length.x * std::floor(offset / length.x);
     if (offset >= length.x) offset -= length.x;
 }

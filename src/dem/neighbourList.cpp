@@ -78,10 +78,15 @@ Vec3 oldHistory(const NeighbourList& list, std::uint32_t a, std::uint32_t b)
 void addIfNear(NeighbourList& list, const Particles& particles, const LeesEdwardsBox& box,
                std::uint32_t i, std::uint32_t j, double cut2)
 {
-    int image;
-    const Vec3 r = separation(box, particles.position[i], particles.position[j], image);
+    int iz;
+    const Vec3 ri = particles.position[i], rj = particles.position[j];
+    const Vec3 r = separation(box, ri, rj, iz);
     if (norm2(r) < cut2) {
+        // Recover the x and y image numbers of the minimum image found.
+        const int ix = static_cast<int>(std::lround((ri.x - rj.x - iz * box.offset - r.x) / box.length.x));
+        const int iy = static_cast<int>(std::lround((ri.y - rj.y - r.y) / box.length.y));
         list.partner.push_back(j);
+        list.image.push_back(static_cast<std::uint8_t>(imageCode(ix, iy, iz)));
         list.history.push_back(oldHistory(list, i, j));
     }
 }
@@ -156,9 +161,11 @@ void setSkin(NeighbourList& list, double diameter, double skin)
 }
 
 void rebuildNeighbourList(Particles& particles, NeighbourList& list,
-                          const LeesEdwardsBox& box, int nThreads)
+                          LeesEdwardsBox& box, int nThreads)
 {
     const std::size_t n = particles.size();
+    box.wrapOffset();
+    for (std::size_t i = 0; i < n; ++i) wrapIntoBox(box, particles.position[i], particles.velocity[i]);
     const CellGrid g = makeGrid(box, list.cutoff);
     list.usedCells = g.n[0] >= 4 && g.n[1] >= 4 && g.n[2] >= 4;
 
@@ -191,6 +198,7 @@ void rebuildNeighbourList(Particles& particles, NeighbourList& list,
 
     list.start.assign(n + 1, 0);
     list.partner.clear();
+    list.image.clear();
     list.history.clear();
     if (list.usedCells) buildWithCells(list, particles, box, g);
     else buildAllPairs(list, particles, box);

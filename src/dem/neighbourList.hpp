@@ -19,6 +19,7 @@ struct NeighbourList {
     // Compressed rows: partners of owner i are partner[start[i] .. start[i+1]).
     std::vector<std::uint32_t> start;
     std::vector<std::uint32_t> partner;
+    std::vector<std::uint8_t> image; // image code of each pair (see ImageTable)
     std::vector<Vec3> history;      // tangential spring u_t of each listed pair
 
     // Upper bound on how much any pair separation may have changed since the
@@ -58,8 +59,9 @@ inline void accountMotion(NeighbourList& list, double maxPeculiarSpeed, double s
 
 void setSkin(NeighbourList& list, double diameter, double skin);
 
-// Sorts particles by cell, rebuilds the list and carries the contact history over.
+// Wraps particles and the image offset into the box, sorts particles by cell,
+// rebuilds the list and carries the contact history over.
 void rebuildNeighbourList(Particles& particles, NeighbourList& list,
-                          const LeesEdwardsBox& box, int nThreads);
+                          LeesEdwardsBox& box, int nThreads);
 
 } // namespace dem

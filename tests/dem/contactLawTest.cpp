@@ -136,13 +136,14 @@ TEST(ContactLaw, TangentialSpringStaysInTangentPlane)
     p.mu = 10.0;
     p.meff = 0.25;
     Vec3 history{0.0, 0.01, 0.0};
-    // The contact normal has turned to (cos a, sin a, 0): the stored spring
-    // must be rotated into the new plane keeping its length.
+    // The contact normal has turned to n = (cos a, sin a, 0): the stored spring
+    // is projected onto the new tangent plane, u - (u.n) n.
     const double a = 0.1;
     const Vec3 r{0.95 * std::cos(a), 0.95 * std::sin(a), 0.0};
     contactForce(p, r, 0.95, {0, 0, 0}, {0, 0, 0}, history, 0.0);
-    EXPECT_NEAR(dot(history, {std::cos(a), std::sin(a), 0.0}), 0.0, 1e-15);
-    EXPECT_NEAR(norm(history), 0.01, 1e-15);
+    EXPECT_NEAR(history.x, -0.01 * std::sin(a) * std::cos(a), 1e-15);
+    EXPECT_NEAR(history.y, 0.01 * (1.0 - std::sin(a) * std::sin(a)), 1e-15);
+    EXPECT_NEAR(history.z, 0.0, 1e-15);
 }
 
 TEST(ContactLaw, UnknownModelIsRejected)

@@ -42,6 +42,8 @@ TEST(Dynamics, DenseShearedPackingKeepsAllParticles)
 {
     const std::size_t n = 300;
     Simulation sim = demTest::shearedPacking(n, 0.62, 0.5, 1e-2, 1.0);
+    // Positions are wrapped into the box at every neighbour rebuild.
+    refreshForces(sim);
     std::vector<std::uint32_t> ids = sim.particles.id;
     std::sort(ids.begin(), ids.end());
     for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(ids[i], i) << "particle lost or duplicated";

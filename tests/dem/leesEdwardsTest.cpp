@@ -78,6 +78,25 @@ TEST(LeesEdwards, OffsetAdvancesAndWraps)
     LeesEdwardsBox box = shearedBox();
     box.advance(100.0); // 3.3 + 0.06*100 = 9.3
     EXPECT_NEAR(box.offset, 9.3, 1e-12);
-    box.advance(20.0); // 10.5 -> 0.5
+    box.advance(20.0); // 10.5: continuous until the next rebuild wraps it
+    EXPECT_NEAR(box.offset, 10.5, 1e-12);
+    box.wrapOffset();
     EXPECT_NEAR(box.offset, 0.5, 1e-12);
+}
+
+TEST(LeesEdwards, ImageTableReproducesMinimumImage)
+{
+    LeesEdwardsBox box = shearedBox();
+    const ImageTable t = imageTable(box);
+    const Vec3 ri{2.0, 7.9, 5.8}, rj{8.8, 0.2, 0.3};
+    int iz;
+    const Vec3 r = separation(box, ri, rj, iz);
+    // By hand: j's upper image at x = 8.8 + 3.3 - 10 = 2.1, y = 8.2, z = 6.3.
+    const Vec3 s = t.shift[imageCode(-1, 1, 1)];
+    EXPECT_NEAR(ri.x - rj.x - s.x, r.x, 1e-12);
+    EXPECT_NEAR(ri.y - rj.y - s.y, r.y, 1e-12);
+    EXPECT_NEAR(ri.z - rj.z - s.z, r.z, 1e-12);
+    EXPECT_NEAR(r.x, -0.1, 1e-12);
+    EXPECT_NEAR(r.y, -0.3, 1e-12);
+    EXPECT_DOUBLE_EQ(t.velocityShift[imageCode(-1, 1, 1)], 0.06);
 }
