@@ -82,7 +82,7 @@ int main(int argc, char** argv)
     std::string python = "/usr/bin/python3";
     double reportMu = std::nan("");
     double reportPressure = 1e-4;
-    bool twoStep = false, noPlots = false;
+    bool twoStep = false, noPlots = false, fixSoftness = false;
     RheologyFitSettings settings;
 
     CLI::App app{"granularFit: fits phiC(mu), the pressure law and the stress-ratio law of Chialvo, Sun & Sundaresan\n"
@@ -102,12 +102,15 @@ int main(int argc, char** argv)
     app.add_flag("--free-phic", settings.pressure.freePhiC, "refit phiC with the pressure law (default: the separatrix value)");
     app.add_flag("--two-step", twoStep, "stress ratio as the paper's two steps only, without the joint refinement "
                                         "(its softness errors are conditional on the hard law)");
+    app.add_flag("--fix-softness", fixSoftness, "keep gammaHat0, alpha2, beta2 at the paper's values (data that do not "
+                                                "reach gammaHat ~ 0.1); the hard law is then fitted with that softness");
     app.add_option("--report-pressure", reportPressure, "pHat at which the rate-weakening range is reported, > 0")
         ->capture_default_str();
     app.add_flag("--no-plots", noPlots, "do not run the plotting script");
     app.add_option("--python", python, "python3 with matplotlib for the plots")->capture_default_str();
     CLI11_PARSE(app, argc, argv);
     settings.stressRatio.joint = !twoStep;
+    settings.stressRatio.fitSoftness = !fixSoftness;
 
     try
     {

@@ -135,7 +135,8 @@ nlohmann::json fitToJson(const RheologyFit& fit, double reportMu, const WellPose
                      {"freeExponents", fit.settings.pressure.freeExponents},
                      {"freePhiC", fit.settings.pressure.freePhiC},
                      {"hardRateMax", fit.settings.stressRatio.hardRateMax},
-                     {"jointStressRatio", fit.settings.stressRatio.joint}};
+                     {"jointStressRatio", fit.settings.stressRatio.joint},
+                     {"fitSoftness", fit.settings.stressRatio.fitSoftness}};
     j["reportMu"] = reportMu;
     json frictionsJson = json::array(), points = json::array(), isochores = json::array(), etaCurves = json::array();
     for (const FrictionFit& f : fit.byFriction)
@@ -167,7 +168,8 @@ nlohmann::json fitToJson(const RheologyFit& fit, double reportMu, const WellPose
     j["pressureFit"] = fitStatistics(fit.pressure.fit);
     if (fit.hasStressRatio)
     {
-        j["stressRatioFit"] = {{"hard", fitStatistics(fit.stressRatio.hard)}, {"soft", fitStatistics(fit.stressRatio.soft)}};
+        j["stressRatioFit"] = {{"hard", fitStatistics(fit.stressRatio.hard)}};
+        if (fit.settings.stressRatio.fitSoftness) j["stressRatioFit"]["soft"] = fitStatistics(fit.stressRatio.soft);
         if (fit.stressRatio.joint) j["stressRatioFit"]["joint"] = fitStatistics(fit.stressRatio.all);
     }
     else

@@ -100,7 +100,9 @@ void writeMarkdownReport(std::ostream& out, const RheologyFit& fit, double repor
         << statistics("pressure law, ln pHat", fit.pressure.fit);
     if (fit.hasStressRatio)
     {
-        out << statistics("etaHard, low-rate states", fit.stressRatio.hard) << statistics("etaSoft, all states", fit.stressRatio.soft);
+        out << statistics("etaHard, low-rate states", fit.stressRatio.hard);
+        if (fit.settings.stressRatio.fitSoftness) out << statistics("etaSoft, all states", fit.stressRatio.soft);
+        else out << "| etaSoft | — | — | — | not fitted: gammaHat0, alpha2, beta2 fixed (--fix-softness) |\n";
         if (fit.stressRatio.joint) out << statistics("stress ratio joint (reported errors)", fit.stressRatio.all);
     }
     else

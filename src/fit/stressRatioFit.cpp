@@ -55,7 +55,11 @@ StressRatioFit fitStressRatio(const DataSet& data, const std::vector<double>& fr
     }
     const std::vector<FreeConstant> hard(std::begin(hardConstants), std::end(hardConstants));
     const std::vector<FreeConstant> soft(std::begin(softConstants), std::end(softConstants));
-    result.hard = fitConstants(ConstantsLayout(hard, frictions), result.hardData, hardResidual, constants, errors);
+    // Step 1 uses eta - stressRatio with the softness at its start values: with
+    // the paper's gammaHat0 = 0.1 that is etaHard to O(gammaHat/gammaHat0) at low rates.
+    result.hard = fitConstants(ConstantsLayout(hard, frictions), result.hardData, settings.fitSoftness ? hardResidual : fullResidual,
+                               constants, errors);
+    if (!settings.fitSoftness) return result;
     result.soft = fitConstants(ConstantsLayout(soft, frictions), data, fullResidual, constants, errors);
     result.joint = settings.joint;
     if (settings.joint)

@@ -24,14 +24,16 @@ struct StressRatioSettings
 {
     double hardRateMax = 3.2e-5;   // the paper's low-rate cut (Fig. 4 inset)
     bool joint = true;
+    bool fitSoftness = true;       // false: gammaHat0, alpha2, beta2 stay at their start values
+                                   // (data that do not reach gammaHat ~ gammaHat0), steps 2-3 skipped
 };
 
 struct StressRatioFit
 {
     LeastSquaresResult hard;
-    LeastSquaresResult soft;
+    LeastSquaresResult soft;       // only if fitSoftness
     bool joint = false;
-    LeastSquaresResult all;        // step 3, only if joint
+    LeastSquaresResult all;        // step 3, only if joint and fitSoftness
     DataSet hardData;              // states of step 1, in residual order
     DataSet data;                  // states of steps 2 and 3
 };

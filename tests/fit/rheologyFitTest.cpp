@@ -125,3 +125,17 @@ TEST(RheologyFit, TwoStepHardLawAloneRecoversItsConstants)
         expectWithinThreeErrors("beta1", f.constants.beta1, f.errors.beta1, 1.5);
     }
 }
+
+TEST(RheologyFit, FixedSoftnessFitsOnlyTheHardLaw)
+{
+    RheologyFitSettings settings;
+    settings.stressRatio.fitSoftness = false;
+    settings.stressRatio.hardRateMax = 1.0;  // all states, corrected by the fixed (here true) softness
+    const RheologyFit fit = fitRheology(twoFrictions(), settings);
+    const FrictionFit& f = fit.friction(0.5);
+    EXPECT_TRUE(std::isnan(f.errors.alpha2));
+    EXPECT_EQ(f.constants.gammaHat0, 0.1);
+    EXPECT_EQ(fit.stressRatio.hardData.rows.size(), fit.data.rows.size());
+    expectWithinThreeErrors("etaS", f.constants.etaS, f.errors.etaS, 0.382);
+    expectWithinThreeErrors("beta1", f.constants.beta1, f.errors.beta1, 1.5);
+}
