@@ -41,62 +41,90 @@ struct ContactForce {
     double overlap;  // delta
 };
 
-// Evaluates one contact. r = r_i - r_j with |r| = dist < d, n = r/dist,
-// dv = v_i - v_j (Lees-Edwards corrected), spinSum = omega_i + omega_j.
-// `history` is the tangential spring u_t of this pair; it is projected onto the
-// current tangent plane, advanced with the tangential slip and truncated on
-// Coulomb sliding. The law is a template parameter so the linear model pays
-// nothing for f = sqrt(delta/d).
-template <ContactModel model>
-inline ContactForce contactForceOf(const ContactParameters& p, Vec3 r, double dist, Vec3 dv,
-                                   Vec3 spinSum, Vec3& history, double dt)
-{
-    const double invDist = 1.0 / dist;
-    const Vec3 n = invDist * r;
-    const double overlap = p.diameter - dist;
-    const double f = (model == ContactModel::hertz) ? std::sqrt(overlap / p.diameter) : 1.0;
+// The law is evaluated in three stages so that the pair loop can run each
+// stage over a batch of contacts: short independent iterations keep the
+// divider and square-root units busy instead of waiting on one long chain
+// per contact. contactForce() composes them for a single contact.
 
+// Stage 1: normal n = r/|r| and overlap delta, from r = r_i - r_j, r2 = |r|^2 < d^2.
+struct ContactGeometry {
+    Vec3 n;
+    double overlap;
+};
+
+inline ContactGeometry contactGeometry(const ContactParameters& p, Vec3 r, double r2)
+{
+    const double dist = std::sqrt(r2);
+    return {(1.0 / dist) * r, p.diameter - dist};
+}
+
+// Stage 2: normal force and trial (elastic) tangential force. dv = v_i - v_j
+// (Lees-Edwards corrected), spinSum = omega_i + omega_j. The spring u (the
+// pair's history) is projected onto the current tangent plane, as LAMMPS'
+// gran/*/history does (the length lost is second order in the rotation per
+// step), and advanced with the slip over dt.
+struct TrialForce {
+    double fn;   // normal force along n (not clipped at zero, as in the paper)
+    Vec3 ft;     // tangential force before the Coulomb limit
+    Vec3 dampT;  // gamma_t m_eff v_t (zero for gamma_t = 0)
+};
+
+template <ContactModel model>
+inline TrialForce trialForce(const ContactParameters& p, const ContactGeometry& g, Vec3 dv,
+                             Vec3 spinSum, Vec3& u, double dt)
+{
+    const Vec3 n = g.n;
+    const double f = (model == ContactModel::hertz) ? std::sqrt(g.overlap / p.diameter) : 1.0;
     const double vn = dot(dv, n);
     // Slip velocity at the contact point: contact is at -d/2 n from i and
     // +d/2 n from j, hence the spin contribution -(d/2)(w_i + w_j) x n.
     const Vec3 vt = dv - vn * n - (0.5 * p.diameter) * cross(spinSum, n);
-
-    // Keep the stored spring in the tangent plane of the (rotated) contact by
-    // projection, as LAMMPS' gran/*/history does. The length lost is second
-    // order in the rotation per step (negligible at dt = t_c/50) and skipping
-    // a rescale saves a sqrt and a division per contact.
-    Vec3 u = history;
     u -= dot(u, n) * n;
     u += dt * vt;
+    TrialForce t;
+    t.fn = f * (p.kn * g.overlap - p.gammaN * p.meff * vn);
+    t.dampT = Vec3{0, 0, 0};
+    if (p.gammaT != 0.0) t.dampT = (p.gammaT * p.meff) * vt; // same branch for all pairs
+    t.ft = -f * ((p.kt * u) + t.dampT);
+    return t;
+}
 
-    const double fnMag = f * (p.kn * overlap - p.gammaN * p.meff * vn);
-    Vec3 dampT{0, 0, 0};
-    if (p.gammaT != 0.0) dampT = (p.gammaT * p.meff) * vt; // branch is the same for all pairs
-    const Vec3 ft = -f * ((p.kt * u) + dampT);
-
-    // Coulomb: scale the force down to mu |F_n| and shorten the spring to
-    // match, u' = s u + (s - 1) dampT / k_t (s = 1 leaves u bit-identical).
-    // Branch-free because sliding and sticking contacts are interleaved at
-    // random; the tiny constant only guards 0/0 when both forces vanish.
-    const double ftMax = p.mu * std::fabs(fnMag);
-    const double scale = std::min(1.0, ftMax / std::sqrt(norm2(ft) + 1e-300));
-    history = scale * u + ((scale - 1.0) / p.kt) * dampT;
-
+// Stage 3: Coulomb limit |F_t| <= mu |F_n|. A sliding contact has its force
+// scaled to mu |F_n| and its spring shortened to match,
+// u' = s u + (s - 1) dampT / k_t (s = 1 leaves u bit-identical). Branch-free:
+// sliding and sticking contacts are interleaved at random; the tiny constant
+// only guards 0/0 when both forces vanish.
+inline ContactForce coulombLimit(const ContactParameters& p, const ContactGeometry& g,
+                                 const TrialForce& t, Vec3& u)
+{
+    const double ftMax = p.mu * std::fabs(t.fn);
+    const double scale = std::min(1.0, ftMax / std::sqrt(norm2(t.ft) + 1e-300));
+    u = scale * u + ((scale - 1.0) / p.kt) * t.dampT;
+    const Vec3 ft = scale * t.ft;
     ContactForce c;
-    const Vec3 fts = scale * ft;
-    c.force = fnMag * n + fts;
-    c.torque = (-0.5 * p.diameter) * cross(n, fts);
-    c.overlap = overlap;
+    c.force = t.fn * g.n + ft;
+    c.torque = (-0.5 * p.diameter) * cross(g.n, ft);
+    c.overlap = g.overlap;
     return c;
 }
 
-// Runtime dispatch on the law (tests and one-off use; loops use contactForceOf).
-inline ContactForce contactForce(const ContactParameters& p, Vec3 r, double dist, Vec3 dv,
-                                 Vec3 spinSum, Vec3& history, double dt)
+// One contact, all stages. r = r_i - r_j with |r| < d; `history` is the pair's
+// tangential spring u_t.
+template <ContactModel model>
+inline ContactForce contactForceOf(const ContactParameters& p, Vec3 r, Vec3 dv, Vec3 spinSum,
+                                   Vec3& history, double dt)
+{
+    const ContactGeometry g = contactGeometry(p, r, norm2(r));
+    const TrialForce t = trialForce<model>(p, g, dv, spinSum, history, dt);
+    return coulombLimit(p, g, t, history);
+}
+
+inline ContactForce contactForce(const ContactParameters& p, Vec3 r, Vec3 dv, Vec3 spinSum,
+                                 Vec3& history, double dt)
 {
     return p.model == ContactModel::hertz
-               ? contactForceOf<ContactModel::hertz>(p, r, dist, dv, spinSum, history, dt)
-               : contactForceOf<ContactModel::hooke>(p, r, dist, dv, spinSum, history, dt);
+               ? contactForceOf<ContactModel::hertz>(p, r, dv, spinSum, history, dt)
+               : contactForceOf<ContactModel::hooke>(p, r, dv, spinSum, history, dt);
 }
 
 } // namespace dem

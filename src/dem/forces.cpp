@@ -7,9 +7,9 @@ namespace dem {
 namespace {
 
 // Pairs of one owner are handled in chunks: a first, branch-free pass finds
-// the touching pairs (about half of the list; an unpredictable test per pair
-// would cost a mispredicted branch each) and clears the springs of the others,
-// a second pass evaluates the contacts only.
+// the touching pairs (about 40 % of the list; an unpredictable test per pair
+// would cost a mispredicted branch each) and clears the springs of the others;
+// then the contact law runs stage by stage over the touching pairs.
 constexpr std::uint32_t chunk = 32;
 
 // The measuring variant is a separate instantiation so the common step pays
@@ -32,6 +32,8 @@ void pairLoop(const Particles& particles, NeighbourList& list, const LeesEdwards
     std::uint32_t touching[chunk];
     Vec3 separations[chunk];
     double distances2[chunk];
+    ContactGeometry geometry[chunk];
+    TrialForce trial[chunk];
 
     for (std::uint32_t i = ownerBegin; i < ownerEnd; ++i) {
         const Vec3 ri = pos[i];
@@ -55,20 +57,25 @@ void pairLoop(const Particles& particles, NeighbourList& list, const LeesEdwards
                 const double keep = touch ? 1.0 : 0.0;
                 history[k] = keep * history[k];
             }
+            for (std::uint32_t q = 0; q < m; ++q)
+                geometry[q] = contactGeometry(contact, separations[q], distances2[q]);
             for (std::uint32_t q = 0; q < m; ++q) {
                 const std::uint32_t k = touching[q];
                 const std::uint32_t j = partner[k];
-                const Vec3 r = separations[q];
                 Vec3 dv = vi - vel[j];
                 dv.x -= images.velocityShift[image[k]];
-                const ContactForce c = contactForceOf<model>(contact, r, std::sqrt(distances2[q]),
-                                                             dv, wi + spin[j], history[k], dt);
+                trial[q] = trialForce<model>(contact, geometry[q], dv, wi + spin[j], history[k], dt);
+            }
+            for (std::uint32_t q = 0; q < m; ++q) {
+                const std::uint32_t k = touching[q];
+                const std::uint32_t j = partner[k];
+                const ContactForce c = coulombLimit(contact, geometry[q], trial[q], history[k]);
                 fi += c.force;
                 ti += c.torque;
                 force[j] -= c.force;
                 torque[j] += c.torque;
                 if constexpr (measure) {
-                    sums->virial.addOuter(r, c.force);
+                    sums->virial.addOuter(separations[q], c.force);
                     ++sums->contacts;
                     sums->overlapSum += c.overlap;
                     sums->overlapMax = std::max(sums->overlapMax, c.overlap);

@@ -28,6 +28,13 @@ void validate(const ShearSettings& s)
     require(s.gammaTRatio >= 0.0, "gammat-ratio", ">= 0", s.gammaTRatio);
     require(s.dtFraction >= 5.0, "dt-fraction", ">= 5", s.dtFraction);
     require(s.dt >= 0.0, "dt", ">= 0 (0: use --dt-fraction)", s.dt);
+    if (s.restitution > 0.0 && s.restitution <= 1.0) {
+        const ContactParameters c = contactParameters(s);
+        const double tc = collisionTime(c.kn, c.gammaN, c.meff);
+        require(s.dt <= tc / 5.0, "dt", "<= t_c/5 = " + std::to_string(tc / 5.0), s.dt);
+    }
+    require(s.compressionSteps >= 100, "compression-steps", ">= 100",
+            static_cast<double>(s.compressionSteps));
     require(s.skin > 0.0 && s.skin <= 1.0, "skin", "in (0, 1]", s.skin);
     require(s.threads >= 1 && s.threads <= 256, "threads", "in [1, 256]", s.threads);
     require(s.phiInitial > 0.0 && s.phiInitial <= 0.35 && s.phiInitial <= s.phi, "phi-initial",

@@ -117,7 +117,7 @@ TEST(ContactLaw, CoulombSlidingCapsTangentialForce)
     const Vec3 r{0.9, 0.0, 0.0};         // overlap 0.1 along x, |F_n| = 0.1
     Vec3 history{0, 0, 0};
     for (int k = 1; k <= 2000; ++k) {
-        const ContactForce c = contactForce(p, r, 0.9, {0, slip, 0}, {0, 0, 0}, history, dt);
+        const ContactForce c = contactForce(p, r, {0, slip, 0}, {0, 0, 0}, history, dt);
         const double elastic = p.kt * slip * dt * k; // spring force before sliding
         const double expected = std::min(elastic, p.mu * 0.1);
         ASSERT_NEAR(c.force.x, 0.1, 1e-14);
@@ -140,7 +140,7 @@ TEST(ContactLaw, TangentialSpringStaysInTangentPlane)
     // is projected onto the new tangent plane, u - (u.n) n.
     const double a = 0.1;
     const Vec3 r{0.95 * std::cos(a), 0.95 * std::sin(a), 0.0};
-    contactForce(p, r, 0.95, {0, 0, 0}, {0, 0, 0}, history, 0.0);
+    contactForce(p, r, {0, 0, 0}, {0, 0, 0}, history, 0.0);
     EXPECT_NEAR(history.x, -0.01 * std::sin(a) * std::cos(a), 1e-15);
     EXPECT_NEAR(history.y, 0.01 * (1.0 - std::sin(a) * std::sin(a)), 1e-15);
     EXPECT_NEAR(history.z, 0.0, 1e-15);

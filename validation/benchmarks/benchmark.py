@@ -1,0 +1,141 @@
+#!/usr/bin/env python3
+"""Speed of granularShear against LAMMPS on the same case, in one run.
+
+Case (issue 3): N = 2000, mu = 0.5, e = 0.7, phi = 0.58, gamma_hat = 1e-2,
+dt = t_c/50, linear spring-dashpot, both engines starting from the same
+packing (written by granularShear --write-data) and sampling the stress every
+100 steps. Reports particle-steps per second of the shear phase for both
+engines on one core (LAMMPS serial, granularShear --threads 1) and on two
+(LAMMPS with 2 MPI ranks, granularShear --threads 2), the ratios, and the
+machine. Runs are interleaved and repeated; the best of the repeats counts
+(the machine may be shared, so only ratios within one run are meaningful).
+
+Usage: benchmark.py [--steps 20000] [--repeats 3] [--out results.md]
+"""
+import argparse
+import datetime
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+LAMMPS_INPUT = os.path.join(ROOT, "validation", "lammps", "in.shear")
+
+N, MU, E, PHI, RATE, EVERY = 2000, 0.5, 0.7, 0.58, 1e-2, 100
+
+
+def contact_parameters():
+    meff = math.pi / 12.0
+    a = -math.log(E)
+    gamma_n = 2.0 * a * math.sqrt(1.0 / meff) / math.sqrt(math.pi ** 2 + a * a)
+    t_c = math.pi / math.sqrt(1.0 / meff - 0.25 * gamma_n ** 2)
+    return gamma_n, t_c / 50.0
+
+
+def ours(args, dt, threads, work):
+    out = os.path.join(work, f"ours{threads}.json")
+    strain = args.steps * RATE * dt * (1 - 1e-9)
+    subprocess.run([args.shear, "--phi", str(PHI), "--shear-rate", str(RATE), "--mu", str(MU),
+                    "--restitution", str(E), "--particles", str(N), "--dt", repr(dt),
+                    "--strain", repr(strain), "--transient", "0", "--sample-every", str(EVERY),
+                    "--threads", str(threads), "--seed", "1", "--json", out, "--csv", "",
+                    "--quiet"], check=True)
+    m = json.load(open(out))["metadata"]
+    return m["shear_particle_steps_per_s"], m["shear_steps"]
+
+
+def lammps(args, dt, gamma_n, ranks, data, work):
+    log = os.path.join(work, f"log{ranks}.lammps")
+    cmd = (["mpirun", "--allow-run-as-root", "-np", str(ranks)] if ranks > 1 else []) + args.lmp
+    cmd += ["-in", LAMMPS_INPUT, "-log", log, "-screen", "none",
+            "-var", "data", data, "-var", "kn", "1.0", "-var", "kt", repr(2.0 / 7.0),
+            "-var", "gn", repr(gamma_n), "-var", "mu", str(MU), "-var", "dt", repr(dt),
+            "-var", "rate", str(RATE), "-var", "steps", str(args.steps),
+            "-var", "every", str(EVERY), "-var", "out", os.path.join(work, f"series{ranks}.txt")]
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    text = open(log).read()
+    m = re.search(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", text)
+    seconds, steps, atoms = float(m.group(1)), int(m.group(3)), int(m.group(4))
+    return steps * atoms / seconds
+
+
+def machine():
+    out = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
+    model = next((l.split(":", 1)[1].strip() for l in out.splitlines() if l.startswith("Model name")), "?")
+    return f"{model}, {os.cpu_count()} logical CPUs"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--steps", type=int, default=20000, help="shear steps per run")
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--shear", default=os.path.join(ROOT, "platforms", "bin", "granularShear"))
+    ap.add_argument("--lmp", default="lmp")
+    ap.add_argument("--work", default=os.path.join(HERE, "runs"))
+    ap.add_argument("--out", default=os.path.join(HERE, "results.md"))
+    args = ap.parse_args()
+    args.lmp = args.lmp.split()
+    if args.steps < 1000 or args.repeats < 1:
+        sys.exit("error: --steps must be >= 1000 and --repeats >= 1")
+    if not os.access(args.shear, os.X_OK):
+        sys.exit(f"error: --shear {args.shear} is not executable (build granularShear first)")
+    for tool in (args.lmp[0], "mpirun"):
+        if shutil.which(tool) is None:
+            sys.exit(f"error: {tool} not found")
+    os.makedirs(args.work, exist_ok=True)
+    gamma_n, dt = contact_parameters()
+
+    # The shared initial packing.
+    data = os.path.join(args.work, "packing.data")
+    subprocess.run([args.shear, "--phi", str(PHI), "--particles", str(N), "--mu", str(MU),
+                    "--shear-rate", str(RATE), "--dt", repr(dt), "--strain", "1e-3",
+                    "--transient", "0", "--write-data", data, "--json",
+                    os.path.join(args.work, "packing.json"), "--csv", "", "--quiet"], check=True)
+
+    best = {"ours1": 0.0, "ours2": 0.0, "lmp1": 0.0, "lmp2": 0.0}
+    start = time.time()
+    runs = args.repeats * 4
+    done = 0
+    for r in range(args.repeats):
+        for key in ("ours1", "lmp1", "ours2", "lmp2"):
+            cores = int(key[-1])
+            rate = ours(args, dt, cores, args.work)[0] if key.startswith("ours") else \
+                lammps(args, dt, gamma_n, cores, data, args.work)
+            best[key] = max(best[key], rate)
+            done += 1
+            el = time.time() - start
+            print(f"\r{done}/{runs} runs, elapsed {el:.0f} s, ETA {el / done * (runs - done):.0f} s   ",
+                  end="", file=sys.stderr, flush=True)
+    print(file=sys.stderr)
+
+    lines = [f"# granularShear vs LAMMPS speed ({datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC)\n",
+             f"Machine: {machine()}.  ",
+             f"Case: N = {N}, mu = {MU}, e = {E}, phi = {PHI}, gamma_hat = {RATE:g}, dt = t_c/50 = {dt:.6f}, "
+             f"LSD, {args.steps} shear steps per run from the same packing, stress sampled every "
+             f"{EVERY} steps; best of {args.repeats} interleaved repeats.\n",
+             "| engine | cores | particle-steps/s | steps/s |",
+             "|---|---|---|---|"]
+    for key, name in (("lmp1", "LAMMPS (serial)"), ("ours1", "granularShear --threads 1"),
+                      ("lmp2", "LAMMPS (mpirun -np 2)"), ("ours2", "granularShear --threads 2")):
+        lines.append(f"| {name} | {key[-1]} | {best[key]:.3g} | {best[key] / N:.0f} |")
+    lines += ["",
+              f"- ours / LAMMPS, one core: **{best['ours1'] / best['lmp1']:.2f}x** (target >= 3)",
+              f"- ours / LAMMPS, two cores: **{best['ours2'] / best['lmp2']:.2f}x**",
+              f"- ours two threads / ours one thread: **{best['ours2'] / best['ours1']:.2f}x** (target >= 1.7)",
+              f"- LAMMPS two ranks / one rank: {best['lmp2'] / best['lmp1']:.2f}x", ""]
+    text = "\n".join(lines)
+    print(text)
+    tmp = args.out + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, args.out)
+
+
+if __name__ == "__main__":
+    main()
