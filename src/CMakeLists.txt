@@ -1,5 +1,5 @@
 add_subdirectory(granularRheology)
-foreach(part dem fit)
+foreach(part layerFlow dem fit)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
         add_subdirectory(${part})
     endif()

@@ -38,6 +38,13 @@ double inertialNumber(double shearRate, double pressure, const Material& materia
     return shearRate * material.diameter / std::sqrt(pressure / material.solidDensity);
 }
 
+double shearRateFromInertialNumber(double I, double pressure, const Material& material)
+{
+    requireNonNegative("I", I);
+    requireNonNegative("pressure", pressure);
+    return I * std::sqrt(pressure / material.solidDensity) / material.diameter;
+}
+
 double dimensionlessPressure(double pressure, const Material& material)
 {
     requireNonNegative("pressure", pressure);

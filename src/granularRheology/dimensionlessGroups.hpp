@@ -18,6 +18,9 @@ double shearRateFromDimensionless(double gammaHat, const Material& material);
 // I = gammaDot d / sqrt(p/rho_s); +infinity for p = 0 and gammaDot > 0, 0 for gammaDot = 0.
 double inertialNumber(double shearRate, double pressure, const Material& material);
 
+// Inverse of inertialNumber at fixed pressure: gammaDot = I sqrt(p/rho_s)/d.
+double shearRateFromInertialNumber(double inertialNumber, double pressure, const Material& material);
+
 // pHat = p d / k (also the mean overlap delta/d, to order one).
 double dimensionlessPressure(double pressure, const Material& material);
 

@@ -23,7 +23,7 @@ LocalState localState(double shearRate, double pressure, const Material& materia
 
 void validate(const Regularisation& r)
 {
-    requirePositive("shearRateMin", r.shearRateMin);
+    requirePositive("gammaDotMin", r.gammaDotMin);
     requireNonNegative("nuMin", r.nuMin);
     requirePositive("nuMax", r.nuMax);
     if (!(r.nuMax > r.nuMin)) throw InvalidParameter("nuMax", r.nuMax, "(nuMin, inf)");
@@ -32,7 +32,7 @@ void validate(const Regularisation& r)
 double kinematicViscosity(double shearRate, double pressure, double bulkDensity, const Material& material,
                           const ModelConstants& c, const Regularisation& r)
 {
-    const double gammaDot = std::max(shearRate, r.shearRateMin);
+    const double gammaDot = std::max(shearRate, r.gammaDotMin);
     const double p = std::max(pressure, 0.0);
     if (p == 0.0) return r.nuMin;
     const double eta = std::max(

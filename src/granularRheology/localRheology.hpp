@@ -24,11 +24,11 @@ LocalState localState(double shearRate, double pressure, const Material& materia
 // How a continuum solver keeps the viscosity of a yield-stress law finite.
 // The viscosity eta p / (rho gammaDot) diverges where gammaDot -> 0 (static
 // zones) and vanishes where p -> 0 (free surfaces): gammaDot is taken as at
-// least shearRateMin, p as at least 0, eta as at least 0, and the result is
+// least gammaDotMin, p as at least 0, eta as at least 0, and the result is
 // clipped to [nuMin, nuMax].
 struct Regularisation
 {
-    double shearRateMin;  // [1/s], > 0
+    double gammaDotMin;  // [1/s], > 0
     double nuMin;         // [m^2/s], >= 0
     double nuMax;         // [m^2/s], > nuMin
 };

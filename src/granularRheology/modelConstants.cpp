@@ -2,6 +2,9 @@
 
 #include "invalidParameter.hpp"
 
+#include <cstring>
+#include <limits>
+
 namespace granular
 {
 
@@ -27,6 +30,29 @@ ModelConstants tableII(double mu)
     constants.etaS = interpolate(tableIIEtaS);
     constants.alphaQS = interpolate(tableIIAlphaQS);
     return constants;
+}
+
+const char* const modelConstantNames[modelConstantCount] = {
+    "phiC", "etaS", "alphaQS", "alphaInert", "alphaInt", "I0", "alpha1",
+    "beta1", "gammaHat0", "alpha2", "beta2", "exponentQS", "exponentInt", "exponentInert"};
+
+double* constantByName(ModelConstants& c, const char* name)
+{
+    double* const members[modelConstantCount] = {
+        &c.phiC, &c.etaS, &c.alphaQS, &c.alphaInert, &c.alphaInt, &c.I0, &c.alpha1,
+        &c.beta1, &c.gammaHat0, &c.alpha2, &c.beta2, &c.exponentQS, &c.exponentInt, &c.exponentInert};
+    for (int i = 0; i < modelConstantCount; ++i)
+    {
+        if (std::strcmp(name, modelConstantNames[i]) == 0) return members[i];
+    }
+    return nullptr;
+}
+
+double constantByName(const ModelConstants& c, const char* name)
+{
+    const double* member = constantByName(const_cast<ModelConstants&>(c), name);
+    if (!member) throw InvalidParameter(name, std::numeric_limits<double>::quiet_NaN(), "one of the model constant names");
+    return *member;
 }
 
 void validate(const ModelConstants& c)

@@ -47,6 +47,14 @@ extern const double tableIIAlphaQS[tableIISize];
 // Throws InvalidParameter("mu") outside [0, 1].
 ModelConstants tableII(double mu);
 
+// The entry names of the constants, in declaration order, and access by name
+// (for dictionaries and command lines). constantByName returns nullptr for an
+// unknown name.
+constexpr int modelConstantCount = 14;
+extern const char* const modelConstantNames[modelConstantCount];
+double* constantByName(ModelConstants& constants, const char* name);
+double constantByName(const ModelConstants& constants, const char* name);  // throws for an unknown name
+
 // Throws InvalidParameter naming the first constant outside its range.
 void validate(const ModelConstants& constants);
 

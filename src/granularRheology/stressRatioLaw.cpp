@@ -34,7 +34,7 @@ double saturationLogSlope(double x, double x0, double b, double alpha)
 // Where f changes sign on a log grid in [a, b], refined by bisection in log x.
 std::vector<double> signChanges(const std::function<double(double)>& f, double a, double b)
 {
-    constexpr int pointsPerDecade = 40;
+    constexpr int pointsPerDecade = 10;  // eta and its slopes are sums of two sigmoids in log I: smooth
     const double logA = std::log(a), logB = std::log(b);
     const int n = std::max(2, static_cast<int>(pointsPerDecade * (logB - logA) / std::log(10.0)));
     std::vector<double> roots;

@@ -67,6 +67,28 @@ TEST(ModelConstants, LinearInterpolationBetweenTabulatedFriction)
     EXPECT_NEAR(tableII(0.4).alphaQS, 0.5 * (0.14 + 0.20), 1e-15);
 }
 
+TEST(ModelConstants, AccessByEntryName)
+{
+    ModelConstants c = tableII(0.5);
+    *constantByName(c, "I0") = 0.4;
+    *constantByName(c, "exponentInert") = 1.8;
+    EXPECT_EQ(c.I0, 0.4);
+    EXPECT_EQ(c.exponentInert, 1.8);
+    EXPECT_EQ(constantByName(static_cast<const ModelConstants&>(c), "phiC"), 0.587);
+    EXPECT_EQ(constantByName(c, "nonsense"), nullptr);
+    EXPECT_THROW(constantByName(static_cast<const ModelConstants&>(c), "nonsense"), InvalidParameter);
+    // Every name reaches a distinct member.
+    for (int i = 0; i < modelConstantCount; ++i)
+    {
+        ModelConstants marked = tableII(0.5);
+        *constantByName(marked, modelConstantNames[i]) = -7.0;
+        int changed = 0;
+        for (int j = 0; j < modelConstantCount; ++j)
+            changed += constantByName(static_cast<const ModelConstants&>(marked), modelConstantNames[j]) == -7.0;
+        EXPECT_EQ(changed, 1) << modelConstantNames[i];
+    }
+}
+
 TEST(ModelConstants, RejectsFrictionOutsideTheTable)
 {
     expectRejected([] { tableII(-0.1); }, "mu", "[0, 1]");
@@ -92,6 +114,7 @@ TEST(DimensionlessGroups, DefinitionsOfThePaper)
     EXPECT_NEAR(dimensionlessPressure(500.0, glassBeads), 500.0 * 1e-3 / 7e7, 1e-22);
     EXPECT_NEAR(shearRateFromDimensionless(dimensionlessShearRate(3.0, glassBeads), glassBeads), 3.0, 1e-14);
     EXPECT_NEAR(pressureFromDimensionless(dimensionlessPressure(3.0, glassBeads), glassBeads), 3.0, 1e-14);
+    EXPECT_NEAR(shearRateFromInertialNumber(inertialNumber(42.0, 300.0, glassBeads), 300.0, glassBeads), 42.0, 1e-12);
     // At fixed pressure gammaHat = sqrt(pHat) I.
     EXPECT_NEAR(dimensionlessShearRate(7.0, glassBeads),
                 std::sqrt(dimensionlessPressure(300.0, glassBeads)) * inertialNumber(7.0, 300.0, glassBeads), 1e-18);

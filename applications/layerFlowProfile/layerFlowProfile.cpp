@@ -1,0 +1,86 @@
+// layerFlowProfile: the steady velocity profile of a granular layer (plane
+// shear cell or inclined chute) obtained by integrating the core's law; the
+// reference the OpenFOAM tutorials are checked against.
+#include "layerFlow.hpp"
+
+#include "invalidParameter.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+using namespace granular;
+
+int main(int argc, char** argv)
+{
+    CLI::App app{"Steady velocity profile of a granular layer from the Chialvo-Sun-Sundaresan law.\n"
+                 "Writes CSV (z [m], u [m/s], gammaDot [1/s], I, p [Pa], eta) to stdout."};
+    app.require_subcommand(1);
+
+    Material material{1e-3, 2500.0, 7e7};
+    double mu = 0.5;
+    bool softness = true;
+    std::map<std::string, double> overrides;
+    int points = 4001;
+    double rho = 1500.0, gravity = 9.81, height = 0.02;
+    app.add_option("--d", material.diameter, "particle diameter [m]")->capture_default_str();
+    app.add_option("--rhoS", material.solidDensity, "solid density [kg/m3]")->capture_default_str();
+    app.add_option("--k", material.stiffness, "contact stiffness [N/m]")->capture_default_str();
+    app.add_option("--mu", mu, "friction coefficient: constants of Tables I, II, in [0, 1]")->capture_default_str();
+    app.add_option("--set", overrides, "override a model constant, e.g. --set phiC=0.58 (entry names of ModelConstants)")
+        ->delimiter(',');
+    app.add_option("--softness", softness, "include eta_soft (false: hard-particle law)")->capture_default_str();
+    app.add_option("--rho", rho, "bulk density [kg/m3]")->capture_default_str();
+    app.add_option("--gravity", gravity, "gravitational acceleration [m/s2]")->capture_default_str();
+    app.add_option("--height", height, "layer height [m]")->capture_default_str();
+    app.add_option("--points", points, "points across the layer")->capture_default_str();
+
+    CLI::App* cell = app.add_subcommand("shear-cell", "plane shear cell: fixed bottom, moving top plate under load");
+    double topPressure = 500.0, topVelocity = 0.5;
+    cell->add_option("--top-pressure", topPressure, "pressure at the top plate [Pa]")->capture_default_str();
+    cell->add_option("--top-velocity", topVelocity, "top plate velocity [m/s]")->capture_default_str();
+
+    CLI::App* incline = app.add_subcommand("chute", "layer on a rough incline with a free surface");
+    double angleDegrees = 25.0;
+    incline->add_option("--angle", angleDegrees, "inclination [degrees]")->capture_default_str();
+
+    CLI11_PARSE(app, argc, argv);
+
+    try
+    {
+        validate(material);
+        ModelConstants constants = tableII(mu);
+        for (const auto& entry : overrides)
+        {
+            double* member = constantByName(constants, entry.first.c_str());
+            if (!member) throw InvalidParameter("--set " + entry.first, entry.second, "names of ModelConstants");
+            *member = entry.second;
+        }
+        if (!softness) constants.alpha2 = 0.0;
+        validate(constants);
+
+        layerFlow::Profile profile;
+        if (*cell)
+            profile = layerFlow::shearCell({height, topPressure, topVelocity, gravity, rho}, points, material, constants);
+        else
+            profile = layerFlow::chute({height, angleDegrees * M_PI / 180.0, gravity, rho}, points, material, constants);
+
+        std::printf("# shear stress at the top tau = %.12g Pa\n", profile.shearStressTop);
+        std::printf("z,u,gammaDot,I,p,eta\n");
+        for (std::size_t i = 0; i < profile.z.size(); ++i)
+        {
+            std::printf("%.12g,%.12g,%.12g,%.12g,%.12g,%.12g\n", profile.z[i], profile.velocity[i],
+                        profile.shearRate[i], profile.inertialNumber[i], profile.pressure[i],
+                        profile.stressRatio[i]);
+        }
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << "layerFlowProfile: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

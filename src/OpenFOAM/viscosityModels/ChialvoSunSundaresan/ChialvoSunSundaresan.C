@@ -1,0 +1,473 @@
+/*---------------------------------------------------------------------------*\
+    Granular rheology of Chialvo, Sun & Sundaresan (2012) as an OpenFOAM
+    viscosityModel. See ChialvoSunSundaresan.H.
+\*---------------------------------------------------------------------------*/
+
+#include "ChialvoSunSundaresan.H"
+#include "addToRunTimeSelectionTable.H"
+#include "fvcGrad.H"
+
+#include "granularRheology.hpp"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace viscosityModels
+{
+    defineTypeNameAndDebug(ChialvoSunSundaresan, 0);
+
+    addToRunTimeSelectionTable
+    (
+        viscosityModel,
+        ChialvoSunSundaresan,
+        dictionary
+    );
+}
+}
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using namespace Foam;
+
+// Run a check of the core; report its InvalidParameter as an IO error that
+// names the entry, the dictionary's file and the allowed range.
+template<class Check>
+void checkEntries(const dictionary& dict, const Check& check)
+{
+    try
+    {
+        check();
+    }
+    catch (const granular::InvalidParameter& e)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << e.name().c_str() << "' = " << e.value()
+            << " is out of range: the allowed range is "
+            << e.allowedRange().c_str() << nl
+            << exit(FatalIOError);
+    }
+}
+
+// A required entry, with or without dimensions ("d 1e-3;" or "d [0 1 0 0 0] 1e-3;").
+scalar requiredEntry
+(
+    const dictionary& dict,
+    const word& name,
+    const dimensionSet& dims,
+    const char* meaning
+)
+{
+    if (!dict.found(name))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Missing entry '" << name << "': " << meaning << nl
+            << exit(FatalIOError);
+    }
+    return dimensionedScalar(name, dims, dict).value();
+}
+
+scalar optionalEntry
+(
+    const dictionary& dict,
+    const word& name,
+    const dimensionSet& dims,
+    scalar deflt
+)
+{
+    return dict.found(name) ? dimensionedScalar(name, dims, dict).value() : deflt;
+}
+
+granular::Tensor3 toCore(const tensor& t)
+{
+    return granular::Tensor3
+    {{
+        {t.xx(), t.xy(), t.xz()},
+        {t.yx(), t.yy(), t.yz()},
+        {t.zx(), t.zy(), t.zz()}
+    }};
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::viscosityModels::ChialvoSunSundaresan::readCoeffs()
+{
+    const dictionary& dict = ChialvoSunSundaresanCoeffs_;
+
+    material_.diameter =
+        requiredEntry(dict, "d", dimLength, "particle diameter [m], > 0");
+    material_.solidDensity =
+        requiredEntry(dict, "rhoS", dimDensity, "solid density [kg/m3], > 0");
+    material_.stiffness =
+        requiredEntry(dict, "k", dimMass/sqr(dimTime), "contact stiffness [N/m], > 0");
+    checkEntries(dict, [&]{ granular::validate(material_); });
+
+    if (dict.found("mu"))
+    {
+        const scalar mu = dict.get<scalar>("mu");
+        checkEntries(dict, [&]{ constants_ = granular::tableII(mu); });
+    }
+    else
+    {
+        const char* why =
+            "give the friction coefficient 'mu' in [0, 1] (constants of the"
+            " paper's Tables I and II) or the constants explicitly";
+        constants_.phiC = requiredEntry(dict, "phiC", dimless, why);
+        constants_.etaS = requiredEntry(dict, "etaS", dimless, why);
+        constants_.alphaQS = requiredEntry(dict, "alphaQS", dimless, why);
+    }
+
+    // Any constant given explicitly overrides the table (e.g. a fitted set).
+    for (const char* name : granular::modelConstantNames)
+    {
+        dict.readIfPresent(name, *granular::constantByName(constants_, name));
+    }
+    if (!dict.getOrDefault<Switch>("softness", true))
+    {
+        constants_.alpha2 = 0;  // the hard-particle law
+    }
+    checkEntries(dict, [&]{ granular::validate(constants_); });
+
+    // Bulk density: our entry, else the phase's rho (interFoam).
+    rho_ =
+        dict.found("rho")
+      ? dimensionedScalar("rho", dimDensity, dict).value()
+      : requiredEntry
+        (
+            viscosityProperties_, "rho", dimDensity,
+            "bulk density [kg/m3] of the granular material, > 0"
+            " (in ChialvoSunSundaresanCoeffs or the phase dictionary)"
+        );
+    checkEntries(dict, [&]{ granular::requirePositive("rho", rho_); });
+
+    regularisation_.nuMax =
+        requiredEntry(dict, "nuMax", dimViscosity, "viscosity cap [m2/s], > nuMin");
+    regularisation_.nuMin = optionalEntry(dict, "nuMin", dimViscosity, 0);
+    regularisation_.gammaDotMin =
+        optionalEntry(dict, "gammaDotMin", dimless/dimTime, 1e-6);
+    checkEntries(dict, [&]{ granular::validate(regularisation_); });
+
+    pName_ = dict.getOrDefault<word>("p", "p");
+    writeFields_ = dict.getOrDefault<Switch>("writeFields", false);
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::viscosityModels::ChialvoSunSundaresan::dynamicPressure() const
+{
+    if (!U_.db().foundObject<volScalarField>(pName_))
+    {
+        return tmp<volScalarField>();
+    }
+    const volScalarField& p = U_.db().lookupObject<volScalarField>(pName_);
+
+    if (p.dimensions() == dimPressure)
+    {
+        return tmp<volScalarField>(p);
+    }
+    if (p.dimensions() == dimPressure/dimDensity)
+    {
+        return p*dimensionedScalar("rho", dimDensity, rho_);
+    }
+    FatalErrorInFunction
+        << "Pressure field '" << pName_ << "' has dimensions "
+        << p.dimensions() << ": expected " << dimPressure
+        << " (dynamic) or " << dimPressure/dimDensity << " (kinematic)"
+        << exit(FatalError);
+    return tmp<volScalarField>();
+}
+
+
+void Foam::viscosityModels::ChialvoSunSundaresan::reportLaw() const
+{
+    const granular::ModelConstants& c = constants_;
+    Info<< "ChialvoSunSundaresan granular rheology for " << name_ << nl
+        << "    d " << material_.diameter << " m, rhoS "
+        << material_.solidDensity << " kg/m3, k " << material_.stiffness
+        << " N/m, rho " << rho_ << " kg/m3" << nl
+        << "    phiC " << c.phiC << ", etaS " << c.etaS << ", alphaQS "
+        << c.alphaQS << ", alphaInert " << c.alphaInert << ", alphaInt "
+        << c.alphaInt << nl
+        << "    I0 " << c.I0 << ", alpha1 " << c.alpha1 << ", beta1 "
+        << c.beta1 << ", gammaHat0 " << c.gammaHat0 << ", alpha2 "
+        << c.alpha2 << (c.alpha2 == 0 ? " (softness off)" : "")
+        << ", beta2 " << c.beta2 << nl;
+
+    const granular::Interval wellPosed = granular::wellPosedRange(c);
+    Info<< "    hard-particle law well posed (Barker et al. 2015) for "
+        << wellPosed.lower << " < I < " << wellPosed.upper
+        << "; ill posed outside" << nl;
+
+    if (c.alpha2 > 0)
+    {
+        Info<< "    rate-weakening (ill-posed) below gammaDot* at pressure p:"
+            << nl;
+        for (const scalar p : {1.0, 1e1, 1e2, 1e3, 1e4, 1e5})
+        {
+            const scalar pHat = granular::dimensionlessPressure(p, material_);
+            const auto weakening = granular::rateWeakeningIntervals(pHat, c);
+            if (weakening.empty()) continue;
+            Info<< "        p " << p << " Pa: gammaDot* "
+                << granular::shearRateFromInertialNumber
+                   (
+                       weakening.front().upper, p, material_
+                   )
+                << " 1/s" << nl;
+        }
+    }
+    Info<< "    regularisation: gammaDot >= " << regularisation_.gammaDotMin
+        << " 1/s, " << regularisation_.nuMin << " <= nu <= "
+        << regularisation_.nuMax << " m2/s" << nl << endl;
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::viscosityModels::ChialvoSunSundaresan::shearRate() const
+{
+    const volTensorField gradU(fvc::grad(U_));
+    tmp<volScalarField> tshearRate
+    (
+        volScalarField::New
+        (
+            IOobject::groupName("shearRate", name_),
+            U_.mesh(),
+            dimensionedScalar(dimless/dimTime, Zero)
+        )
+    );
+    volScalarField& shearRate = tshearRate.ref();
+
+    forAll(shearRate, celli)
+    {
+        shearRate[celli] = granular::shearRate(toCore(gradU[celli]));
+    }
+    volScalarField::Boundary& shearRateBf = shearRate.boundaryFieldRef();
+    forAll(shearRateBf, patchi)
+    {
+        const tensorField& gradUp = gradU.boundaryField()[patchi];
+        scalarField& shearRatep = shearRateBf[patchi];
+        forAll(shearRatep, facei)
+        {
+            shearRatep[facei] = granular::shearRate(toCore(gradUp[facei]));
+        }
+    }
+    return tshearRate;
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::viscosityModels::ChialvoSunSundaresan::calcNu
+(
+    const volScalarField& shearRate,
+    const volScalarField& p
+) const
+{
+    tmp<volScalarField> tnu
+    (
+        volScalarField::New
+        (
+            IOobject::groupName("nuCalc", name_),
+            U_.mesh(),
+            dimensionedScalar(dimViscosity, Zero)
+        )
+    );
+    volScalarField& nu = tnu.ref();
+
+    auto viscosity = [&](scalar gammaDot, scalar pressure)
+    {
+        return granular::kinematicViscosity
+        (
+            gammaDot, pressure, rho_, material_, constants_, regularisation_
+        );
+    };
+
+    forAll(nu, celli)
+    {
+        nu[celli] = viscosity(shearRate[celli], p[celli]);
+    }
+    volScalarField::Boundary& nuBf = nu.boundaryFieldRef();
+    forAll(nuBf, patchi)
+    {
+        const scalarField& shearRatep = shearRate.boundaryField()[patchi];
+        const scalarField& pp = p.boundaryField()[patchi];
+        scalarField& nup = nuBf[patchi];
+        forAll(nup, facei)
+        {
+            nup[facei] = viscosity(shearRatep[facei], pp[facei]);
+        }
+    }
+    return tnu;
+}
+
+
+void Foam::viscosityModels::ChialvoSunSundaresan::updateDiagnostics
+(
+    const volScalarField& shearRate,
+    const volScalarField& p
+)
+{
+    const bool writeTime = U_.time().writeTime();
+    if (diagnostics_.empty() && !writeTime)
+    {
+        return;
+    }
+
+    label flowing = 0, weakening = 0;
+    forAll(shearRate, celli)
+    {
+        granular::LocalState s{0, 0, 0, 0, 0, granular::Regime::intermediate};
+        const bool loaded = p[celli] > 0;
+        if (loaded)
+        {
+            s = granular::localState
+            (
+                max(shearRate[celli], regularisation_.gammaDotMin),
+                p[celli], material_, constants_
+            );
+            if (shearRate[celli] > regularisation_.gammaDotMin)
+            {
+                ++flowing;
+                if
+                (
+                    granular::stressRatioRateSlope
+                    (
+                        s.inertialNumber, s.pHat, constants_
+                    ) < 0
+                )
+                {
+                    ++weakening;
+                }
+            }
+        }
+        if (!diagnostics_.empty())
+        {
+            diagnostics_[0][celli] = s.inertialNumber;
+            diagnostics_[1][celli] = s.gammaHat;
+            diagnostics_[2][celli] = s.eta;
+            diagnostics_[3][celli] = s.phi;
+            // 0 quasi-static, 1 intermediate, 2 inertial, -1 no contact pressure
+            diagnostics_[4][celli] = loaded ? static_cast<int>(s.regime) : -1;
+        }
+    }
+
+    if (writeTime)
+    {
+        reduce(flowing, sumOp<label>());
+        reduce(weakening, sumOp<label>());
+        if (weakening > 0)
+        {
+            Info<< "ChialvoSunSundaresan: " << weakening << " of " << flowing
+                << " flowing cells are on the rate-weakening (ill-posed)"
+                << " branch of eta(I, gammaHat)" << endl;
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::viscosityModels::ChialvoSunSundaresan::ChialvoSunSundaresan
+(
+    const word& name,
+    const dictionary& viscosityProperties,
+    const volVectorField& U,
+    const surfaceScalarField& phi
+)
+:
+    viscosityModel(name, viscosityProperties, U, phi),
+    ChialvoSunSundaresanCoeffs_
+    (
+        viscosityProperties.optionalSubDict(typeName + "Coeffs")
+    ),
+    material_(),
+    constants_(),
+    regularisation_(),
+    rho_(0),
+    pName_("p"),
+    writeFields_(false),
+    nu_
+    (
+        IOobject
+        (
+            name,
+            U_.time().timeName(),
+            U_.db(),
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        U_.mesh(),
+        dimensionedScalar(dimViscosity, Zero)
+    ),
+    diagnostics_()
+{
+    readCoeffs();
+    reportLaw();
+    if (writeFields_)
+    {
+        const wordList names{"I", "gammaHat", "eta", "solidFraction", "regime"};
+        diagnostics_.setSize(names.size());
+        forAll(names, i)
+        {
+            diagnostics_.set
+            (
+                i,
+                new volScalarField
+                (
+                    IOobject
+                    (
+                        IOobject::groupName(names[i], name),
+                        U_.time().timeName(),
+                        U_.db(),
+                        IOobject::NO_READ,
+                        IOobject::AUTO_WRITE
+                    ),
+                    U_.mesh(),
+                    dimensionedScalar(dimless, Zero)
+                )
+            );
+        }
+    }
+    correct();
+}
+
+
+// * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * * //
+
+void Foam::viscosityModels::ChialvoSunSundaresan::correct()
+{
+    const tmp<volScalarField> tp = dynamicPressure();
+    if (!tp.valid())
+    {
+        // interFoam builds its mixture before p exists: until then the
+        // material carries no pressure.
+        nu_ = dimensionedScalar("nuMin", dimViscosity, regularisation_.nuMin);
+        return;
+    }
+    const tmp<volScalarField> tshearRate = shearRate();
+    nu_ = calcNu(tshearRate(), tp());
+    updateDiagnostics(tshearRate(), tp());
+}
+
+
+bool Foam::viscosityModels::ChialvoSunSundaresan::read
+(
+    const dictionary& viscosityProperties
+)
+{
+    viscosityModel::read(viscosityProperties);
+
+    ChialvoSunSundaresanCoeffs_ =
+        viscosityProperties.optionalSubDict(typeName + "Coeffs");
+    readCoeffs();
+
+    return true;
+}
+
+
+// ************************************************************************* //

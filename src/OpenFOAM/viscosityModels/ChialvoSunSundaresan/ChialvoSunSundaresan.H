@@ -1,0 +1,177 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::viscosityModels::ChialvoSunSundaresan
+
+Description
+    Granular rheology of Chialvo, Sun & Sundaresan (PRE 85, 021305, 2012) as
+    a generalised-Newtonian viscosity: sigma = p (I - eta S_hat) gives
+
+        nu = eta(I, gammaHat) p / (rho gammaDot),   gammaDot = 2|D|,
+
+    with I = gammaDot d/sqrt(p/rhoS) and gammaHat = gammaDot d/sqrt(k/(rhoS d)).
+    p is the solver's pressure field (dynamic [Pa] or kinematic [m2/s2],
+    recognised from its dimensions), looked up when first needed.
+    Every number is computed by the constitutive core (src/granularRheology).
+
+    Regularisation: gammaDot is taken as at least gammaDotMin, p as at least
+    0, and nu is clipped to [nuMin, nuMax]: static zones get nuMax, regions
+    without contact pressure (free surfaces, air) get nuMin.
+
+Usage
+    In transportProperties (or a phase dictionary of interFoam):
+    \verbatim
+    transportModel  ChialvoSunSundaresan;
+    ChialvoSunSundaresanCoeffs
+    {
+        d           1e-3;   // particle diameter [m]
+        rhoS        2500;   // solid density [kg/m3]
+        k           7e7;    // contact stiffness k_n [N/m]
+        rho         1500;   // bulk density [kg/m3]; default: the phase's rho
+        mu          0.5;    // friction: constants of the paper's Tables I, II
+        // or explicit constants (e.g. #include "granularRheologyCoeffs"):
+        // phiC etaS alphaQS alphaInert alphaInt I0 alpha1 beta1
+        // gammaHat0 alpha2 beta2 exponentQS exponentInt exponentInert
+        softness    on;     // off: hard-particle law eta = etaHard(I)
+        p           p;      // pressure field name
+        nuMax       10;     // [m2/s]
+        nuMin       0;      // [m2/s]
+        gammaDotMin 1e-6;   // [1/s]
+        writeFields off;    // write I, gammaHat, eta, phi and regime
+    }
+    \endverbatim
+
+SourceFiles
+    ChialvoSunSundaresan.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef ChialvoSunSundaresan_H
+#define ChialvoSunSundaresan_H
+
+#include "viscosityModel.H"
+#include "dimensionedScalar.H"
+#include "volFields.H"
+
+#include "localRheology.hpp"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace viscosityModels
+{
+
+/*---------------------------------------------------------------------------*\
+                    Class ChialvoSunSundaresan Declaration
+\*---------------------------------------------------------------------------*/
+
+class ChialvoSunSundaresan
+:
+    public viscosityModel
+{
+    // Private data
+
+        dictionary ChialvoSunSundaresanCoeffs_;
+
+        granular::Material material_;
+        granular::ModelConstants constants_;
+        granular::Regularisation regularisation_;
+
+        //- Bulk density [kg/m3]: converts kinematic pressure and nu
+        scalar rho_;
+
+        //- Name of the pressure field
+        word pName_;
+
+        Switch writeFields_;
+
+        volScalarField nu_;
+
+        //- I, gammaHat, eta, solidFraction and regime, when writeFields is on
+        PtrList<volScalarField> diagnostics_;
+
+
+    // Private Member Functions
+
+        //- Read and check the coefficients dictionary
+        void readCoeffs();
+
+        //- The pressure [Pa], or an empty tmp before the solver creates it
+        tmp<volScalarField> dynamicPressure() const;
+
+        //- Print the constants and the law's ill-posed ranges
+        void reportLaw() const;
+
+        //- gammaDot = 2|D| from the core, cells and boundary faces
+        tmp<volScalarField> shearRate() const;
+
+        //- Calculate and return the laminar viscosity
+        tmp<volScalarField> calcNu
+        (
+            const volScalarField& shearRate,
+            const volScalarField& p
+        ) const;
+
+        //- Update the diagnostic fields (writeFields on) and report the
+        //  cells on the rate-weakening branch (at write times)
+        void updateDiagnostics
+        (
+            const volScalarField& shearRate,
+            const volScalarField& p
+        );
+
+
+public:
+
+    //- Runtime type information
+    TypeName("ChialvoSunSundaresan");
+
+
+    // Constructors
+
+        //- Construct from components
+        ChialvoSunSundaresan
+        (
+            const word& name,
+            const dictionary& viscosityProperties,
+            const volVectorField& U,
+            const surfaceScalarField& phi
+        );
+
+
+    //- Destructor
+    virtual ~ChialvoSunSundaresan() = default;
+
+
+    // Member Functions
+
+        //- Return the laminar viscosity
+        virtual tmp<volScalarField> nu() const
+        {
+            return nu_;
+        }
+
+        //- Return the laminar viscosity for patch
+        virtual tmp<scalarField> nu(const label patchi) const
+        {
+            return nu_.boundaryField()[patchi];
+        }
+
+        //- Correct the laminar viscosity
+        virtual void correct();
+
+        //- Read transportProperties dictionary
+        virtual bool read(const dictionary& viscosityProperties);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace viscosityModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,105 @@
+#include "layerFlow.hpp"
+
+#include "dimensionlessGroups.hpp"
+#include "invalidParameter.hpp"
+#include "stressRatioLaw.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace granular
+{
+namespace layerFlow
+{
+
+Profile integrate(const std::function<double(double)>& shearStress, const std::function<double(double)>& pressure,
+                  double height, int points, const Material& material, const ModelConstants& constants)
+{
+    requirePositive("height", height);
+    if (points < 3) throw InvalidParameter("points", points, "[3, inf)");
+
+    Profile profile;
+    for (int i = 0; i < points; ++i)
+    {
+        const double z = height * i / (points - 1);
+        const double p = pressure(z), tau = shearStress(z);
+        double gammaDot = 0.0, I = 0.0;
+        if (p > 0.0 && tau > 0.0)
+        {
+            const InertialNumberSolution s =
+                solveInertialNumber(tau / p, dimensionlessPressure(p, material), constants);
+            if (std::isinf(s.inertialNumber))
+            {
+                std::ostringstream os;
+                os << "stress ratio " << tau / p << " at z = " << z
+                   << " exceeds the largest the law can carry: no steady flow";
+                throw std::domain_error(os.str());
+            }
+            I = s.inertialNumber;
+            gammaDot = shearRateFromInertialNumber(I, p, material);
+        }
+        profile.z.push_back(z);
+        profile.pressure.push_back(p);
+        profile.stressRatio.push_back(p > 0.0 ? tau / p : 0.0);
+        profile.inertialNumber.push_back(I);
+        profile.shearRate.push_back(gammaDot);
+    }
+    // Trapezoidal rule from the fixed bottom.
+    profile.velocity.assign(points, 0.0);
+    for (int i = 1; i < points; ++i)
+    {
+        profile.velocity[i] = profile.velocity[i - 1]
+            + 0.5 * (profile.shearRate[i] + profile.shearRate[i - 1]) * (profile.z[i] - profile.z[i - 1]);
+    }
+    profile.shearStressTop = shearStress(height);
+    return profile;
+}
+
+Profile shearCell(const ShearCell& cell, int points, const Material& material, const ModelConstants& constants)
+{
+    requirePositive("bulk density", cell.bulkDensity);
+    requirePositive("top pressure", cell.topPressure);
+    requirePositive("top velocity", cell.topVelocity);
+    requireNonNegative("gravity", cell.gravity);
+    auto pressure = [&](double z) { return cell.topPressure + cell.bulkDensity * cell.gravity * (cell.height - z); };
+
+    // u(height) grows with tau; bisect between rest and the largest tau the
+    // law carries at the top, where the least pressure is.
+    double lower = 0.0, upper = (constants.etaS + constants.alpha1) * cell.topPressure;
+    Profile best;
+    for (int iteration = 0; iteration < 200 && upper - lower > 1e-13 * upper; ++iteration)
+    {
+        const double tau = 0.5 * (lower + upper);
+        try
+        {
+            Profile p = integrate([tau](double) { return tau; }, pressure, cell.height, points, material,
+                                  constants);
+            (p.velocity.back() < cell.topVelocity ? lower : upper) = tau;
+            best = std::move(p);
+        }
+        catch (const std::domain_error&)
+        {
+            upper = tau;
+        }
+    }
+    if (best.z.empty() || std::fabs(best.velocity.back() - cell.topVelocity) > 1e-6 * cell.topVelocity)
+    {
+        throw std::domain_error("shear cell: the law cannot carry the top velocity at this top pressure");
+    }
+    return best;
+}
+
+Profile chute(const Chute& chute, int points, const Material& material, const ModelConstants& constants)
+{
+    requireInRange("angle", chute.angle, 0.0, 0.5 * M_PI);
+    requirePositive("gravity", chute.gravity);
+    requirePositive("bulk density", chute.bulkDensity);
+    const double weight = chute.bulkDensity * chute.gravity;
+    return integrate([&](double z) { return weight * std::sin(chute.angle) * (chute.height - z); },
+                     [&](double z) { return weight * std::cos(chute.angle) * (chute.height - z); }, chute.height,
+                     points, material, constants);
+}
+
+}  // namespace layerFlow
+}  // namespace granular

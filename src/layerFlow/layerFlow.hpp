@@ -1,0 +1,53 @@
+#ifndef GRANULAR_LAYER_FLOW_HPP
+#define GRANULAR_LAYER_FLOW_HPP
+
+#include "material.hpp"
+#include "modelConstants.hpp"
+
+#include <functional>
+#include <vector>
+
+namespace granular
+{
+namespace layerFlow
+{
+
+// Steady, fully developed flow of a granular layer 0 <= z <= height over a
+// fixed bottom (u(0) = 0), where the shear stress tau(z) and the pressure p(z)
+// are known from the momentum balance. At each height the law must carry the
+// stress ratio tau/p: the local shear rate follows from the core's
+// solveInertialNumber (0 where tau/p is below what the law can carry at rest),
+// and u(z) from integrating it. These are the reference solutions the
+// OpenFOAM tutorials are checked against.
+struct Profile
+{
+    std::vector<double> z, velocity, shearRate, inertialNumber, pressure, stressRatio;
+    double shearStressTop = 0.0;  // tau at the top of the layer [Pa]
+};
+
+// Throws std::domain_error where tau/p exceeds the largest stress ratio the law can carry.
+Profile integrate(const std::function<double(double)>& shearStress, const std::function<double(double)>& pressure,
+                  double height, int points, const Material& material, const ModelConstants& constants);
+
+// Plane shear cell under gravity g: top plate at z = height moving at
+// topVelocity and carrying pressure topPressure; tau is uniform and found so
+// that u(height) = topVelocity; p = topPressure + rho g (height - z).
+struct ShearCell
+{
+    double height, topPressure, topVelocity, gravity, bulkDensity;
+};
+Profile shearCell(const ShearCell& cell, int points, const Material& material, const ModelConstants& constants);
+
+// Layer of depth height on a rough incline at angle theta (radians) with a
+// free surface at z = height: tau = rho g sin(theta) (height - z),
+// p = rho g cos(theta) (height - z) (the Bagnold problem).
+struct Chute
+{
+    double height, angle, gravity, bulkDensity;
+};
+Profile chute(const Chute& chute, int points, const Material& material, const ModelConstants& constants);
+
+}  // namespace layerFlow
+}  // namespace granular
+
+#endif

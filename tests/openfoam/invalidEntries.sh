@@ -1,0 +1,51 @@
+#!/bin/bash
+# Bad or missing coefficients must stop the solver with a FatalIOError that
+# names the entry, the file and the allowed range.
+. "$(dirname "$0")/caseTestFunctions.sh"
+copyCase "$GRANULAR_PROJECT_DIR/tutorials/shearCell" "$1"
+cd "$1"
+restore0Dir() { cp -r 0.orig 0; }
+restore0Dir
+blockMesh > log.blockMesh 2>&1
+
+coeffs=constant/transportProperties
+cp "$coeffs" "$coeffs.good"
+
+# expectError <description> <pattern>...: simpleFoam must fail and print every pattern
+expectError()
+{
+    local what=$1; shift
+    if simpleFoam > log.simpleFoam 2>&1; then
+        fail "$what: simpleFoam did not stop"
+    fi
+    for pattern in "$@"; do
+        grep -q -- "$pattern" log.simpleFoam || { cat log.simpleFoam; fail "$what: no '$pattern' in the error"; }
+    done
+    echo "ok: $what"
+    cp "$coeffs.good" "$coeffs"
+}
+
+foamDictionary -entry ChialvoSunSundaresanCoeffs/mu -set 1.5 "$coeffs" > /dev/null
+expectError "mu outside the table" "Entry 'mu' = 1.5" "\[0, 1\]" "transportProperties"
+
+foamDictionary -entry ChialvoSunSundaresanCoeffs/d -set -1e-3 "$coeffs" > /dev/null
+expectError "negative diameter" "Entry 'd' = -0.001" "(0, inf)" "transportProperties"
+
+foamDictionary -entry ChialvoSunSundaresanCoeffs/nuMax -remove "$coeffs" > /dev/null
+expectError "missing nuMax" "Missing entry 'nuMax'" "transportProperties"
+
+foamDictionary -entry ChialvoSunSundaresanCoeffs/nuMin -set 20 "$coeffs" > /dev/null
+expectError "nuMin above nuMax" "Entry 'nuMax' = 10" "(nuMin, inf)"
+
+foamDictionary -entry ChialvoSunSundaresanCoeffs/mu -remove "$coeffs" > /dev/null
+expectError "neither mu nor constants" "Missing entry 'phiC'" "friction coefficient 'mu'"
+
+foamDictionary -entry ChialvoSunSundaresanCoeffs/I0 -set 0 "$coeffs" > /dev/null
+expectError "zero I0" "Entry 'I0' = 0" "(0, inf)"
+
+# A fitted set given explicitly runs (one SIMPLE iteration is enough to know).
+foamDictionary -entry ChialvoSunSundaresanCoeffs/phiC -set 0.59 "$coeffs" > /dev/null
+foamDictionary -entry endTime -set 1 system/controlDict > /dev/null
+simpleFoam > log.simpleFoam 2>&1 || { cat log.simpleFoam; fail "explicit phiC override did not run"; }
+grep -q "phiC 0.59" log.simpleFoam || fail "override of phiC not reported"
+echo "invalidEntries: all passed"
