@@ -3,6 +3,7 @@
 set(caseTests
     shearCellTutorial   # tutorial within 2 % of the law's profile
     invalidEntries      # bad coefficients stop with an error naming the entry
+    interFoamPileAtRest # the model as a phase of interFoam: pile at rest under air
 )
 foreach(name ${caseTests})
     add_test(NAME openfoam.${name}
