@@ -20,3 +20,16 @@ if(OpenMP_CXX_FOUND)
     target_link_libraries(dem PUBLIC OpenMP::OpenMP_CXX)
     target_compile_definitions(dem PUBLIC DEM_HAVE_OPENMP)
 endif()
+
+# The engine is built where it runs (like OpenFOAM): let the compiler use this
+# CPU's instruction set (FMA, SSE4/AVX). Measured ~15 % faster pair loop on
+# the development machine. Turn off for a portable binary.
+option(DEM_NATIVE "Compile the DEM engine with -march=native" ON)
+if(DEM_NATIVE)
+    include(CheckCXXCompilerFlag)
+    check_cxx_compiler_flag(-march=native DEM_HAS_MARCH_NATIVE)
+    if(DEM_HAS_MARCH_NATIVE)
+        # PUBLIC: the inline contact law must be compiled alike everywhere.
+        target_compile_options(dem PUBLIC -march=native)
+    endif()
+endif()

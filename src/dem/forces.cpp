@@ -93,10 +93,10 @@ void computePairForces(const Particles& particles, NeighbourList& list,
                        const LeesEdwardsBox& box, const ContactParameters& contact,
                        double dt, ForceBuffers& buffers, int thread, ContactSums* sums)
 {
+    // The buffers arrive zeroed: the integrator clears each entry right after
+    // its last read, saving a separate pass over memory.
     std::vector<Vec3>& f = buffers.force[thread];
     std::vector<Vec3>& t = buffers.torque[thread];
-    std::fill(f.begin(), f.end(), Vec3{0, 0, 0});
-    std::fill(t.begin(), t.end(), Vec3{0, 0, 0});
     const std::uint32_t begin = list.ownerSplit[thread];
     const std::uint32_t end = list.ownerSplit[thread + 1];
     const bool hertz = contact.model == ContactModel::hertz;

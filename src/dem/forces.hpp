@@ -7,6 +7,7 @@
 #include "neighbourList.hpp"
 #include "particles.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace dem {
@@ -14,6 +15,12 @@ namespace dem {
 struct ForceBuffers {
     std::vector<std::vector<Vec3>> force;  // [thread][particle]
     std::vector<std::vector<Vec3>> torque;
+
+    void clear()
+    {
+        for (auto& f : force) std::fill(f.begin(), f.end(), Vec3{0, 0, 0});
+        for (auto& t : torque) std::fill(t.begin(), t.end(), Vec3{0, 0, 0});
+    }
 
     void resize(int nThreads, std::size_t n)
     {
@@ -38,8 +45,9 @@ struct ContactSums {
     }
 };
 
-// Computes forces of the pairs owned by thread `thread` into its buffers
-// (zeroed here first). With `sums` non-null the contact sums are accumulated.
+// Adds the forces of the pairs owned by thread `thread` to its buffers, which
+// must be zero on entry (kickDrift and reduceAndKick leave them so). With
+// `sums` non-null the contact sums are accumulated.
 void computePairForces(const Particles& particles, NeighbourList& list,
                        const LeesEdwardsBox& box, const ContactParameters& contact,
                        double dt, ForceBuffers& buffers, int thread, ContactSums* sums);

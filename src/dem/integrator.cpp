@@ -4,13 +4,13 @@
 
 namespace dem {
 
-double kickDrift(Particles& particles, const ForceBuffers& buffers, const LeesEdwardsBox& box,
+double kickDrift(Particles& particles, ForceBuffers& buffers, const LeesEdwardsBox& box,
                  double dt, std::size_t begin, std::size_t end)
 {
     const double kv = 0.5 * dt / particles.mass;
     const double kw = 0.5 * dt / particles.inertia;
-    const Vec3* f = buffers.force[0].data();
-    const Vec3* t = buffers.torque[0].data();
+    Vec3* f = buffers.force[0].data();
+    Vec3* t = buffers.torque[0].data();
     Vec3* x = particles.position.data();
     Vec3* v = particles.velocity.data();
     Vec3* w = particles.omega.data();
@@ -18,6 +18,8 @@ double kickDrift(Particles& particles, const ForceBuffers& buffers, const LeesEd
     for (std::size_t i = begin; i < end; ++i) {
         v[i] += kv * f[i];
         w[i] += kw * t[i];
+        f[i] = Vec3{0, 0, 0}; // ready for the next force evaluation
+        t[i] = Vec3{0, 0, 0};
         const Vec3 peculiar = v[i] - streamingVelocity(box, x[i].z);
         maxSpeed2 = std::max(maxSpeed2, norm2(peculiar));
         x[i] += dt * v[i];
@@ -29,13 +31,15 @@ void reduceForces(ForceBuffers& buffers, std::size_t begin, std::size_t end)
 {
     const std::size_t nThreads = buffers.force.size();
     for (std::size_t b = 1; b < nThreads; ++b) {
-        const Vec3* fb = buffers.force[b].data();
-        const Vec3* tb = buffers.torque[b].data();
+        Vec3* fb = buffers.force[b].data();
+        Vec3* tb = buffers.torque[b].data();
         Vec3* f = buffers.force[0].data();
         Vec3* t = buffers.torque[0].data();
         for (std::size_t i = begin; i < end; ++i) {
             f[i] += fb[i];
             t[i] += tb[i];
+            fb[i] = Vec3{0, 0, 0}; // ready for the next force evaluation
+            tb[i] = Vec3{0, 0, 0};
         }
     }
 }

@@ -11,13 +11,13 @@
 namespace dem {
 
 // First half-kick and drift of particles [begin, end) using the total force
-// in buffer 0 (no wrapping: that waits for the next rebuild). Returns the
+// in buffer 0, which it clears for the next force evaluation (no wrapping: that waits for the next rebuild). Returns the
 // largest speed relative to the streaming flow (feeds the rebuild criterion).
-double kickDrift(Particles& particles, const ForceBuffers& buffers, const LeesEdwardsBox& box,
+double kickDrift(Particles& particles, ForceBuffers& buffers, const LeesEdwardsBox& box,
                  double dt, std::size_t begin, std::size_t end);
 
 // Sums the per-thread buffers into buffer 0 for [begin, end) (fixed order, so
-// deterministic) and applies the second half-kick to those particles.
+// deterministic; buffers 1.. are cleared) and applies the second half-kick.
 void reduceAndKick(Particles& particles, ForceBuffers& buffers, double dt,
                    std::size_t begin, std::size_t end);
 

@@ -89,7 +89,7 @@ void setThreads(Simulation& sim, int threads)
 void refreshForces(Simulation& sim)
 {
     rebuildNeighbourList(sim.particles, sim.list, sim.box, sim.threads);
-    // Thread order of the sums is irrelevant here: each buffer is separate.
+    sim.buffers.clear();
     for (int t = 0; t < sim.threads; ++t) forcesOf(sim, t, false, 0.0);
     reduceForces(sim.buffers, 0, sim.particles.size());
 }
