@@ -33,3 +33,7 @@ if(DEM_NATIVE)
         target_compile_options(dem PUBLIC -march=native)
     endif()
 endif()
+
+# std::sqrt may set errno, which keeps GCC from vectorising the contact law;
+# the engine never reads errno.
+target_compile_options(dem PUBLIC -fno-math-errno)

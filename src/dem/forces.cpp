@@ -6,85 +6,112 @@ namespace dem {
 
 namespace {
 
-// Pairs of one owner are handled in chunks: a first, branch-free pass finds
-// the touching pairs (about 40 % of the list; an unpredictable test per pair
-// would cost a mispredicted branch each) and clears the springs of the others;
-// then the contact law runs stage by stage over the touching pairs.
-constexpr std::uint32_t chunk = 32;
+// The list is scanned owner by owner in chunks of a row: a branch-free pass
+// finds the touching pairs (about 40 % of the list; an unpredictable test per
+// pair would cost a mispredicted branch each), clears the springs of the
+// others and appends the touching ones to a batch; full batches go through
+// gather -> contact law (vectorised) -> scatter.
+constexpr std::uint32_t rowChunk = 32;
+static_assert(ContactBatch::capacity >= 2 * rowChunk, "a chunk must fit after a flush check");
+
+struct PairData {
+    const Vec3* pos;
+    const Vec3* vel;
+    const Vec3* spin;
+    const std::uint32_t* partner;
+    const std::uint8_t* image;
+    Vec3* history;
+    Vec3* force;
+    Vec3* torque;
+    ImageTable images;
+};
+
+void gather(const PairData& d, ContactBatch& b)
+{
+    for (std::uint32_t q = 0; q < b.count; ++q) {
+        const std::uint32_t i = b.owner[q], j = b.other[q], k = b.pair[q];
+        const Vec3 vi = d.vel[i], vj = d.vel[j], wi = d.spin[i], wj = d.spin[j], u = d.history[k];
+        b.dvx[q] = vi.x - vj.x - d.images.velocityShift[d.image[k]];
+        b.dvy[q] = vi.y - vj.y;
+        b.dvz[q] = vi.z - vj.z;
+        b.wx[q] = wi.x + wj.x;
+        b.wy[q] = wi.y + wj.y;
+        b.wz[q] = wi.z + wj.z;
+        b.ux[q] = u.x;
+        b.uy[q] = u.y;
+        b.uz[q] = u.z;
+    }
+}
+
+template <bool measure>
+void scatter(const PairData& d, const ContactBatch& b, ContactSums* sums)
+{
+    for (std::uint32_t q = 0; q < b.count; ++q) {
+        const std::uint32_t i = b.owner[q], j = b.other[q];
+        const Vec3 f{b.fx[q], b.fy[q], b.fz[q]};
+        const Vec3 t{b.tx[q], b.ty[q], b.tz[q]};
+        d.history[b.pair[q]] = Vec3{b.ux[q], b.uy[q], b.uz[q]};
+        d.force[i] += f;
+        d.force[j] -= f;
+        d.torque[i] += t;
+        d.torque[j] += t;
+        if constexpr (measure) {
+            sums->virial.addOuter({b.rx[q], b.ry[q], b.rz[q]}, f);
+            sums->overlapSum += b.overlap[q];
+            sums->overlapMax = std::max(sums->overlapMax, b.overlap[q]);
+        }
+    }
+    if constexpr (measure) sums->contacts += b.count;
+}
 
 // The measuring variant is a separate instantiation so the common step pays
 // nothing for the stress bookkeeping.
 template <ContactModel model, bool measure>
 void pairLoop(const Particles& particles, NeighbourList& list, const LeesEdwardsBox& box,
               const ContactParameters& contact, double dt, Vec3* force, Vec3* torque,
-              std::uint32_t ownerBegin, std::uint32_t ownerEnd, ContactSums* sums)
+              std::uint32_t ownerBegin, std::uint32_t ownerEnd, ContactBatch& batch, ContactSums* sums)
 {
-    const Vec3* pos = particles.position.data();
-    const Vec3* vel = particles.velocity.data();
-    const Vec3* spin = particles.omega.data();
+    const PairData d{particles.position.data(), particles.velocity.data(), particles.omega.data(),
+                     list.partner.data(), list.image.data(), list.history.data(), force, torque,
+                     imageTable(box)};
     const std::uint32_t* start = list.start.data();
-    const std::uint32_t* partner = list.partner.data();
-    const std::uint8_t* image = list.image.data();
-    Vec3* history = list.history.data();
     const double contact2 = contact.diameter * contact.diameter;
-    const ImageTable images = imageTable(box);
+    const auto flush = [&] {
+        gather(d, batch);
+        evaluateBatch<model>(contact, batch, dt);
+        scatter<measure>(d, batch, sums);
+        batch.count = 0;
+    };
 
-    std::uint32_t touching[chunk];
-    Vec3 separations[chunk];
-    double distances2[chunk];
-    ContactGeometry geometry[chunk];
-    TrialForce trial[chunk];
-
+    batch.count = 0;
     for (std::uint32_t i = ownerBegin; i < ownerEnd; ++i) {
-        const Vec3 ri = pos[i];
-        const Vec3 vi = vel[i];
-        const Vec3 wi = spin[i];
-        Vec3 fi{0, 0, 0};
-        Vec3 ti{0, 0, 0};
-        for (std::uint32_t k0 = start[i]; k0 < start[i + 1]; k0 += chunk) {
-            const std::uint32_t k1 = std::min(k0 + chunk, start[i + 1]);
-            std::uint32_t m = 0;
+        const Vec3 ri = d.pos[i];
+        for (std::uint32_t k0 = start[i]; k0 < start[i + 1]; k0 += rowChunk) {
+            const std::uint32_t k1 = std::min(k0 + rowChunk, start[i + 1]);
+            std::uint32_t m = batch.count;
             for (std::uint32_t k = k0; k < k1; ++k) {
-                const Vec3 r = ri - pos[partner[k]] - images.shift[image[k]];
+                const std::uint32_t j = d.partner[k];
+                const Vec3 r = ri - d.pos[j] - d.images.shift[d.image[k]];
                 const double r2 = norm2(r);
                 const bool touch = r2 < contact2;
-                touching[m] = k;
-                separations[m] = r;
-                distances2[m] = r2;
+                batch.pair[m] = k;
+                batch.owner[m] = i;
+                batch.other[m] = j;
+                batch.rx[m] = r.x;
+                batch.ry[m] = r.y;
+                batch.rz[m] = r.z;
+                batch.r2[m] = r2;
                 m += touch;
                 // Separated pairs forget their spring (history starts anew at
                 // the next touch, as in LAMMPS' gran/*/history).
                 const double keep = touch ? 1.0 : 0.0;
-                history[k] = keep * history[k];
+                d.history[k] = keep * d.history[k];
             }
-            for (std::uint32_t q = 0; q < m; ++q)
-                geometry[q] = contactGeometry(contact, separations[q], distances2[q]);
-            for (std::uint32_t q = 0; q < m; ++q) {
-                const std::uint32_t k = touching[q];
-                const std::uint32_t j = partner[k];
-                Vec3 dv = vi - vel[j];
-                dv.x -= images.velocityShift[image[k]];
-                trial[q] = trialForce<model>(contact, geometry[q], dv, wi + spin[j], history[k], dt);
-            }
-            for (std::uint32_t q = 0; q < m; ++q) {
-                const std::uint32_t k = touching[q];
-                const std::uint32_t j = partner[k];
-                const ContactForce c = coulombLimit(contact, geometry[q], trial[q], history[k]);
-                fi += c.force;
-                ti += c.torque;
-                force[j] -= c.force;
-                torque[j] += c.torque;
-                if constexpr (measure) {
-                    sums->virial.addOuter(separations[q], c.force);
-                    ++sums->contacts;
-                    sums->overlapSum += c.overlap;
-                    sums->overlapMax = std::max(sums->overlapMax, c.overlap);
-                }
-            }
+            batch.count = m;
+            if (batch.count > ContactBatch::capacity - rowChunk) flush();
         }
-        force[i] += fi;
-        torque[i] += ti;
     }
+    if (batch.count > 0) flush();
 }
 
 } // namespace
@@ -99,15 +126,16 @@ void computePairForces(const Particles& particles, NeighbourList& list,
     std::vector<Vec3>& t = buffers.torque[thread];
     const std::uint32_t begin = list.ownerSplit[thread];
     const std::uint32_t end = list.ownerSplit[thread + 1];
+    ContactBatch& batch = buffers.batch[thread];
     const bool hertz = contact.model == ContactModel::hertz;
     if (sums && hertz)
-        pairLoop<ContactModel::hertz, true>(particles, list, box, contact, dt, f.data(), t.data(), begin, end, sums);
+        pairLoop<ContactModel::hertz, true>(particles, list, box, contact, dt, f.data(), t.data(), begin, end, batch, sums);
     else if (sums)
-        pairLoop<ContactModel::hooke, true>(particles, list, box, contact, dt, f.data(), t.data(), begin, end, sums);
+        pairLoop<ContactModel::hooke, true>(particles, list, box, contact, dt, f.data(), t.data(), begin, end, batch, sums);
     else if (hertz)
-        pairLoop<ContactModel::hertz, false>(particles, list, box, contact, dt, f.data(), t.data(), begin, end, nullptr);
+        pairLoop<ContactModel::hertz, false>(particles, list, box, contact, dt, f.data(), t.data(), begin, end, batch, nullptr);
     else
-        pairLoop<ContactModel::hooke, false>(particles, list, box, contact, dt, f.data(), t.data(), begin, end, nullptr);
+        pairLoop<ContactModel::hooke, false>(particles, list, box, contact, dt, f.data(), t.data(), begin, end, batch, nullptr);
 }
 
 } // namespace dem

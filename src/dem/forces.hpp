@@ -2,6 +2,7 @@
 // Pair-force loop over the neighbour list. Each thread accumulates into its
 // own force/torque buffer (no atomics, no races); buffers are summed in a fixed
 // order afterwards, so a run is bit-reproducible for a given thread count.
+#include "contactBatch.hpp"
 #include "contactLaw.hpp"
 #include "leesEdwardsBox.hpp"
 #include "neighbourList.hpp"
@@ -15,6 +16,7 @@ namespace dem {
 struct ForceBuffers {
     std::vector<std::vector<Vec3>> force;  // [thread][particle]
     std::vector<std::vector<Vec3>> torque;
+    std::vector<ContactBatch> batch;       // [thread] scratch, reused every step
 
     void clear()
     {
@@ -26,6 +28,7 @@ struct ForceBuffers {
     {
         force.assign(nThreads, std::vector<Vec3>(n, Vec3{0, 0, 0}));
         torque.assign(nThreads, std::vector<Vec3>(n, Vec3{0, 0, 0}));
+        batch.resize(nThreads);
     }
 };
 
