@@ -52,9 +52,14 @@ inline bool needsRebuild(const NeighbourList& list)
 // Adds one time step's worth of possible pair-separation change: each particle
 // moved by at most maxPeculiarSpeed*dt relative to the streaming flow, and the
 // flow itself shears pairs within the cutoff apart by at most shearRate*cutoff*dt.
+inline double motionBound(double maxPeculiarSpeed, double shearRate, double cutoff, double dt)
+{
+    return (2.0 * maxPeculiarSpeed + std::fabs(shearRate) * cutoff) * dt;
+}
+
 inline void accountMotion(NeighbourList& list, double maxPeculiarSpeed, double shearRate, double dt)
 {
-    list.travelled += (2.0 * maxPeculiarSpeed + std::fabs(shearRate) * list.cutoff) * dt;
+    list.travelled += motionBound(maxPeculiarSpeed, shearRate, list.cutoff, dt);
 }
 
 void setSkin(NeighbourList& list, double diameter, double skin);

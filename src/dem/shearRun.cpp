@@ -1,5 +1,6 @@
 #include "shearRun.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -102,17 +103,22 @@ ShearResult runShear(Simulation& sim, const ShearSettings& s, const ShearObserve
         static_cast<std::uint64_t>(std::ceil(s.strain / (s.shearRate * sim.dt)));
     result.samples.reserve(total / s.sampleEvery + 1);
     ContactSums sums;
-    for (std::uint64_t k = 1; k <= total; ++k) {
+    const std::uint64_t every = static_cast<std::uint64_t>(s.sampleEvery);
+    while (result.steps < total) {
         if (observer.stop && observer.stop->load(std::memory_order_relaxed)) break;
-        const bool measure = k % static_cast<std::uint64_t>(s.sampleEvery) == 0;
-        step(sim, measure ? &sums : nullptr);
-        ++result.steps;
+        // Advance to the next sample (or the end) in one call, so threads
+        // stay in one parallel region for the whole stretch.
+        const std::uint64_t n = std::min(every - result.steps % every, total - result.steps);
+        const bool measure = (result.steps + n) % every == 0;
+        advance(sim, n, measure ? &sums : nullptr);
+        const std::uint64_t before = result.steps;
+        result.steps += n;
         const double strain = s.shearRate * (sim.time - t0);
         if (measure) {
             result.samples.push_back(makeSample(sim.particles, sim.box, sums, sim.time - t0, strain));
             if (observer.onSample) observer.onSample(result.samples.back());
         }
-        if (observer.onProgress && k % 1000 == 0) observer.onProgress(strain);
+        if (observer.onProgress && result.steps / 1000 != before / 1000) observer.onProgress(strain);
     }
     result.complete = result.steps == total;
     return result;

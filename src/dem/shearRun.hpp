@@ -54,7 +54,7 @@ Simulation prepare(const ShearSettings& s, const std::function<void(double)>& pr
 struct ShearObserver {
     std::function<void(const Sample&)> onSample;      // every sample
     std::function<void(double strainDone)> onProgress; // every ~1000 steps
-    const std::atomic<bool>* stop = nullptr;           // polled every step
+    const std::atomic<bool>* stop = nullptr;           // polled every sample interval
 };
 
 struct ShearResult {

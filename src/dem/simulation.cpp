@@ -94,37 +94,60 @@ void refreshForces(Simulation& sim)
     reduceForces(sim.buffers, 0, sim.particles.size());
 }
 
-void step(Simulation& sim, ContactSums* sums)
+void advance(Simulation& sim, std::uint64_t steps, ContactSums* sums)
 {
-    sim.box.advance(sim.dt);
-    const bool measure = sums != nullptr;
 #ifdef DEM_HAVE_OPENMP
-    if (sim.threads > 1) {
+    if (sim.threads > 1 && steps > 0) {
+        // One parallel region for all the steps and two barriers per step:
+        // the second kick of a step and the first of the next touch only the
+        // thread's own particles, so they follow each other without a sync.
 #pragma omp parallel num_threads(sim.threads)
         {
             const int t = omp_get_thread_num();
-            firstHalf(sim, t);
+            // Each thread keeps the same (deterministic) copy of the bound,
+            // so deciding on a rebuild needs no extra synchronisation.
+            double travelled = sim.list.travelled;
+            for (std::uint64_t s = 0; s < steps; ++s) {
+                const bool measure = sums != nullptr && s + 1 == steps;
+                if (t == 0) sim.box.advance(sim.dt); // nobody reads the offset before the barrier
+                firstHalf(sim, t);
+#pragma omp barrier
+                double maxSpeed = 0.0;
+                for (int u = 0; u < sim.threads; ++u) maxSpeed = std::max(maxSpeed, sim.threadMaxSpeed[u]);
+                travelled += motionBound(maxSpeed, sim.box.shearRate, sim.list.cutoff, sim.dt);
+                if (!sim.list.valid || travelled >= sim.list.skin) {
+#pragma omp single
+                    rebuildNeighbourList(sim.particles, sim.list, sim.box, sim.threads);
+                    travelled = 0.0;
+                }
+                forcesOf(sim, t, measure, sim.dt);
+#pragma omp barrier
+                secondHalf(sim, t);
+            }
 #pragma omp barrier
 #pragma omp single
-            rebuildIfNeeded(sim);
-            forcesOf(sim, t, measure, sim.dt);
-#pragma omp barrier
-            secondHalf(sim, t);
+            sim.list.travelled = travelled;
         }
-        sim.time += sim.dt;
-        ++sim.steps;
+        sim.time += sim.dt * static_cast<double>(steps);
+        sim.steps += steps;
         collectSums(sim, sums);
         return;
     }
 #endif
-    firstHalf(sim, 0);
-    rebuildIfNeeded(sim);
-    forcesOf(sim, 0, measure, sim.dt);
-    secondHalf(sim, 0);
-    sim.time += sim.dt;
-    ++sim.steps;
+    for (std::uint64_t s = 0; s < steps; ++s) {
+        const bool measure = sums != nullptr && s + 1 == steps;
+        sim.box.advance(sim.dt);
+        firstHalf(sim, 0);
+        rebuildIfNeeded(sim);
+        forcesOf(sim, 0, measure, sim.dt);
+        secondHalf(sim, 0);
+        sim.time += sim.dt;
+        ++sim.steps;
+    }
     collectSums(sim, sums);
 }
+
+void step(Simulation& sim, ContactSums* sums) { advance(sim, 1, sums); }
 
 void startShear(Simulation& sim, double shearRate)
 {

@@ -40,8 +40,11 @@ void setThreads(Simulation& sim, int threads);
 // any discontinuous change of state.
 void refreshForces(Simulation& sim);
 
-// One velocity-Verlet step; with `sums` non-null the contact sums of the new
-// configuration are returned (for the stress of Eq. 2).
+// `steps` velocity-Verlet steps; with `sums` non-null the contact sums of the
+// last step's configuration are returned (for the stress of Eq. 2).
+void advance(Simulation& sim, std::uint64_t steps, ContactSums* sums = nullptr);
+
+// One step (advance by 1).
 void step(Simulation& sim, ContactSums* sums = nullptr);
 
 // Sets the Lees-Edwards shear and the linear streaming profile u_x = rate*z
