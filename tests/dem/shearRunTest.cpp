@@ -42,29 +42,27 @@ TEST(Settings, DefaultsAreValid) { EXPECT_NO_THROW(validate(ShearSettings{})); }
 
 TEST(Settings, BadArgumentsNameOptionAndRange)
 {
-    ShearSettings s;
-    s.phi = 0.74;
-    expectRejected(s, "phi", "(0, 0.74)");
-    s = {};
-    s.phi = 0.0;
-    expectRejected(s, "phi", "(0, 0.74)");
-    s = {};
-    s.shearRate = 0.0;
-    expectRejected(s, "shear-rate", "> 0");
-    s = {};
-    s.mu = -0.1;
-    expectRejected(s, "mu", ">= 0");
-    s = {};
-    s.restitution = 0.0;
-    expectRejected(s, "restitution", "(0, 1]");
-    s.restitution = 1.01;
-    expectRejected(s, "restitution", "(0, 1]");
-    s = {};
-    s.particles = 20;
-    expectRejected(s, "particles", ">= ");
-    s = {};
-    s.transientStrain = s.strain;
-    expectRejected(s, "transient", "[0, strain)");
+    struct Case {
+        void (*spoil)(ShearSettings&);
+        const char* option;
+        const char* range;
+    };
+    const Case cases[] = {
+        {[](ShearSettings& s) { s.phi = 0.74; }, "phi", "(0, 0.74)"},
+        {[](ShearSettings& s) { s.phi = 0.0; }, "phi", "(0, 0.74)"},
+        {[](ShearSettings& s) { s.shearRate = 0.0; }, "shear-rate", "> 0"},
+        {[](ShearSettings& s) { s.mu = -0.1; }, "mu", ">= 0"},
+        {[](ShearSettings& s) { s.restitution = 0.0; }, "restitution", "(0, 1]"},
+        {[](ShearSettings& s) { s.restitution = 1.01; }, "restitution", "(0, 1]"},
+        {[](ShearSettings& s) { s.particles = 20; }, "particles", ">= "},
+        {[](ShearSettings& s) { s.transientStrain = s.strain; }, "transient", "[0, strain)"},
+        {[](ShearSettings& s) { s.dt = 1.0; }, "dt", "<= t_c/5"},
+    };
+    for (const Case& c : cases) {
+        ShearSettings s;
+        c.spoil(s);
+        expectRejected(s, c.option, c.range);
+    }
 }
 
 TEST(Reproducibility, SameSeedSameResultOtherSeedOther)

@@ -15,27 +15,22 @@ Usage: benchmark.py [--steps 20000] [--repeats 3] [--out results.md]
 import argparse
 import datetime
 import json
-import math
 import os
 import re
 import shutil
 import subprocess
 import sys
+import tempfile
 import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "lammps"))
+from shearCommon import contact_parameters, machine, publish  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 LAMMPS_INPUT = os.path.join(ROOT, "validation", "lammps", "in.shear")
 
 N, MU, E, PHI, RATE, EVERY = 2000, 0.5, 0.7, 0.58, 1e-2, 100
-
-
-def contact_parameters():
-    meff = math.pi / 12.0
-    a = -math.log(E)
-    gamma_n = 2.0 * a * math.sqrt(1.0 / meff) / math.sqrt(math.pi ** 2 + a * a)
-    t_c = math.pi / math.sqrt(1.0 / meff - 0.25 * gamma_n ** 2)
-    return gamma_n, t_c / 50.0
 
 
 def ours(args, dt, threads, work):
@@ -47,6 +42,7 @@ def ours(args, dt, threads, work):
                     "--threads", str(threads), "--seed", "1", "--json", out, "--csv", "",
                     "--quiet"], check=True)
     m = json.load(open(out))["metadata"]
+    args.version = m["version"]
     return m["shear_particle_steps_per_s"], m["shear_steps"]
 
 
@@ -65,19 +61,14 @@ def lammps(args, dt, gamma_n, ranks, data, work):
     return steps * atoms / seconds
 
 
-def machine():
-    out = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
-    model = next((l.split(":", 1)[1].strip() for l in out.splitlines() if l.startswith("Model name")), "?")
-    return f"{model}, {os.cpu_count()} logical CPUs"
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=int, default=20000, help="shear steps per run")
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--shear", default=os.path.join(ROOT, "platforms", "bin", "granularShear"))
     ap.add_argument("--lmp", default="lmp")
-    ap.add_argument("--work", default=os.path.join(HERE, "runs"))
+    ap.add_argument("--work", default=os.path.join(tempfile.gettempdir(), "granularShear-benchmark"),
+                    help="scratch directory for the runs")
     ap.add_argument("--out", default=os.path.join(HERE, "results.md"))
     args = ap.parse_args()
     args.lmp = args.lmp.split()
@@ -89,7 +80,7 @@ def main():
         if shutil.which(tool) is None:
             sys.exit(f"error: {tool} not found")
     os.makedirs(args.work, exist_ok=True)
-    gamma_n, dt = contact_parameters()
+    gamma_n, dt, _ = contact_parameters(E)
 
     # The shared initial packing.
     data = os.path.join(args.work, "packing.data")
@@ -115,7 +106,7 @@ def main():
     print(file=sys.stderr)
 
     lines = [f"# granularShear vs LAMMPS speed ({datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC)\n",
-             f"Machine: {machine()}.  ",
+             f"granularShear {args.version}; machine: {machine()}.  ",
              f"Case: N = {N}, mu = {MU}, e = {E}, phi = {PHI}, gamma_hat = {RATE:g}, dt = t_c/50 = {dt:.6f}, "
              f"LSD, {args.steps} shear steps per run from the same packing, stress sampled every "
              f"{EVERY} steps; best of {args.repeats} interleaved repeats.\n",
@@ -129,13 +120,7 @@ def main():
               f"- ours / LAMMPS, two cores: **{best['ours2'] / best['lmp2']:.2f}x**",
               f"- ours two threads / ours one thread: **{best['ours2'] / best['ours1']:.2f}x** (target >= 1.7)",
               f"- LAMMPS two ranks / one rank: {best['lmp2'] / best['lmp1']:.2f}x", ""]
-    text = "\n".join(lines)
-    print(text)
-    tmp = args.out + ".tmp"
-    with open(tmp, "w") as f:
-        f.write(text)
-    os.replace(tmp, args.out)
-
+    publish("\n".join(lines), args.out)
 
 if __name__ == "__main__":
     main()

@@ -18,11 +18,13 @@ import datetime
 import json
 import math
 import os
-import platform
 import shutil
 import subprocess
 import sys
+import tempfile
 import time
+
+from shearCommon import DT_FRACTION, KT_RATIO, RESTITUTION, contact_parameters, machine, publish
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
@@ -35,23 +37,8 @@ STATES = [
     (0.5, 0.61, 1e-2), (0.5, 0.61, 1e-3),
     (0.1, 0.58, 1e-2), (0.0, 0.58, 1e-2),
 ]
-RESTITUTION = 0.7
-KT_RATIO = 2.0 / 7.0
-DT_FRACTION = 50.0
 SAMPLE_EVERY = 10
 BLOCKS = 10
-
-
-def contact_parameters():
-    """gamma_n and dt for k_n = 1, m = pi/6 (d = rho_s = 1), m_eff = m/2."""
-    meff = math.pi / 12.0
-    a = -math.log(RESTITUTION)
-    gamma_n = 2.0 * a * math.sqrt(1.0 / meff) / math.sqrt(math.pi ** 2 + a * a)
-    # Check against the paper's formula e = exp(-g pi / sqrt(4k/m - g^2)).
-    e = math.exp(-gamma_n * math.pi / math.sqrt(4.0 / meff - gamma_n ** 2))
-    assert abs(e - RESTITUTION) < 1e-12
-    t_c = math.pi / math.sqrt(1.0 / meff - 0.25 * gamma_n ** 2)
-    return gamma_n, t_c / DT_FRACTION, t_c
 
 
 def mean(x):
@@ -93,7 +80,9 @@ def run_state(state, args, gamma_n, dt, workdir):
            "--write-data", data, "--json", summary, "--csv", os.path.join(d, "ours.csv"), "--quiet"]
     subprocess.run(cmd, check=True)
     ours_wall = time.time() - t0
-    ours = json.load(open(summary))["results"]
+    meta = json.load(open(summary))
+    ours = meta["results"]
+    args.version = meta["metadata"]["version"]
 
     steps = int(math.ceil(args.strain / (rate * dt)))
     series = os.path.join(d, "lammps.txt")
@@ -173,16 +162,6 @@ print "VREL ${{vrel}}"
     return vrel / 0.01
 
 
-def machine():
-    try:
-        for line in subprocess.run(["lscpu"], capture_output=True, text=True).stdout.splitlines():
-            if line.startswith("Model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor()
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--particles", type=int, default=2000)
@@ -194,7 +173,8 @@ def main():
     ap.add_argument("--seed", type=int, default=1, help="seed of the shared initial packing")
     ap.add_argument("--shear", default=os.path.join(ROOT, "platforms", "bin", "granularShear"))
     ap.add_argument("--lmp", default="lmp", help="LAMMPS command (split on spaces)")
-    ap.add_argument("--work", default=os.path.join(HERE, "runs"))
+    ap.add_argument("--work", default=os.path.join(tempfile.gettempdir(), "granularShear-lammps"),
+                    help="scratch directory for the runs")
     ap.add_argument("--out", default=os.path.join(HERE, "results.md"))
     args = ap.parse_args()
     args.lmp = args.lmp.split()
@@ -229,7 +209,7 @@ def main():
 
     lines = []
     lines.append(f"# granularShear vs LAMMPS ({datetime.date.today().isoformat()})\n")
-    lines.append(f"Machine: {machine()}; LAMMPS `{' '.join(args.lmp)}` "
+    lines.append(f"granularShear {args.version}; machine: {machine()}; LAMMPS `{' '.join(args.lmp)}` "
                  f"(gran/hooke/history, fix deform xz remap v flip yes, compute temp/deform).  ")
     lines.append(f"N = {args.particles}, strain {args.strain:g} with the first {args.transient:g} discarded, "
                  f"samples every {SAMPLE_EVERY} steps, {BLOCKS} blocks; k_n = 1, k_t = 2/7, "
@@ -254,12 +234,7 @@ def main():
                      f"| {fmt(ours['tau'])} | {fmt(lmp['tau'])} | {fmt(ours['eta'])} | {fmt(lmp['eta'])} "
                      f"| {fmt(ours['Z'])} | {fmt(lmp['Z'])} | {mark} | {wo:.0f} / {wl:.0f} |")
     lines.append(f"\n{passed} of {len(results)} states agree.\n")
-    text = "\n".join(lines)
-    print(text)
-    tmp = args.out + ".tmp"
-    with open(tmp, "w") as f:
-        f.write(text)
-    os.replace(tmp, args.out)
+    publish("\n".join(lines), args.out)
     return 0 if passed == len(results) else 1
 
 
