@@ -4,6 +4,7 @@ set(caseTests
     shearCellTutorial   # tutorial within 2 % of the law's profile
     invalidEntries      # bad coefficients stop with an error naming the entry
     interFoamPileAtRest # the model as a phase of interFoam: pile at rest under air
+    chuteTutorial       # Bagnold profile within 3 % of the surface velocity
 )
 foreach(name ${caseTests})
     add_test(NAME openfoam.${name}
@@ -11,4 +12,18 @@ foreach(name ${caseTests})
     set_tests_properties(openfoam.${name} PROPERTIES
         ENVIRONMENT "GRANULAR_PROJECT_DIR=${PROJECT_SOURCE_DIR}"
         TIMEOUT 600)
+endforeach()
+
+# Decomposed on 2 ranks, a short run matches the serial one (1e-6 of max |U|).
+foreach(tutorial_endTime shearCell:50 chute:0.05)
+    string(REPLACE ":" ";" pair ${tutorial_endTime})
+    list(GET pair 0 tutorial)
+    list(GET pair 1 endTime)
+    add_test(NAME openfoam.parallelMatchesSerial.${tutorial}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallelMatchesSerial.sh
+                     ${CMAKE_CURRENT_BINARY_DIR}/parallel-${tutorial} ${tutorial} ${endTime})
+    set_tests_properties(openfoam.parallelMatchesSerial.${tutorial} PROPERTIES
+        ENVIRONMENT "GRANULAR_PROJECT_DIR=${PROJECT_SOURCE_DIR}"
+        TIMEOUT 600
+        PROCESSORS 2)
 endforeach()

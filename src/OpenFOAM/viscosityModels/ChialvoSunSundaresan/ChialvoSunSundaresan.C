@@ -291,9 +291,16 @@ Foam::viscosityModels::ChialvoSunSundaresan::calcNu
     {
         nu[celli] = viscosity(shearRate[celli], p[celli]);
     }
+    // Coupled patches (processor, cyclic) take the neighbouring cells' nu
+    // through correctBoundaryConditions(), as in a serial run; the others
+    // from the face values of gammaDot and p.
     volScalarField::Boundary& nuBf = nu.boundaryFieldRef();
     forAll(nuBf, patchi)
     {
+        if (nuBf[patchi].coupled())
+        {
+            continue;
+        }
         const scalarField& shearRatep = shearRate.boundaryField()[patchi];
         const scalarField& pp = p.boundaryField()[patchi];
         scalarField& nup = nuBf[patchi];
@@ -451,6 +458,7 @@ void Foam::viscosityModels::ChialvoSunSundaresan::correct()
     }
     const tmp<volScalarField> tshearRate = shearRate();
     nu_ = calcNu(tshearRate(), tp());
+    nu_.correctBoundaryConditions();
     updateDiagnostics(tshearRate(), tp());
 }
 

@@ -1,0 +1,48 @@
+#!/bin/bash
+# A short run of a tutorial decomposed on 2 ranks (decomposePar, mpirun -np 2
+# ... -parallel, reconstructPar) matches the serial run: max |U_par - U_ser|
+# below 1e-6 of max |U|.  Usage: parallelMatchesSerial.sh <work> <tutorial> <endTime>
+. "$(dirname "$0")/caseTestFunctions.sh"
+work=$1 tutorial=$2 endTime=$3
+
+for mode in serial parallel; do
+    copyCase "$GRANULAR_PROJECT_DIR/tutorials/$tutorial" "$work/$mode"
+    (
+        cd "$work/$mode"
+        set +u  # RunFunctions expects unset variables to be empty
+        . "$WM_PROJECT_DIR/bin/tools/RunFunctions"
+        foamDictionary -entry endTime -set "$endTime" system/controlDict > /dev/null
+        foamDictionary -entry writeInterval -set "$endTime" system/controlDict > /dev/null
+        # Tight tolerances: the ranks' preconditioners differ from the serial
+        # one, so loose tolerances alone would separate the runs.
+        sed -E -i 's/(tolerance[[:space:]]+)[^;]+;/\11e-14;/g; s/(relTol[[:space:]]+)[^;]+;/\10;/g' system/fvSolution
+        restore0Dir > /dev/null
+        runApplication blockMesh
+        [ -f system/setFieldsDict ] && runApplication setFields
+        if [ "$mode" = serial ]; then
+            runApplication "$(getApplication)"
+        else
+            runApplication decomposePar
+            mpirun --allow-run-as-root --oversubscribe -np 2 "$(getApplication)" -parallel > "log.$(getApplication)" 2>&1 \
+                || { tail -30 "log.$(getApplication)"; fail "parallel run failed"; }
+            runApplication reconstructPar -latestTime
+        fi
+    )
+done
+
+/usr/bin/python3 - "$work" <<'PY'
+import os, sys
+sys.path.insert(0, os.path.join(os.environ["GRANULAR_PROJECT_DIR"], "tutorials", "tools"))
+import foamCase
+work = sys.argv[1]
+(ts, serial), (tp, parallel) = (foamCase.latest_time(os.path.join(work, m)) for m in ("serial", "parallel"))
+if ts != tp:
+    sys.exit(f"FAIL: serial ended at t = {ts}, parallel at t = {tp}")
+us = foamCase.read_internal_field(os.path.join(serial, "U"))
+up = foamCase.read_internal_field(os.path.join(parallel, "U"), len(us))
+scale = max(max(abs(c) for c in u) for u in us)
+diff = max(max(abs(a - b) for a, b in zip(u, v)) for u, v in zip(us, up))
+verdict = "PASS" if diff <= 1e-6 * scale else "FAIL"
+print(f"parallel vs serial at t = {ts:g}: max |dU| = {diff:.3g} m/s, {diff / scale:.3g} of max |U|: {verdict} (tolerance 1e-6)")
+sys.exit(0 if verdict == "PASS" else 1)
+PY
