@@ -14,17 +14,18 @@ double kickDrift(Particles& particles, ForceBuffers& buffers, const LeesEdwardsB
     Vec3* x = particles.position.data();
     Vec3* v = particles.velocity.data();
     Vec3* w = particles.omega.data();
-    double maxSpeed2 = 0.0;
+    Vec3* d = particles.displacement.data();
+    double max2 = 0.0;
     for (std::size_t i = begin; i < end; ++i) {
         v[i] += kv * f[i];
         w[i] += kw * t[i];
         f[i] = Vec3{0, 0, 0}; // ready for the next force evaluation
         t[i] = Vec3{0, 0, 0};
-        const Vec3 peculiar = v[i] - streamingVelocity(box, x[i].z);
-        maxSpeed2 = std::max(maxSpeed2, norm2(peculiar));
+        d[i] += dt * (v[i] - streamingVelocity(box, x[i].z));
+        max2 = std::max(max2, norm2(d[i]));
         x[i] += dt * v[i];
     }
-    return std::sqrt(maxSpeed2);
+    return std::sqrt(max2);
 }
 
 void reduceForces(ForceBuffers& buffers, std::size_t begin, std::size_t end)

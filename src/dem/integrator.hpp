@@ -11,8 +11,10 @@
 namespace dem {
 
 // First half-kick and drift of particles [begin, end) using the total force
-// in buffer 0, which it clears for the next force evaluation (no wrapping: that waits for the next rebuild). Returns the
-// largest speed relative to the streaming flow (feeds the rebuild criterion).
+// in buffer 0, which it clears for the next force evaluation (no wrapping:
+// that waits for the next rebuild). Accumulates each particle's displacement
+// relative to the streaming flow and returns the largest one (feeds the
+// neighbour-list rebuild criterion).
 double kickDrift(Particles& particles, ForceBuffers& buffers, const LeesEdwardsBox& box,
                  double dt, std::size_t begin, std::size_t end);
 

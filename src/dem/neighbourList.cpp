@@ -31,8 +31,6 @@ int cellIndex(const CellGrid& g, Vec3 r)
     return (iz * g.n[1] + iy) * g.n[0] + ix;
 }
 
-int wrapIndex(int i, int n) { return ((i % n) + n) % n; }
-
 template <class T>
 void permute(std::vector<T>& data, const std::vector<std::uint32_t>& order, std::vector<T>& scratch)
 {
@@ -75,27 +73,22 @@ Vec3 oldHistory(const NeighbourList& list, std::uint32_t a, std::uint32_t b)
     return Vec3{0, 0, 0};
 }
 
-void addIfNear(NeighbourList& list, const Particles& particles, const LeesEdwardsBox& box,
-               std::uint32_t i, std::uint32_t j, double cut2)
+void addPair(NeighbourList& list, std::uint32_t i, std::uint32_t j, int code)
 {
-    int iz;
-    const Vec3 ri = particles.position[i], rj = particles.position[j];
-    const Vec3 r = separation(box, ri, rj, iz);
-    if (norm2(r) < cut2) {
-        // Recover the x and y image numbers of the minimum image found.
-        const int ix = static_cast<int>(std::lround((ri.x - rj.x - iz * box.offset - r.x) / box.length.x));
-        const int iy = static_cast<int>(std::lround((ri.y - rj.y - r.y) / box.length.y));
-        list.partner.push_back(j);
-        list.image.push_back(static_cast<std::uint8_t>(imageCode(ix, iy, iz)));
-        list.history.push_back(oldHistory(list, i, j));
-    }
+    list.partner.push_back(j);
+    list.image.push_back(static_cast<std::uint8_t>(code));
+    list.history.push_back(oldHistory(list, i, j));
 }
+
+// Floor division for the image number of a wrapped cell index.
+int imageOf(int raw, int n) { return raw >= 0 ? raw / n : -((n - 1 - raw) / n); }
 
 void buildWithCells(NeighbourList& list, const Particles& particles, const LeesEdwardsBox& box,
                     const CellGrid& g)
 {
     const double cut2 = list.cutoff * list.cutoff;
     const std::size_t n = particles.size();
+    const ImageTable images = imageTable(box);
     for (std::uint32_t i = 0; i < n; ++i) {
         list.start[i] = static_cast<std::uint32_t>(list.partner.size());
         const Vec3 ri = particles.position[i];
@@ -103,26 +96,28 @@ void buildWithCells(NeighbourList& list, const Particles& particles, const LeesE
         const int iy = std::min(g.n[1] - 1, static_cast<int>(ri.y / g.size[1]));
         const int iz = std::min(g.n[2] - 1, static_cast<int>(ri.z / g.size[2]));
         for (int dz = -1; dz <= 1; ++dz) {
-            int jz = iz + dz;
+            const int zImage = imageOf(iz + dz, g.n[2]);
+            const int jz = iz + dz - zImage * g.n[2];
             // Across a z face the image row is shifted by the Lees-Edwards
             // offset, so four x cells are needed to cover the stencil.
             int xFirst = ix - 1, xCount = 3;
-            if (jz < 0) {
-                jz += g.n[2];
-                xFirst = static_cast<int>(std::floor(ix - 1 + box.offset / g.size[0]));
-                xCount = 4;
-            } else if (jz >= g.n[2]) {
-                jz -= g.n[2];
-                xFirst = static_cast<int>(std::floor(ix - 1 - box.offset / g.size[0]));
+            if (zImage != 0) {
+                // Image zImage of row jz sits at x + zImage * offset.
+                xFirst = static_cast<int>(std::floor(ix - 1 - zImage * box.offset / g.size[0]));
                 xCount = 4;
             }
             for (int dy = -1; dy <= 1; ++dy) {
-                const int jy = wrapIndex(iy + dy, g.n[1]);
+                const int yImage = imageOf(iy + dy, g.n[1]);
+                const int jy = iy + dy - yImage * g.n[1];
                 for (int cx = 0; cx < xCount; ++cx) {
-                    const int jx = wrapIndex(xFirst + cx, g.n[0]);
+                    // The cell tells the image: no minimum-image search needed.
+                    const int xImage = imageOf(xFirst + cx, g.n[0]);
+                    const int jx = xFirst + cx - xImage * g.n[0];
+                    const int code = imageCode(xImage, yImage, zImage);
+                    const Vec3 shift = images.shift[code];
                     const int c = (jz * g.n[1] + jy) * g.n[0] + jx;
-                    for (std::uint32_t j = list.cellStart[c]; j < list.cellStart[c + 1]; ++j)
-                        if (j > i) addIfNear(list, particles, box, i, j, cut2);
+                    for (std::uint32_t j = std::max(list.cellStart[c], i + 1); j < list.cellStart[c + 1]; ++j)
+                        if (norm2(ri - particles.position[j] - shift) < cut2) addPair(list, i, j, code);
                 }
             }
         }
@@ -136,7 +131,17 @@ void buildAllPairs(NeighbourList& list, const Particles& particles, const LeesEd
     const std::size_t n = particles.size();
     for (std::uint32_t i = 0; i < n; ++i) {
         list.start[i] = static_cast<std::uint32_t>(list.partner.size());
-        for (std::uint32_t j = i + 1; j < n; ++j) addIfNear(list, particles, box, i, j, cut2);
+        const Vec3 ri = particles.position[i];
+        for (std::uint32_t j = i + 1; j < n; ++j) {
+            const Vec3 rj = particles.position[j];
+            int iz;
+            const Vec3 r = separation(box, ri, rj, iz);
+            if (norm2(r) >= cut2) continue;
+            // Recover the x and y image numbers of the minimum image found.
+            const int ix = static_cast<int>(std::floor((ri.x - rj.x - iz * box.offset - r.x) / box.length.x + 0.5));
+            const int iy = static_cast<int>(std::floor((ri.y - rj.y - r.y) / box.length.y + 0.5));
+            addPair(list, i, j, imageCode(ix, iy, iz));
+        }
     }
     list.start[n] = static_cast<std::uint32_t>(list.partner.size());
 }
@@ -204,7 +209,9 @@ void rebuildNeighbourList(Particles& particles, NeighbourList& list,
     else buildAllPairs(list, particles, box);
 
     splitOwners(list, n, std::max(1, nThreads));
-    list.travelled = 0.0;
+    list.maxDisplacement = 0.0;
+    list.affine = 0.0;
+    particles.displacement.assign(n, Vec3{0, 0, 0});
     list.valid = true;
     ++list.builds;
 }

@@ -22,9 +22,13 @@ struct NeighbourList {
     std::vector<std::uint8_t> image; // image code of each pair (see ImageTable)
     std::vector<Vec3> history;      // tangential spring u_t of each listed pair
 
-    // Upper bound on how much any pair separation may have changed since the
-    // last build; the list is rebuilt before it can exceed the skin.
-    double travelled = 0.0;
+    // Rebuild bookkeeping. Since the build, a pair separation has changed by
+    // at most 2 maxDisplacement + affine: maxDisplacement is the largest
+    // displacement of a particle relative to the streaming flow (from the
+    // integrator), affine bounds what the flow itself (shear rate * cutoff *
+    // time) and box compression do to pairs within the cutoff.
+    double maxDisplacement = 0.0;
+    double affine = 0.0;
     bool valid = false;
     std::size_t builds = 0;
     bool usedCells = false;         // false: small box, all-pairs search
@@ -46,21 +50,17 @@ struct NeighbourList {
 
 inline bool needsRebuild(const NeighbourList& list)
 {
-    return !list.valid || list.travelled >= list.skin;
+    return !list.valid || 2.0 * list.maxDisplacement + list.affine >= list.skin;
 }
 
-// Adds one time step's worth of possible pair-separation change: each particle
-// moved by at most maxPeculiarSpeed*dt relative to the streaming flow, and the
-// flow itself shears pairs within the cutoff apart by at most shearRate*cutoff*dt.
-inline double motionBound(double maxPeculiarSpeed, double shearRate, double cutoff, double dt)
+// Separation change of a pair within the cutoff due to the shear flow in dt.
+inline double affineBound(double shearRate, double cutoff, double dt)
 {
-    return (2.0 * maxPeculiarSpeed + std::fabs(shearRate) * cutoff) * dt;
+    return std::fabs(shearRate) * cutoff * dt;
 }
 
-inline void accountMotion(NeighbourList& list, double maxPeculiarSpeed, double shearRate, double dt)
-{
-    list.travelled += motionBound(maxPeculiarSpeed, shearRate, list.cutoff, dt);
-}
+// Forces a rebuild at the next step while keeping the contact history.
+inline void requestRebuild(NeighbourList& list) { list.affine = list.skin; }
 
 void setSkin(NeighbourList& list, double diameter, double skin);
 

@@ -66,7 +66,7 @@ void compressToVolumeFraction(Simulation& sim, const CompressionSettings& settin
         sim.box.length = s * sim.box.length;
         for (Vec3& r : sim.particles.position) r = s * r;
         // Pairs just outside the list may come closer by at most (1/s - 1) cutoff.
-        sim.list.travelled += (1.0 / s - 1.0) * sim.list.cutoff;
+        sim.list.affine += (1.0 / s - 1.0) * sim.list.cutoff;
         phiNow = phiNext;
         step(sim);
         if (progress && k % 1000 == 0) progress(static_cast<double>(k) / total);

@@ -16,6 +16,8 @@ struct Particles {
     std::vector<Vec3> velocity;   // lab-frame velocity (streaming included)
     std::vector<Vec3> omega;      // angular velocity
     std::vector<std::uint32_t> id; // permanent tag: survives sorting by cell
+    std::vector<Vec3> displacement; // relative to the streaming flow since the
+                                    // last neighbour rebuild (rebuild criterion)
 
     double diameter = 1.0;
     double mass = 0.0;
@@ -28,6 +30,7 @@ struct Particles {
         position.assign(n, Vec3{0, 0, 0});
         velocity.assign(n, Vec3{0, 0, 0});
         omega.assign(n, Vec3{0, 0, 0});
+        displacement.assign(n, Vec3{0, 0, 0});
         id.resize(n);
         for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<std::uint32_t>(i);
     }

@@ -21,11 +21,17 @@ Range particleRange(std::size_t n, int thread, int threads)
     return {n * thread / threads, n * (thread + 1) / threads};
 }
 
+double largest(const std::vector<double>& perThread)
+{
+    double m = 0.0;
+    for (double v : perThread) m = std::max(m, v);
+    return m;
+}
+
 void rebuildIfNeeded(Simulation& sim)
 {
-    double maxSpeed = 0.0;
-    for (int t = 0; t < sim.threads; ++t) maxSpeed = std::max(maxSpeed, sim.threadMaxSpeed[t]);
-    accountMotion(sim.list, maxSpeed, sim.box.shearRate, sim.dt);
+    sim.list.maxDisplacement = largest(sim.threadMaxDisplacement);
+    sim.list.affine += affineBound(sim.box.shearRate, sim.list.cutoff, sim.dt);
     if (needsRebuild(sim.list)) rebuildNeighbourList(sim.particles, sim.list, sim.box, sim.threads);
 }
 
@@ -34,7 +40,7 @@ void rebuildIfNeeded(Simulation& sim)
 void firstHalf(Simulation& sim, int t)
 {
     const Range r = particleRange(sim.particles.size(), t, sim.threads);
-    sim.threadMaxSpeed[t] = kickDrift(sim.particles, sim.buffers, sim.box, sim.dt, r.begin, r.end);
+    sim.threadMaxDisplacement[t] = kickDrift(sim.particles, sim.buffers, sim.box, sim.dt, r.begin, r.end);
 }
 
 // springDt: time over which the tangential springs advance (0 re-evaluates
@@ -78,12 +84,12 @@ void setThreads(Simulation& sim, int threads)
 {
     sim.threads = availableThreads(threads);
     sim.buffers.resize(sim.threads, sim.particles.size());
-    sim.threadMaxSpeed.assign(sim.threads, 0.0);
+    sim.threadMaxDisplacement.assign(sim.threads, 0.0);
     sim.threadSums.assign(sim.threads, ContactSums{});
     // The ownership split depends on the thread count: rebuild (keeping the
     // contact history) before the next force evaluation. Callers follow with
     // refreshForces(), since the resized buffers hold no forces.
-    sim.list.travelled = sim.list.skin;
+    requestRebuild(sim.list);
 }
 
 void refreshForces(Simulation& sim)
@@ -104,21 +110,20 @@ void advance(Simulation& sim, std::uint64_t steps, ContactSums* sums)
 #pragma omp parallel num_threads(sim.threads)
         {
             const int t = omp_get_thread_num();
-            // Each thread keeps the same (deterministic) copy of the bound,
-            // so deciding on a rebuild needs no extra synchronisation.
-            double travelled = sim.list.travelled;
+            // Each thread keeps the same (deterministic) copy of the affine
+            // bound, so deciding on a rebuild needs no extra synchronisation.
+            double affine = sim.list.affine;
             for (std::uint64_t s = 0; s < steps; ++s) {
                 const bool measure = sums != nullptr && s + 1 == steps;
                 if (t == 0) sim.box.advance(sim.dt); // nobody reads the offset before the barrier
                 firstHalf(sim, t);
 #pragma omp barrier
-                double maxSpeed = 0.0;
-                for (int u = 0; u < sim.threads; ++u) maxSpeed = std::max(maxSpeed, sim.threadMaxSpeed[u]);
-                travelled += motionBound(maxSpeed, sim.box.shearRate, sim.list.cutoff, sim.dt);
-                if (!sim.list.valid || travelled >= sim.list.skin) {
+                const double maxDisplacement = largest(sim.threadMaxDisplacement);
+                affine += affineBound(sim.box.shearRate, sim.list.cutoff, sim.dt);
+                if (!sim.list.valid || 2.0 * maxDisplacement + affine >= sim.list.skin) {
 #pragma omp single
                     rebuildNeighbourList(sim.particles, sim.list, sim.box, sim.threads);
-                    travelled = 0.0;
+                    affine = 0.0;
                 }
                 forcesOf(sim, t, measure, sim.dt);
 #pragma omp barrier
@@ -126,7 +131,10 @@ void advance(Simulation& sim, std::uint64_t steps, ContactSums* sums)
             }
 #pragma omp barrier
 #pragma omp single
-            sim.list.travelled = travelled;
+            {
+                sim.list.affine = affine;
+                sim.list.maxDisplacement = largest(sim.threadMaxDisplacement);
+            }
         }
         sim.time += sim.dt * static_cast<double>(steps);
         sim.steps += steps;

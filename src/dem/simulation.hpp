@@ -25,7 +25,7 @@ struct Simulation {
     int threads = 1;
 
     // Per-thread scratch (sized once by setThreads).
-    std::vector<double> threadMaxSpeed;
+    std::vector<double> threadMaxDisplacement;
     std::vector<ContactSums> threadSums;
 };
 

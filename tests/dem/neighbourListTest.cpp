@@ -109,7 +109,7 @@ std::vector<double> virialSeries(Simulation& sim, int steps, bool rebuildEverySt
 {
     std::vector<double> out;
     for (int k = 0; k < steps; ++k) {
-        if (rebuildEveryStep) sim.list.travelled = sim.list.skin;
+        if (rebuildEveryStep) requestRebuild(sim.list);
         ContactSums sums;
         step(sim, &sums);
         out.push_back(sums.virial(0, 2));
@@ -153,7 +153,7 @@ TEST(NeighbourList, HistoryCarriedAcrossLeesEdwardsFaces)
         b.particles.velocity[i].x += b.box.shearRate * dz;
         wrapIntoBox(b.box, b.particles.position[i], b.particles.velocity[i]);
     }
-    b.list.travelled = b.list.skin; // force a rebuild (history handed over)
+    requestRebuild(b.list); // history handed over at the rebuild
     const std::vector<double> sa = virialSeries(a, 400, false);
     const std::vector<double> sb = virialSeries(b, 400, false);
     EXPECT_LT(maxRelativeDifference(sa, sb), 1e-6);
