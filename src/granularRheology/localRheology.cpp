@@ -5,6 +5,7 @@
 #include "stressRatioLaw.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace granular
 {
@@ -41,6 +42,23 @@ double kinematicViscosity(double shearRate, double pressure, double bulkDensity,
     const double stress = eta * p;
     if (stress >= r.nuMax * bulkDensity * gammaDot) return r.nuMax;
     return std::max(stress / (bulkDensity * gammaDot), r.nuMin);
+}
+
+double shearRateAtViscosityCap(double pressure, double bulkDensity, const Material& material,
+                               const ModelConstants& c, const Regularisation& r)
+{
+    if (!(pressure > 0.0)) return 0.0;
+    double gammaDot = c.etaS * pressure / (bulkDensity * r.nuMax);
+    for (int iteration = 0; iteration < 50; ++iteration)
+    {
+        const double eta = std::max(stressRatio(inertialNumber(gammaDot, pressure, material),
+                                                dimensionlessShearRate(gammaDot, material), c), 0.0);
+        const double next = eta * pressure / (bulkDensity * r.nuMax);
+        const bool converged = std::fabs(next - gammaDot) <= 1e-14 * gammaDot;
+        gammaDot = next;
+        if (converged) break;
+    }
+    return gammaDot;
 }
 
 }  // namespace granular

@@ -39,6 +39,13 @@ void validate(const Regularisation& regularisation);
 double kinematicViscosity(double shearRate, double pressure, double bulkDensity, const Material& material,
                           const ModelConstants& constants, const Regularisation& regularisation);
 
+// The shear rate at which the viscosity reaches the cap nuMax at pressure p:
+// below it the regularised material is Newtonian. (Solves
+// eta(gammaDot) p / (rho gammaDot) = nuMax by fixed-point iteration; eta
+// varies slowly with gammaDot there.) 0 for p <= 0.
+double shearRateAtViscosityCap(double pressure, double bulkDensity, const Material& material,
+                               const ModelConstants& constants, const Regularisation& regularisation);
+
 }  // namespace granular
 
 #endif

@@ -71,6 +71,20 @@ TEST(LocalRheology, StateInfersTheSolidFraction)
     EXPECT_EQ(s.regime, Regime::inertial);
 }
 
+TEST(LocalRheology, ViscosityCapIsReachedAtItsShearRate)
+{
+    for (double p : {10.0, 1e3, 1e5})
+    {
+        const double cap = shearRateAtViscosityCap(p, 1500.0, glassBeads, mu05, regularisation);
+        ASSERT_GT(cap, regularisation.gammaDotMin);
+        EXPECT_EQ(kinematicViscosity(0.999 * cap, p, 1500.0, glassBeads, mu05, regularisation), regularisation.nuMax);
+        EXPECT_LT(kinematicViscosity(1.001 * cap, p, 1500.0, glassBeads, mu05, regularisation), regularisation.nuMax);
+        EXPECT_NEAR(kinematicViscosity(1.000001 * cap, p, 1500.0, glassBeads, mu05, regularisation),
+                    regularisation.nuMax, 1e-5 * regularisation.nuMax);
+    }
+    EXPECT_EQ(shearRateAtViscosityCap(0.0, 1500.0, glassBeads, mu05, regularisation), 0.0);
+}
+
 TEST(LocalRheology, RejectsInvalidRegularisation)
 {
     EXPECT_THROW(validate(Regularisation{0.0, 0.0, 1.0}), InvalidParameter);

@@ -224,7 +224,19 @@ void Foam::viscosityModels::ChialvoSunSundaresan::reportLaw() const
     }
     Info<< "    regularisation: gammaDot >= " << regularisation_.gammaDotMin
         << " 1/s, " << regularisation_.nuMin << " <= nu <= "
-        << regularisation_.nuMax << " m2/s" << nl << endl;
+        << regularisation_.nuMax << " m2/s" << nl
+        << "    nuMax makes the material Newtonian below I_cap(p) (ill posed"
+        << " between I_cap and " << wellPosed.lower << "):" << nl;
+    for (const scalar p : {1.0, 1e1, 1e2, 1e3, 1e4, 1e5})
+    {
+        const scalar gammaDotCap = granular::shearRateAtViscosityCap
+        (
+            p, rho_, material_, c, regularisation_
+        );
+        Info<< "        p " << p << " Pa: I_cap "
+            << granular::inertialNumber(gammaDotCap, p, material_) << nl;
+    }
+    Info<< endl;
 }
 
 
