@@ -4,6 +4,7 @@ set(caseTests
     shearCellTutorial   # tutorial within 2 % of the law's profile
     invalidEntries      # bad coefficients stop with an error naming the entry
     interFoamPileAtRest # the model as a phase of interFoam: pile at rest under air
+    interFoamColumnCollapse # a tall column released at t = 0
     chuteTutorial       # Bagnold profile within 3 % of the surface velocity
 )
 foreach(name ${caseTests})
