@@ -26,6 +26,17 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 
 enable_testing()
 
+# Add every immediate subfolder of the current folder that has a CMakeLists.txt
+# (one tool per folder in applications/, one suite per folder in tests/).
+function(add_all_subdirectories)
+    file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *)
+    foreach(child ${children})
+        if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${child}/CMakeLists.txt)
+            add_subdirectory(${child})
+        endif()
+    endforeach()
+endfunction()
+
 add_subdirectory(src)
 add_subdirectory(applications)
 add_subdirectory(tests)
