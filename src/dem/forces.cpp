@@ -21,6 +21,7 @@ struct PairData {
     const std::uint32_t* partner;
     const std::uint8_t* image;
     Vec3* history;
+    std::uint8_t* springSet;
     Vec3* force;
     Vec3* torque;
     ImageTable images;
@@ -72,7 +73,8 @@ void pairLoop(const Particles& particles, NeighbourList& list, const LeesEdwards
               std::uint32_t ownerBegin, std::uint32_t ownerEnd, ContactBatch& batch, ContactSums* sums)
 {
     const PairData d{particles.position.data(), particles.velocity.data(), particles.omega.data(),
-                     list.partner.data(), list.image.data(), list.history.data(), force, torque,
+                     list.partner.data(), list.image.data(), list.history.data(), list.springSet.data(),
+                     force, torque,
                      imageTable(box)};
     const std::uint32_t* start = list.start.data();
     const double contact2 = contact.diameter * contact.diameter;
@@ -103,9 +105,10 @@ void pairLoop(const Particles& particles, NeighbourList& list, const LeesEdwards
                 batch.r2[m] = r2;
                 m += touch;
                 // Separated pairs forget their spring (history starts anew at
-                // the next touch, as in LAMMPS' gran/*/history).
-                const double keep = touch ? 1.0 : 0.0;
-                d.history[k] = keep * d.history[k];
+                // the next touch, as in LAMMPS' gran/*/history). Contacts
+                // last many steps, so this branch is rarely taken.
+                if (!touch && d.springSet[k]) d.history[k] = Vec3{0, 0, 0};
+                d.springSet[k] = touch;
             }
             batch.count = m;
             if (batch.count > ContactBatch::capacity - rowChunk) flush();

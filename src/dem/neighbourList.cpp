@@ -77,7 +77,9 @@ void addPair(NeighbourList& list, std::uint32_t i, std::uint32_t j, int code)
 {
     list.partner.push_back(j);
     list.image.push_back(static_cast<std::uint8_t>(code));
-    list.history.push_back(oldHistory(list, i, j));
+    const Vec3 h = oldHistory(list, i, j);
+    list.history.push_back(h);
+    list.springSet.push_back(norm2(h) > 0.0 ? 1 : 0);
 }
 
 // Floor division for the image number of a wrapped cell index.
@@ -205,6 +207,7 @@ void rebuildNeighbourList(Particles& particles, NeighbourList& list,
     list.partner.clear();
     list.image.clear();
     list.history.clear();
+    list.springSet.clear();
     if (list.usedCells) buildWithCells(list, particles, box, g);
     else buildAllPairs(list, particles, box);
 

@@ -21,6 +21,9 @@ struct NeighbourList {
     std::vector<std::uint32_t> partner;
     std::vector<std::uint8_t> image; // image code of each pair (see ImageTable)
     std::vector<Vec3> history;      // tangential spring u_t of each listed pair
+    // 1 where history may be non-zero: the pair loop clears a spring only
+    // when its pair stops touching, instead of rewriting every spring.
+    std::vector<std::uint8_t> springSet;
 
     // Rebuild bookkeeping. Since the build, a pair separation has changed by
     // at most 2 maxDisplacement + affine: maxDisplacement is the largest
