@@ -6,6 +6,7 @@ set(caseTests
     interFoamPileAtRest # the model as a phase of interFoam: pile at rest under air
     interFoamColumnCollapse # a tall column released at t = 0
     chuteTutorial       # Bagnold profile within 3 % of the surface velocity
+    nonNewtonianIcoFoamCouette # transient single-phase solver, uniform p: tau = eta(I) p
 )
 foreach(name ${caseTests})
     add_test(NAME openfoam.${name}
