@@ -1,6 +1,8 @@
 // granularSweep: runs a grid or list of steady simple-shear states through
 // granularShear, several at once, into one results table for granularFit.
 
+#include "lammpsIngest.hpp"
+#include "resultsTable.hpp"
 #include "sweep.hpp"
 
 #include <CLI/CLI.hpp>
@@ -36,6 +38,8 @@ int main(int argc, char** argv)
     settings.resultsPath = "results.csv";
     settings.engine.executable = defaultEngine();
     bool dryRun = false;
+    std::vector<std::string> lammpsLogs;
+    double lammpsTransient = 1.0;
 
     CLI::App app{"granularSweep: runs every combination of --mu x --phi x --shear-rate (or the states of --states)\n"
                  "through granularShear, --jobs at a time, appending each finished state as one row to the results\n"
@@ -62,11 +66,35 @@ int main(int argc, char** argv)
     app.add_option("--engine-args", settings.engine.extraArguments,
                    "further granularShear arguments, passed unchanged (not part of the state key), "
                    "e.g. --engine-args=--transient,2")->delimiter(',');
+    app.add_option("--ingest-lammps", lammpsLogs, "instead of running: append the states of these LAMMPS logs of "
+                                                  "validation/lammps/in.shear (and their series files) to --output")
+        ->check(CLI::ExistingFile);
+    app.add_option("--lammps-transient", lammpsTransient, "strain discarded at the start of each LAMMPS series")
+        ->capture_default_str();
     app.add_flag("--dry-run", dryRun, "print the engine command lines of the states still to run, run nothing");
     CLI11_PARSE(app, argc, argv);
 
     try
     {
+        if (!lammpsLogs.empty())
+        {
+            ResultsTable table(settings.resultsPath);
+            int added = 0;
+            for (const std::string& log : lammpsLogs)
+            {
+                const granular::fit::StateRow row = ingestLammpsLog(log, lammpsTransient);
+                if (table.finished(rowKey(row)))
+                {
+                    std::cerr << "granularSweep: " << log << ": state already in " << settings.resultsPath << ", skipped\n";
+                    continue;
+                }
+                table.append(row);
+                ++added;
+            }
+            std::cerr << "granularSweep: ingested " << added << " of " << lammpsLogs.size() << " LAMMPS runs into "
+                      << settings.resultsPath << "\n";
+            return 0;
+        }
         if (!phiRange.empty()) for (double p : linearRange(phiRange, "--phi-range")) phis.push_back(p);
         if (!rateRange.empty()) for (double r : logRange(rateRange, "--rate-range")) rates.push_back(r);
         std::vector<SweepState> plan;

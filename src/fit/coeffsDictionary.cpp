@@ -10,40 +10,19 @@
 namespace granular::fit
 {
 
-const std::vector<ConstantEntry>& constantEntries()
-{
-    static const std::vector<ConstantEntry> entries = {
-        {"phiC", &ModelConstants::phiC},
-        {"etaS", &ModelConstants::etaS},
-        {"alphaQS", &ModelConstants::alphaQS},
-        {"alphaInert", &ModelConstants::alphaInert},
-        {"alphaInt", &ModelConstants::alphaInt},
-        {"I0", &ModelConstants::I0},
-        {"alpha1", &ModelConstants::alpha1},
-        {"beta1", &ModelConstants::beta1},
-        {"gammaHat0", &ModelConstants::gammaHat0},
-        {"alpha2", &ModelConstants::alpha2},
-        {"beta2", &ModelConstants::beta2},
-        {"exponentQS", &ModelConstants::exponentQS},
-        {"exponentInt", &ModelConstants::exponentInt},
-        {"exponentInert", &ModelConstants::exponentInert},
-    };
-    return entries;
-}
-
 void writeCoeffsDictionary(std::ostream& out, const ModelConstants& values, const ModelConstants& errors,
                            const std::vector<std::string>& headerLines)
 {
     for (const std::string& line : headerLines) out << "// " << line << "\n";
     out << "// Standard errors (1 sigma, from the Jacobian of the fit) follow each entry; 'fixed' = not fitted.\n\n";
-    for (const ConstantEntry& e : constantEntries())
+    for (const char* name : modelConstantNames)
     {
         char line[160];
-        const double error = errors.*e.member;
+        const double error = constantByName(errors, name);
         char comment[48];
         if (std::isfinite(error)) std::snprintf(comment, sizeof comment, "// +- %.3g", error);
         else std::snprintf(comment, sizeof comment, "// fixed");
-        std::snprintf(line, sizeof line, "%-14s %.8g; %s\n", e.name, values.*e.member, comment);
+        std::snprintf(line, sizeof line, "%-14s %.8g; %s\n", name, constantByName(values, name), comment);
         out << line;
     }
 }
@@ -80,16 +59,9 @@ ModelConstants constantsFromDictionary(const std::map<std::string, double>& entr
     }
     for (const auto& [name, value] : entries)
     {
-        bool known = false;
-        for (const ConstantEntry& e : constantEntries())
-        {
-            if (name == e.name)
-            {
-                c.*e.member = value;
-                known = true;
-            }
-        }
-        if (!known) throw FitDataError(sourceName + ": unknown entry '" + name + "' (not a model constant)");
+        double* member = constantByName(c, name.c_str());
+        if (member) *member = value;
+        else throw FitDataError(sourceName + ": unknown entry '" + name + "' (not a model constant)");
     }
     return c;
 }

@@ -19,13 +19,7 @@ namespace granular::fit
 // A header of // comments says where the numbers came from; each line carries
 // its standard error as a comment ("fixed" where the constant was not fitted).
 
-// The entry names with their members, in declaration order.
-struct ConstantEntry
-{
-    const char* name;
-    double ModelConstants::*member;
-};
-const std::vector<ConstantEntry>& constantEntries();
+// The entry names are the core's modelConstantNames (access by constantByName).
 
 void writeCoeffsDictionary(std::ostream& out, const ModelConstants& values, const ModelConstants& standardErrors,
                            const std::vector<std::string>& headerLines);

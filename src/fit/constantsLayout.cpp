@@ -11,11 +11,7 @@ namespace granular::fit
 ModelConstants notFitted()
 {
     ModelConstants c;
-    for (double* v : {&c.phiC, &c.etaS, &c.alphaQS, &c.alphaInert, &c.alphaInt, &c.I0, &c.alpha1, &c.beta1,
-                      &c.gammaHat0, &c.alpha2, &c.beta2, &c.exponentQS, &c.exponentInt, &c.exponentInert})
-    {
-        *v = missing;
-    }
+    for (const char* name : modelConstantNames) *constantByName(c, name) = missing;
     return c;
 }
 

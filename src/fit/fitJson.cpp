@@ -31,9 +31,9 @@ std::vector<double> logGrid(double lower, double upper, int points)
 json constantsJson(const ModelConstants& values, const ModelConstants& errors)
 {
     json j;
-    for (const ConstantEntry& e : constantEntries())
+    for (const char* name : modelConstantNames)
     {
-        j[e.name] = {{"value", number(values.*e.member)}, {"standardError", number(errors.*e.member)}};
+        j[name] = {{"value", number(constantByName(values, name))}, {"standardError", number(constantByName(errors, name))}};
     }
     return j;
 }

@@ -88,12 +88,12 @@ void writeMarkdownReport(std::ostream& out, const RheologyFit& fit, double repor
     const ModelConstants paper = tableII(0.5);  // the mu-independent entries are the same for every mu
     const FrictionFit& first = fit.byFriction.front();
     out << "\nmu-independent (shared by all frictions):\n\n| constant | fitted | paper |\n|---|---|---|\n";
-    for (const ConstantEntry& e : constantEntries())
+    for (const char* name : modelConstantNames)
     {
-        const std::string name = e.name;
-        if (name == "phiC" || name == "etaS" || name == "alphaQS") continue;
-        out << "| " << name << " | " << withError(first.constants.*e.member, first.errors.*e.member) << " | "
-            << formatted(paper.*e.member) << " |\n";
+        const std::string entry = name;
+        if (entry == "phiC" || entry == "etaS" || entry == "alphaQS") continue;
+        out << "| " << entry << " | " << withError(constantByName(first.constants, name), constantByName(first.errors, name))
+            << " | " << formatted(constantByName(paper, name)) << " |\n";
     }
 
     out << "\n## Fit statistics\n\n| fit | points | parameters | residual s.d. | converged (iterations) |\n|---|---|---|---|---|\n"

@@ -36,6 +36,17 @@ fs::path freshDirectory(const std::string& name)
     return dir;
 }
 
+// Synthetic states for mu = 0.1 and 0.5 as a results table.
+void writeSyntheticTable(const fs::path& path)
+{
+    std::ofstream csv(path);
+    csv << resultsHeader();
+    for (double mu : {0.1, 0.5})
+    {
+        for (const StateRow& row : test::syntheticStates(mu, tableII(mu)).rows) csv << formatResultsRow(row);
+    }
+}
+
 int run(const std::string& command)
 {
     return std::system((command + " 2>/dev/null").c_str());
@@ -45,14 +56,7 @@ int run(const std::string& command)
 TEST(GranularFitCli, WritesADictionaryTheParserAcceptsAndAReport)
 {
     const fs::path dir = freshDirectory("granularFitCli");
-    {
-        std::ofstream csv(dir / "results.csv");
-        csv << resultsHeader();
-        for (double mu : {0.1, 0.5})
-        {
-            for (const StateRow& row : test::syntheticStates(mu, tableII(mu)).rows) csv << formatResultsRow(row);
-        }
-    }
+    writeSyntheticTable(dir / "results.csv");
     ASSERT_EQ(run(std::string(GRANULAR_FIT_EXE) + " " + (dir / "results.csv").string() + " --no-plots --mu 0.5 -o "
                   + (dir / "out").string()),
               0);
@@ -78,14 +82,7 @@ TEST(GranularFitCli, WritesADictionaryTheParserAcceptsAndAReport)
 TEST(GranularFitCli, SeveralFrictionsWithoutMuIsAnErrorThatSaysSo)
 {
     const fs::path dir = freshDirectory("granularFitCliMu");
-    {
-        std::ofstream csv(dir / "results.csv");
-        csv << resultsHeader();
-        for (double mu : {0.1, 0.5})
-        {
-            for (const StateRow& row : test::syntheticStates(mu, tableII(mu)).rows) csv << formatResultsRow(row);
-        }
-    }
+    writeSyntheticTable(dir / "results.csv");
     const std::string command = std::string(GRANULAR_FIT_EXE) + " " + (dir / "results.csv").string() + " --no-plots -o "
                                 + (dir / "out").string() + " 2>" + (dir / "err").string();
     EXPECT_NE(std::system(command.c_str()), 0);

@@ -1,6 +1,7 @@
 // granularSweep's resume/skip logic against a fake engine: a shell script with
 // granularShear's command line that writes a summary JSON of the same shape.
 #include "resultsCsv.hpp"
+#include "lammpsIngest.hpp"
 #include "resultsTable.hpp"
 #include "sweep.hpp"
 
@@ -241,4 +242,72 @@ TEST(GranularSweep, RangesAndGrids)
     EXPECT_THROW(linearRange("0.55:0.60", "--phi-range"), std::invalid_argument);
     EXPECT_THROW(logRange("0:1:3", "--rate-range"), std::invalid_argument);
     EXPECT_EQ(gridStates(SweepState{}, {0.1, 0.5}, phi, rate).size(), 48u);
+}
+
+namespace
+{
+// A log as LAMMPS writes it for validation/lammps/in.shear (commands echoed
+// with the variables substituted), 1000 atoms in a 10^3 box.
+const char* const lammpsLog = R"LOG(LAMMPS (2 Aug 2023 - Update 3)
+units           lj
+read_data       state.data
+  triclinic box = (0.0000000 0.0000000 0.0000000) to (10 10 10) with tilt (0.0000000 0.0000000 0.0000000)
+  1000 atoms
+pair_style      gran/hooke/history ${kn} ${kt} ${gn} 0.0 ${mu} 0
+pair_style      gran/hooke/history 1 ${kt} ${gn} 0.0 ${mu} 0
+pair_style      gran/hooke/history 1 0.2857142857 0.8 0.0 0.5 0
+timestep        0.03
+fix             shear all deform 1 xz erate 0.001 remap v flip yes
+fix             series all ave/time 10 1 10 c_pdef[1] c_pdef[2] c_pdef[3] c_pdef[5] v_Z file ${out}
+fix             series all ave/time 10 1 10 c_pdef[1] c_pdef[2] c_pdef[3] c_pdef[5] v_Z file series.txt
+run             40000
+Loop time of 123.5 on 2 procs for 40000 steps with 1000 atoms
+)LOG";
+}  // namespace
+
+TEST(LammpsIngest, LogAndSeriesGiveAResultsRow)
+{
+    std::istringstream log(lammpsLog);
+    const LammpsRun run = parseLammpsLog(log, "log.lammps");
+    EXPECT_EQ(run.atoms, 1000);
+    EXPECT_EQ(run.seriesFile, "series.txt");
+    EXPECT_EQ(run.contact, "hooke");
+
+    // Strain 1.2 in all; the first 0.2 (a transient with other values) is dropped.
+    std::ostringstream series;
+    series << "# Time-averaged data for fix series\n# TimeStep c_pdef[1] c_pdef[2] c_pdef[3] c_pdef[5] v_Z\n";
+    for (int step = 10; step <= 40000; step += 10)
+    {
+        const bool transient = step * 0.03 * 0.001 < 0.2;
+        const double wobble = (step / 10) % 2 ? 1e-4 : -1e-4;
+        const double p = transient ? 5e-3 : 1e-3 + wobble;
+        series << step << " " << p + 1e-4 << " " << p << " " << p - 1e-4 << " " << -0.4 * p << " " << (transient ? 3.0 : 4.2) << "\n";
+    }
+    std::istringstream in(series.str());
+    const fit::StateRow row = lammpsRow(run, in, "series.txt", 0.2);
+    EXPECT_NEAR(row.phi, 1000 * M_PI / 6 / 1000, 1e-12);
+    EXPECT_DOUBLE_EQ(row.gammaHat, 1e-3);
+    EXPECT_DOUBLE_EQ(row.mu, 0.5);
+    EXPECT_NEAR(row.strain, 1.2, 1e-12);
+    EXPECT_NEAR(row.pHat, 1e-3, 1e-9);
+    EXPECT_NEAR(row.eta, 0.4, 1e-9) << "tau = |Pxz|";
+    EXPECT_NEAR(row.Z, 4.2, 1e-12);
+    EXPECT_NEAR(row.sigmaPOverP, 0.1, 1e-3);
+    // gamma_n = 0.8 with k_n = 1, m_eff = pi/12: e = exp(-0.8 pi / sqrt(48/pi - 0.64)), evaluated independently.
+    EXPECT_NEAR(row.restitution, 0.518466, 1e-5);
+    EXPECT_EQ(row.version, "LAMMPS (2 Aug 2023 - Update 3)");
+}
+
+TEST(LammpsIngest, MissingCommandIsNamed)
+{
+    std::istringstream log("LAMMPS (x)\ntimestep 0.03\n");
+    try
+    {
+        parseLammpsLog(log, "log.lammps");
+        FAIL();
+    }
+    catch (const std::runtime_error& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("log.lammps: no 'pair_style gran/...' line"), std::string::npos) << e.what();
+    }
 }

@@ -56,9 +56,10 @@ TEST(CoeffsDictionary, RoundTripGivesTheNumbersBack)
     const auto entries = parseCoeffsDictionary(in, "granularRheologyCoeffs");
     EXPECT_EQ(entries.size(), 14u);
     const ModelConstants back = constantsFromDictionary(entries, "granularRheologyCoeffs");
-    for (const ConstantEntry& e : constantEntries())
+    for (const char* name : modelConstantNames)
     {
-        EXPECT_NEAR(back.*e.member, values.*e.member, 1e-8 * std::fabs(values.*e.member)) << e.name;
+        const double v = constantByName(values, name);
+        EXPECT_NEAR(constantByName(back, name), v, 1e-8 * std::fabs(v)) << name;
     }
 }
 
