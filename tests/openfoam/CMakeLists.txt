@@ -7,6 +7,7 @@ set(caseTests
     interFoamColumnCollapse # a tall column released at t = 0
     chuteTutorial       # Bagnold profile within 3 % of the surface velocity
     nonNewtonianIcoFoamCouette # transient single-phase solver, uniform p: tau = eta(I) p
+    siloTutorial        # steady discharge rate, independent of the fill height
 )
 foreach(name ${caseTests})
     add_test(NAME openfoam.${name}
