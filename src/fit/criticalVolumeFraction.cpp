@@ -121,18 +121,13 @@ SeparatrixEstimate separatrixPhiC(const DataSet& oneFriction, const ModelConstan
         if (phi < phiC0) alphaInert0.push_back(low.pHat * std::pow(phiC0 - phi, fixed.exponentInert) / (low.gammaHat * low.gammaHat));
     }
 
-    LeastSquaresProblem problem;
-    problem.names = {"phiC", "alphaQS", "alphaInert", "alphaInt"};
-    problem.initial.resize(4);
-    problem.initial << phiC0, alphaQS0.empty() ? fixed.alphaQS : median(alphaQS0),
-        alphaInert0.empty() ? fixed.alphaInert : median(alphaInert0), fixed.alphaInt;
-    problem.positive = {true, true, true, true};
-    problem.residuals = [&](const Eigen::VectorXd& x) {
+    // ln pHat - ln blendedPressure with x = (alphaQS, alphaInert, alphaInt) and phiC.
+    auto residuals = [&](double phiC, const Eigen::VectorXd& x) {
         ModelConstants c = fixed;
-        c.phiC = x[0];
-        c.alphaQS = x[1];
-        c.alphaInert = x[2];
-        c.alphaInt = x[3];
+        c.phiC = phiC;
+        c.alphaQS = x[0];
+        c.alphaInert = x[1];
+        c.alphaInt = x[2];
         Eigen::VectorXd r(data.rows.size());
         for (std::size_t i = 0; i < data.rows.size(); ++i)
         {
@@ -141,9 +136,74 @@ SeparatrixEstimate separatrixPhiC(const DataSet& oneFriction, const ModelConstan
         }
         return r;
     };
-    estimate.fit = levenbergMarquardt(problem);
+    auto fullFit = [&](double phiC, const Eigen::Vector3d& start) {
+        LeastSquaresProblem problem;
+        problem.names = {"phiC", "alphaQS", "alphaInert", "alphaInt"};
+        problem.initial.resize(4);
+        problem.initial << phiC, start;
+        problem.positive = {true, true, true, true};
+        problem.residuals = [&](const Eigen::VectorXd& x) { return residuals(x[0], x.tail<3>()); };
+        return levenbergMarquardt(problem);
+    };
+    const Eigen::Vector3d start(alphaQS0.empty() ? fixed.alphaQS : median(alphaQS0),
+                                alphaInert0.empty() ? fixed.alphaInert : median(alphaInert0), fixed.alphaInt);
+    estimate.fit = fullFit(phiC0, start);
+
+    // Profile of the residual sum of squares over phiC (the other three refitted):
+    // pQS ~ (phi - phiC)^(2/3) has an infinite slope at every measured phi, so the
+    // cost has cusps there; the Jacobian error is not trustworthy near one and the
+    // local minimum LM finds need not be the global one.
+    const double lower = estimate.highestInertialPhi - 0.01, upper = estimate.lowestQuasiStaticPhi + 0.01;
+    const int points = std::max(2, static_cast<int>((upper - lower) / 5e-5));
+    std::vector<double> grid, cost;
+    Eigen::Vector3d warm = estimate.fit.values.tail<3>();
+    for (int k = 0; k <= points; ++k)
+    {
+        const double phiC = lower + (upper - lower) * k / points;
+        LeastSquaresProblem profile;
+        profile.names = {"alphaQS", "alphaInert", "alphaInt"};
+        profile.initial = warm;
+        profile.positive = {true, true, true};
+        profile.residuals = [&](const Eigen::VectorXd& x) { return residuals(phiC, x); };
+        try
+        {
+            const LeastSquaresResult r = levenbergMarquardt(profile);
+            warm = r.values;
+            grid.push_back(phiC);
+            cost.push_back(r.residualSumOfSquares);
+        }
+        catch (const FitDataError&)
+        {
+        }
+    }
+    if (!grid.empty())
+    {
+        const std::size_t best = std::min_element(cost.begin(), cost.end()) - cost.begin();
+        if (cost[best] < estimate.fit.residualSumOfSquares * (1.0 - 1e-9))
+        {
+            estimate.fit = fullFit(grid[best], estimate.fit.values.tail<3>());
+        }
+        // Where the cost stays within s^2 of its minimum: the profile-likelihood 1-sigma range.
+        const double threshold = *std::min_element(cost.begin(), cost.end()) + estimate.fit.residualVariance;
+        std::size_t lo = best, hi = best;
+        while (lo > 0 && cost[lo - 1] <= threshold) --lo;
+        while (hi + 1 < cost.size() && cost[hi + 1] <= threshold) ++hi;
+        estimate.profileLower = grid[lo];
+        estimate.profileUpper = grid[hi];
+    }
     estimate.phiC = estimate.fit.value("phiC");
-    estimate.standardError = estimate.fit.standardError("phiC");
+    estimate.standardError = std::max(estimate.fit.standardError("phiC"), 0.5 * (estimate.profileUpper - estimate.profileLower));
+    // On a cusp the curvature says nothing: the data place phiC no finer than
+    // half the distance to the neighbouring isochores.
+    const std::vector<double> phis = distinctValues(data, &StateRow::phi);
+    for (std::size_t i = 0; i < phis.size(); ++i)
+    {
+        if (std::fabs(phis[i] - estimate.phiC) >= 1e-4) continue;
+        estimate.atMeasuredPhi = true;
+        const double below = i > 0 ? phis[i] - phis[i - 1] : phis[i + 1] - phis[i];
+        const double above = i + 1 < phis.size() ? phis[i + 1] - phis[i] : below;
+        estimate.standardError = std::max(estimate.standardError, 0.5 * std::min(below, above));
+    }
     estimate.insideBracket = estimate.phiC >= estimate.highestInertialPhi && estimate.phiC <= estimate.lowestQuasiStaticPhi;
     return estimate;
 }

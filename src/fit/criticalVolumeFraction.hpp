@@ -21,8 +21,14 @@ namespace granular::fit
 // interpolated between the two sides by fitting the blended pressure law
 // (core blendedPressure) with phiC, alphaQS, alphaInert and alphaInt free to
 // ln pHat of the states with gammaHat <= lowRateMax; the exponents are taken
-// from `fixed`. Throws FitDataError for a single volume fraction or no
-// isochore on one side.
+// from `fixed`. The cost is then profiled over phiC (step 5e-5 across the
+// bracket +- 0.01, the three coefficients refitted at each): the global minimum
+// is taken, and the standard error is the larger of the Jacobian's and half the
+// range where the cost is within s^2 of its minimum (profile likelihood), since
+// pQS ~ (phi - phiC)^(2/3) puts a cusp into the cost at every measured phi;
+// if the minimum is on such a cusp (within 1e-4 of a measured phi) the error is
+// at least half the distance to the nearer neighbouring isochore.
+// Throws FitDataError for a single volume fraction or no isochore on one side.
 struct SeparatrixEstimate
 {
     double mu = 0.0;
@@ -31,6 +37,9 @@ struct SeparatrixEstimate
     double highestInertialPhi = 0.0;     // the bracket given by the isochores' slopes
     double lowestQuasiStaticPhi = 0.0;
     bool insideBracket = false;          // the fitted phiC lies in the bracket
+    double profileLower = 0.0;           // cost within s^2 of its minimum
+    double profileUpper = 0.0;
+    bool atMeasuredPhi = false;          // within 1e-4 of a measured phi (a cusp of the cost)
     LeastSquaresResult fit;              // phiC, alphaQS, alphaInert, alphaInt
 };
 

@@ -145,7 +145,9 @@ nlohmann::json fitToJson(const RheologyFit& fit, double reportMu, const WellPose
         entry["phiC"] = {{"separatrix", {{"value", f.separatrix.phiC}, {"standardError", f.separatrix.standardError},
                                          {"highestInertialPhi", f.separatrix.highestInertialPhi},
                                          {"lowestQuasiStaticPhi", f.separatrix.lowestQuasiStaticPhi},
-                                         {"insideBracket", f.separatrix.insideBracket}}}};
+                                         {"insideBracket", f.separatrix.insideBracket},
+                                         {"profileRange", {f.separatrix.profileLower, f.separatrix.profileUpper}},
+                                         {"atMeasuredPhi", f.separatrix.atMeasuredPhi}}}};
         if (f.hasPeak)
         {
             entry["phiC"]["fluctuationPeak"] = {{"value", f.peak.phiPeak}, {"standardError", f.peak.standardError},

@@ -62,7 +62,8 @@ void writeMarkdownReport(std::ostream& out, const RheologyFit& fit, double repor
         << "; the bracket is the highest isochore "
            "whose pressure grows faster than gammaHat^1/2 at its two lowest rates and the lowest that grows slower. "
            "Peak: vertex of a parabola through ln(sigma_p/p) near its maximum at the lowest rate (the paper finds it "
-           "slightly below phiC).\n\n"
+           "slightly below phiC). The separatrix error is the larger of the Jacobian's and half the range of phiC over "
+           "which the profiled cost stays within s^2 of its minimum.\n\n"
         << "| mu | phiC separatrix | bracket | phiC from sigma_p/p peak | paper (Table I) | separatrix − paper |\n"
         << "|---|---|---|---|---|---|\n";
     for (const FrictionFit& f : fit.byFriction)
@@ -70,7 +71,8 @@ void writeMarkdownReport(std::ostream& out, const RheologyFit& fit, double repor
         const std::string paper = paperValue(tableIPhiC, f.mu);
         out << "| " << f.mu << " | " << withError(f.separatrix.phiC, f.separatrix.standardError) << " | "
             << formatted(f.separatrix.highestInertialPhi) << " – " << formatted(f.separatrix.lowestQuasiStaticPhi)
-            << (f.separatrix.insideBracket ? "" : " (**fit outside**)") << " | "
+            << (f.separatrix.insideBracket ? "" : " (**fit outside**)")
+            << (f.separatrix.atMeasuredPhi ? " (**at a measured phi**: cusp of the cost)" : "") << " | "
             << (f.hasPeak ? withError(f.peak.phiPeak, f.peak.standardError) + " (gammaHat " + formatted(f.peak.gammaHat, 2) + ")"
                           : "— (" + f.peakProblem + ")")
             << " | " << paper << " | "

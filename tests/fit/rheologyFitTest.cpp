@@ -139,3 +139,16 @@ TEST(RheologyFit, FixedSoftnessFitsOnlyTheHardLaw)
     expectWithinThreeErrors("etaS", f.constants.etaS, f.errors.etaS, 0.382);
     expectWithinThreeErrors("beta1", f.constants.beta1, f.errors.beta1, 1.5);
 }
+
+TEST(RheologyFit, PhiCOnAMeasuredVolumeFractionGetsTheSpacingAsItsError)
+{
+    // An isochore exactly at phiC: the cost has a cusp there, and the fit may sit on it.
+    test::SyntheticDesign design;
+    design.phiOffsets = {-0.04, -0.02, -0.01, -0.005, 0.0, 0.005, 0.01, 0.02};
+    const FrictionFit f = fitRheology(test::syntheticStates(0.5, tableII(0.5), design), {}).friction(0.5);
+    EXPECT_NEAR(f.separatrix.phiC, 0.587, 0.002);
+    EXPECT_GE(f.separatrix.standardError, 0.0025);
+    EXPECT_LE(f.separatrix.profileLower, f.separatrix.phiC);
+    EXPECT_GE(f.separatrix.profileUpper + 5e-5, f.separatrix.phiC) << "within one profile step";
+    EXPECT_TRUE(f.separatrix.atMeasuredPhi) << "this design does put the minimum on the cusp";
+}
