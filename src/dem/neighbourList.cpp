@@ -7,11 +7,6 @@ namespace dem {
 
 namespace {
 
-struct CellGrid {
-    int n[3];
-    double size[3];
-};
-
 CellGrid makeGrid(const LeesEdwardsBox& box, double cutoff)
 {
     CellGrid g;
@@ -73,26 +68,27 @@ Vec3 oldHistory(const NeighbourList& list, std::uint32_t a, std::uint32_t b)
     return Vec3{0, 0, 0};
 }
 
-void addPair(NeighbourList& list, std::uint32_t i, std::uint32_t j, int code)
+void addPair(const NeighbourList& list, NeighbourList::Rows& rows, std::uint32_t i, std::uint32_t j,
+             int code)
 {
-    list.partner.push_back(j);
-    list.image.push_back(static_cast<std::uint8_t>(code));
+    rows.partner.push_back(j);
+    rows.image.push_back(static_cast<std::uint8_t>(code));
     const Vec3 h = oldHistory(list, i, j);
-    list.history.push_back(h);
-    list.springSet.push_back(norm2(h) > 0.0 ? 1 : 0);
+    rows.history.push_back(h);
+    rows.springSet.push_back(norm2(h) > 0.0 ? 1 : 0);
 }
 
 // Floor division for the image number of a wrapped cell index.
 int imageOf(int raw, int n) { return raw >= 0 ? raw / n : -((n - 1 - raw) / n); }
 
-void buildWithCells(NeighbourList& list, const Particles& particles, const LeesEdwardsBox& box,
-                    const CellGrid& g)
+void buildWithCells(const NeighbourList& list, NeighbourList::Rows& rows, const Particles& particles,
+                    const LeesEdwardsBox& box, std::uint32_t begin, std::uint32_t end)
 {
+    const CellGrid& g = list.grid;
     const double cut2 = list.cutoff * list.cutoff;
-    const std::size_t n = particles.size();
     const ImageTable images = imageTable(box);
-    for (std::uint32_t i = 0; i < n; ++i) {
-        list.start[i] = static_cast<std::uint32_t>(list.partner.size());
+    for (std::uint32_t i = begin; i < end; ++i) {
+        rows.start.push_back(static_cast<std::uint32_t>(rows.partner.size()));
         const Vec3 ri = particles.position[i];
         const int ix = std::min(g.n[0] - 1, static_cast<int>(ri.x / g.size[0]));
         const int iy = std::min(g.n[1] - 1, static_cast<int>(ri.y / g.size[1]));
@@ -119,20 +115,20 @@ void buildWithCells(NeighbourList& list, const Particles& particles, const LeesE
                     const Vec3 shift = images.shift[code];
                     const int c = (jz * g.n[1] + jy) * g.n[0] + jx;
                     for (std::uint32_t j = std::max(list.cellStart[c], i + 1); j < list.cellStart[c + 1]; ++j)
-                        if (norm2(ri - particles.position[j] - shift) < cut2) addPair(list, i, j, code);
+                        if (norm2(ri - particles.position[j] - shift) < cut2) addPair(list, rows, i, j, code);
                 }
             }
         }
     }
-    list.start[n] = static_cast<std::uint32_t>(list.partner.size());
 }
 
-void buildAllPairs(NeighbourList& list, const Particles& particles, const LeesEdwardsBox& box)
+void buildAllPairs(const NeighbourList& list, NeighbourList::Rows& rows, const Particles& particles,
+                   const LeesEdwardsBox& box, std::uint32_t begin, std::uint32_t end)
 {
     const double cut2 = list.cutoff * list.cutoff;
-    const std::size_t n = particles.size();
-    for (std::uint32_t i = 0; i < n; ++i) {
-        list.start[i] = static_cast<std::uint32_t>(list.partner.size());
+    const std::uint32_t n = static_cast<std::uint32_t>(particles.size());
+    for (std::uint32_t i = begin; i < end; ++i) {
+        rows.start.push_back(static_cast<std::uint32_t>(rows.partner.size()));
         const Vec3 ri = particles.position[i];
         for (std::uint32_t j = i + 1; j < n; ++j) {
             const Vec3 rj = particles.position[j];
@@ -142,10 +138,9 @@ void buildAllPairs(NeighbourList& list, const Particles& particles, const LeesEd
             // Recover the x and y image numbers of the minimum image found.
             const int ix = static_cast<int>(std::floor((ri.x - rj.x - iz * box.offset - r.x) / box.length.x + 0.5));
             const int iy = static_cast<int>(std::floor((ri.y - rj.y - r.y) / box.length.y + 0.5));
-            addPair(list, i, j, imageCode(ix, iy, iz));
+            addPair(list, rows, i, j, imageCode(ix, iy, iz));
         }
     }
-    list.start[n] = static_cast<std::uint32_t>(list.partner.size());
 }
 
 void splitOwners(NeighbourList& list, std::size_t n, int nThreads)
@@ -167,13 +162,13 @@ void setSkin(NeighbourList& list, double diameter, double skin)
     list.valid = false;
 }
 
-void rebuildNeighbourList(Particles& particles, NeighbourList& list,
-                          LeesEdwardsBox& box, int nThreads)
+void beginRebuild(Particles& particles, NeighbourList& list, LeesEdwardsBox& box, int parts)
 {
     const std::size_t n = particles.size();
     box.wrapOffset();
     for (std::size_t i = 0; i < n; ++i) wrapIntoBox(box, particles.position[i], particles.velocity[i]);
     const CellGrid g = makeGrid(box, list.cutoff);
+    list.grid = g;
     list.usedCells = g.n[0] >= 4 && g.n[1] >= 4 && g.n[2] >= 4;
 
     // Sort by cell with a stable counting sort (deterministic order).
@@ -203,20 +198,88 @@ void rebuildNeighbourList(Particles& particles, NeighbourList& list,
     permute(particles.omega, list.order, list.permuteScratch);
     permute(particles.id, list.order, list.idScratch);
 
-    list.start.assign(n + 1, 0);
+    list.rows.resize(std::max(1, parts));
+    for (NeighbourList::Rows& r : list.rows) {
+        r.start.clear();
+        r.partner.clear();
+        r.image.clear();
+        r.history.clear();
+        r.springSet.clear();
+    }
+}
+
+void buildRows(const Particles& particles, NeighbourList& list, const LeesEdwardsBox& box, int part)
+{
+    const std::size_t n = particles.size();
+    const std::size_t parts = list.rows.size();
+    const auto begin = static_cast<std::uint32_t>(n * part / parts);
+    const auto end = static_cast<std::uint32_t>(n * (part + 1) / parts);
+    NeighbourList::Rows& rows = list.rows[part];
+    if (list.usedCells) buildWithCells(list, rows, particles, box, begin, end);
+    else buildAllPairs(list, rows, particles, box, begin, end);
+}
+
+namespace {
+
+template <class T>
+void append(std::vector<T>& to, const std::vector<T>& from)
+{
+    to.insert(to.end(), from.begin(), from.end());
+}
+
+void resetAfterBuild(Particles& particles, NeighbourList& list)
+{
+    list.maxDisplacement = 0.0;
+    list.affine = 0.0;
+    std::fill(particles.displacement.begin(), particles.displacement.end(), Vec3{0, 0, 0});
+    list.valid = true;
+    ++list.builds;
+}
+
+} // namespace
+
+void finishRebuild(Particles& particles, NeighbourList& list, int nThreads)
+{
+    const std::size_t n = particles.size();
+    if (list.rows.size() == 1) {
+        // One part: take its arrays as they are (the swap keeps both
+        // capacities, so rebuilding still does not allocate).
+        NeighbourList::Rows& r = list.rows[0];
+        list.start.swap(r.start);
+        list.partner.swap(r.partner);
+        list.image.swap(r.image);
+        list.history.swap(r.history);
+        list.springSet.swap(r.springSet);
+        list.start.push_back(static_cast<std::uint32_t>(list.partner.size()));
+        splitOwners(list, n, std::max(1, nThreads));
+        resetAfterBuild(particles, list);
+        return;
+    }
+    list.start.clear();
     list.partner.clear();
     list.image.clear();
     list.history.clear();
     list.springSet.clear();
-    if (list.usedCells) buildWithCells(list, particles, box, g);
-    else buildAllPairs(list, particles, box);
+    for (const NeighbourList::Rows& r : list.rows) {
+        const auto offset = static_cast<std::uint32_t>(list.partner.size());
+        for (std::uint32_t s : r.start) list.start.push_back(s + offset);
+        append(list.partner, r.partner);
+        append(list.image, r.image);
+        append(list.history, r.history);
+        append(list.springSet, r.springSet);
+    }
+    list.start.push_back(static_cast<std::uint32_t>(list.partner.size()));
 
     splitOwners(list, n, std::max(1, nThreads));
-    list.maxDisplacement = 0.0;
-    list.affine = 0.0;
-    particles.displacement.assign(n, Vec3{0, 0, 0});
-    list.valid = true;
-    ++list.builds;
+    resetAfterBuild(particles, list);
+}
+
+void rebuildNeighbourList(Particles& particles, NeighbourList& list,
+                          LeesEdwardsBox& box, int nThreads)
+{
+    beginRebuild(particles, list, box, 1);
+    buildRows(particles, list, box, 0);
+    finishRebuild(particles, list, nThreads);
 }
 
 } // namespace dem

@@ -12,6 +12,11 @@
 
 namespace dem {
 
+struct CellGrid {
+    int n[3] = {1, 1, 1};
+    double size[3] = {1, 1, 1};
+};
+
 struct NeighbourList {
     double skin = 0.3;
     double cutoff = 1.3;            // diameter + skin
@@ -46,6 +51,15 @@ struct NeighbourList {
     };
     std::vector<OldPair> oldPairs;
     std::vector<std::uint32_t> oldStart, cellOf, cellStart, order, newIndex;
+    CellGrid grid;
+    // Rows built by each part of a (possibly threaded) rebuild, concatenated
+    // in order afterwards: the list does not depend on the thread count.
+    struct Rows {
+        std::vector<std::uint32_t> start, partner;
+        std::vector<std::uint8_t> image, springSet;
+        std::vector<Vec3> history;
+    };
+    std::vector<Rows> rows;
     std::vector<Vec3> permuteScratch;
     std::vector<std::uint32_t> idScratch;
     std::vector<OldPair> oldSorted;
@@ -71,5 +85,13 @@ void setSkin(NeighbourList& list, double diameter, double skin);
 // rebuilds the list and carries the contact history over.
 void rebuildNeighbourList(Particles& particles, NeighbourList& list,
                           LeesEdwardsBox& box, int nThreads);
+
+// The same in three phases, so threads can share the pair search:
+// beginRebuild (one thread: wrap, sort, save history; `parts` row blocks),
+// buildRows (each part p in [0, parts), concurrently), finishRebuild (one
+// thread, after all parts: concatenate, split owners among nThreads).
+void beginRebuild(Particles& particles, NeighbourList& list, LeesEdwardsBox& box, int parts);
+void buildRows(const Particles& particles, NeighbourList& list, const LeesEdwardsBox& box, int part);
+void finishRebuild(Particles& particles, NeighbourList& list, int nThreads);
 
 } // namespace dem

@@ -122,7 +122,11 @@ void advance(Simulation& sim, std::uint64_t steps, ContactSums* sums)
                 affine += affineBound(sim.box.shearRate, sim.list.cutoff, sim.dt);
                 if (!sim.list.valid || 2.0 * maxDisplacement + affine >= sim.list.skin) {
 #pragma omp single
-                    rebuildNeighbourList(sim.particles, sim.list, sim.box, sim.threads);
+                    beginRebuild(sim.particles, sim.list, sim.box, sim.threads);
+                    buildRows(sim.particles, sim.list, sim.box, t);
+#pragma omp barrier
+#pragma omp single
+                    finishRebuild(sim.particles, sim.list, sim.threads);
                     affine = 0.0;
                 }
                 forcesOf(sim, t, measure, sim.dt);
