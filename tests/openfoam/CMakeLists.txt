@@ -8,6 +8,7 @@ set(caseTests
     chuteTutorial       # Bagnold profile within 3 % of the surface velocity
     nonNewtonianIcoFoamCouette # transient single-phase solver, uniform p: tau = eta(I) p
     siloTutorial        # steady discharge rate, independent of the fill height
+    shearCellSoftGrains # soft grains: inferred phi straddles phiC, rate-weakening census
 )
 foreach(name ${caseTests})
     add_test(NAME openfoam.${name}

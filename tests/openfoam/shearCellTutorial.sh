@@ -5,3 +5,4 @@
 copyCase "$GRANULAR_PROJECT_DIR/tutorials/shearCell" "$1"
 cd "$1"
 ./Allrun
+
