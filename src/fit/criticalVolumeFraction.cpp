@@ -198,7 +198,7 @@ SeparatrixEstimate separatrixPhiC(const DataSet& oneFriction, const ModelConstan
     const std::vector<double> phis = distinctValues(data, &StateRow::phi);
     for (std::size_t i = 0; i < phis.size(); ++i)
     {
-        if (std::fabs(phis[i] - estimate.phiC) >= 1e-4) continue;
+        if (std::fabs(phis[i] - estimate.phiC) >= 2.5e-4) continue;
         estimate.atMeasuredPhi = true;
         const double below = i > 0 ? phis[i] - phis[i - 1] : phis[i + 1] - phis[i];
         const double above = i + 1 < phis.size() ? phis[i + 1] - phis[i] : below;

@@ -26,7 +26,7 @@ namespace granular::fit
 // is taken, and the standard error is the larger of the Jacobian's and half the
 // range where the cost is within s^2 of its minimum (profile likelihood), since
 // pQS ~ (phi - phiC)^(2/3) puts a cusp into the cost at every measured phi;
-// if the minimum is on such a cusp (within 1e-4 of a measured phi) the error is
+// if the minimum is on such a cusp (within 2.5e-4 of a measured phi) the error is
 // at least half the distance to the nearer neighbouring isochore.
 // Throws FitDataError for a single volume fraction or no isochore on one side.
 struct SeparatrixEstimate
@@ -39,7 +39,7 @@ struct SeparatrixEstimate
     bool insideBracket = false;          // the fitted phiC lies in the bracket
     double profileLower = 0.0;           // cost within s^2 of its minimum
     double profileUpper = 0.0;
-    bool atMeasuredPhi = false;          // within 1e-4 of a measured phi (a cusp of the cost)
+    bool atMeasuredPhi = false;          // within 2.5e-4 of a measured phi (a cusp of the cost)
     LeastSquaresResult fit;              // phiC, alphaQS, alphaInert, alphaInt
 };
 

@@ -44,7 +44,7 @@ if [ "$mode" = quick ]; then
     fitOptions=(--hard-rate-max 1e-3 --fix-softness)
 else
     frictions=(0 0.1 0.3 0.5 1.0)
-    offsets=(-0.04 -0.02 -0.01 -0.005 0 0.005 0.01 0.02)
+    offsets=(-0.04 -0.02 -0.01 -0.005 -0.0025 0 0.0025 0.005 0.01 0.02)
     rates=2e-4,1e-3,1e-2,1e-1
     particles=1000
     strain=4
