@@ -19,7 +19,7 @@ foreach(name ${caseTests})
 endforeach()
 
 # Decomposed on 2 ranks, a short run matches the serial one (1e-6 of max |U|).
-foreach(tutorial_endTime shearCell:50 chute:0.05)
+foreach(tutorial_endTime shearCell:50 chute:0.05 silo:0.02)
     string(REPLACE ":" ";" pair ${tutorial_endTime})
     list(GET pair 0 tutorial)
     list(GET pair 1 endTime)

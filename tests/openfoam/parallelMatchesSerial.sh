@@ -17,6 +17,7 @@ for mode in serial parallel; do
         # one, so loose tolerances alone would separate the runs.
         sed -E -i 's/(tolerance[[:space:]]+)[^;]+;/\11e-14;/g; s/(relTol[[:space:]]+)[^;]+;/\10;/g' system/fvSolution
         restore0Dir > /dev/null
+        [ -x setMeshCounts ] && ./setMeshCounts
         runApplication blockMesh
         [ -f system/setFieldsDict ] && runApplication setFields
         if [ "$mode" = serial ]; then
