@@ -207,19 +207,23 @@ void Foam::viscosityModels::ChialvoSunSundaresan::reportLaw() const
 
     if (c.alpha2 > 0)
     {
-        Info<< "    rate-weakening (ill-posed) below gammaDot* at pressure p:"
-            << nl;
+        Info<< "    rate-weakening (ill-posed: eta falls as gammaDot rises at"
+            << " fixed p) for gammaDot [1/s] in:" << nl;
         for (const scalar p : {1.0, 1e1, 1e2, 1e3, 1e4, 1e5})
         {
             const scalar pHat = granular::dimensionlessPressure(p, material_);
+            Info<< "        p " << p << " Pa:";
             const auto weakening = granular::rateWeakeningIntervals(pHat, c);
-            if (weakening.empty()) continue;
-            Info<< "        p " << p << " Pa: gammaDot* "
-                << granular::shearRateFromInertialNumber
-                   (
-                       weakening.front().upper, p, material_
-                   )
-                << " 1/s" << nl;
+            for (const granular::Interval& i : weakening)
+            {
+                Info<< " ["
+                    << granular::shearRateFromInertialNumber(i.lower, p, material_)
+                    << ", "
+                    << granular::shearRateFromInertialNumber(i.upper, p, material_)
+                    << "]";
+            }
+            Info<< (weakening.empty() ? " none" : "")
+                << "  (searched over 1e-12 < I < 1e3)" << nl;
         }
     }
     Info<< "    regularisation: gammaDot >= " << regularisation_.gammaDotMin
