@@ -33,7 +33,8 @@ struct ForceBuffers {
 };
 
 // Contact sums needed by the measurements (Eq. 2 contact part, Z, overlap).
-struct ContactSums {
+// Cache-line aligned: each thread accumulates its own copy during a step.
+struct alignas(64) ContactSums {
     Tensor3 virial;          // sum over contacts of r_ij F_ij
     std::size_t contacts = 0;
     double overlapSum = 0.0;

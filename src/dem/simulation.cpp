@@ -1,6 +1,7 @@
 #include "simulation.hpp"
 
 #include "integrator.hpp"
+#include "spinBarrier.hpp"
 
 #include <algorithm>
 
@@ -107,6 +108,7 @@ void advance(Simulation& sim, std::uint64_t steps, ContactSums* sums)
         // One parallel region for all the steps and two barriers per step:
         // the second kick of a step and the first of the next touch only the
         // thread's own particles, so they follow each other without a sync.
+        SpinBarrier barrier(sim.threads);
 #pragma omp parallel num_threads(sim.threads)
         {
             const int t = omp_get_thread_num();
@@ -117,25 +119,24 @@ void advance(Simulation& sim, std::uint64_t steps, ContactSums* sums)
                 const bool measure = sums != nullptr && s + 1 == steps;
                 if (t == 0) sim.box.advance(sim.dt); // nobody reads the offset before the barrier
                 firstHalf(sim, t);
-#pragma omp barrier
+                barrier.wait();
                 const double maxDisplacement = largest(sim.threadMaxDisplacement);
                 affine += affineBound(sim.box.shearRate, sim.list.cutoff, sim.dt);
                 if (!sim.list.valid || 2.0 * maxDisplacement + affine >= sim.list.skin) {
-#pragma omp single
-                    beginRebuild(sim.particles, sim.list, sim.box, sim.threads);
+                    if (t == 0) beginRebuild(sim.particles, sim.list, sim.box, sim.threads);
+                    barrier.wait();
                     buildRows(sim.particles, sim.list, sim.box, t);
-#pragma omp barrier
-#pragma omp single
-                    finishRebuild(sim.particles, sim.list, sim.threads);
+                    barrier.wait();
+                    if (t == 0) finishRebuild(sim.particles, sim.list, sim.threads);
+                    barrier.wait();
                     affine = 0.0;
                 }
                 forcesOf(sim, t, measure, sim.dt);
-#pragma omp barrier
+                barrier.wait();
                 secondHalf(sim, t);
             }
-#pragma omp barrier
-#pragma omp single
-            {
+            barrier.wait();
+            if (t == 0) {
                 sim.list.affine = affine;
                 sim.list.maxDisplacement = largest(sim.threadMaxDisplacement);
             }
