@@ -9,22 +9,26 @@ double kickDrift(Particles& particles, ForceBuffers& buffers, const LeesEdwardsB
 {
     const double kv = 0.5 * dt / particles.mass;
     const double kw = 0.5 * dt / particles.inertia;
-    Vec3* f = buffers.force[0].data();
-    Vec3* t = buffers.torque[0].data();
-    Vec3* x = particles.position.data();
-    Vec3* v = particles.velocity.data();
-    Vec3* w = particles.omega.data();
-    Vec3* d = particles.displacement.data();
-    double max2 = 0.0;
+    const double rate = box.shearRate;
+    // Distinct arrays (restrict) and no reduction in the update loop let the
+    // compiler vectorise it; the maximum is a second, cheap pass.
+    Vec3* __restrict f = buffers.force[0].data();
+    Vec3* __restrict t = buffers.torque[0].data();
+    Vec3* __restrict x = particles.position.data();
+    Vec3* __restrict v = particles.velocity.data();
+    Vec3* __restrict w = particles.omega.data();
+    Vec3* __restrict d = particles.displacement.data();
     for (std::size_t i = begin; i < end; ++i) {
         v[i] += kv * f[i];
         w[i] += kw * t[i];
         f[i] = Vec3{0, 0, 0}; // ready for the next force evaluation
         t[i] = Vec3{0, 0, 0};
-        d[i] += dt * (v[i] - streamingVelocity(box, x[i].z));
-        max2 = std::max(max2, norm2(d[i]));
+        // Displacement relative to the streaming flow u_x = rate * z.
+        d[i] += dt * Vec3{v[i].x - rate * x[i].z, v[i].y, v[i].z};
         x[i] += dt * v[i];
     }
+    double max2 = 0.0;
+    for (std::size_t i = begin; i < end; ++i) max2 = std::max(max2, norm2(d[i]));
     return std::sqrt(max2);
 }
 
