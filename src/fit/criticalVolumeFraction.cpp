@@ -266,6 +266,13 @@ FluctuationPeakEstimate fluctuationPeakPhiC(const DataSet& oneFriction)
         estimate.gammaHat = rate;
         estimate.points = last - first + 1;
         estimate.phiPeak = centre - b / (2.0 * c);
+        if (estimate.phiPeak < phi[first] || estimate.phiPeak > phi[last])
+        {
+            std::ostringstream os;
+            os << where << "the fitted parabola's vertex (phi = " << estimate.phiPeak << ") lies outside the states around the "
+               << "maximum (phi = " << phi[first] << " .. " << phi[last] << ", gammaHat = " << rate << "): no resolved peak";
+            throw FitDataError(os.str());
+        }
         // Gradient of the vertex -b/(2c) with respect to (a, b, c).
         const Eigen::Vector3d gradient(0.0, -1.0 / (2.0 * c), b / (2.0 * c * c));
         estimate.standardError = std::sqrt(gradient.dot(fit.covariance * gradient));

@@ -51,8 +51,8 @@ SeparatrixEstimate separatrixPhiC(const DataSet& oneFriction, const ModelConstan
 // parabola in phi through the largest value and up to two neighbours on each
 // side; the peak is its vertex, with the error propagated from the parabola's
 // covariance. Throws FitDataError if sigma_p/p is not measured, if there are
-// fewer than four volume fractions, or if the maximum is at an end of the phi
-// range (no interior peak).
+// fewer than four volume fractions, if the maximum is at an end of the phi
+// range (no interior peak), or if the vertex falls outside the states used.
 struct FluctuationPeakEstimate
 {
     double mu = 0.0;

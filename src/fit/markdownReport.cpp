@@ -71,7 +71,8 @@ void writeMarkdownReport(std::ostream& out, const RheologyFit& fit, double repor
         const std::string paper = paperValue(tableIPhiC, f.mu);
         out << "| " << f.mu << " | " << withError(f.separatrix.phiC, f.separatrix.standardError) << " | "
             << formatted(f.separatrix.highestInertialPhi) << " – " << formatted(f.separatrix.lowestQuasiStaticPhi)
-            << (f.separatrix.insideBracket ? "" : " (**fit outside**)")
+            << (f.separatrix.highestInertialPhi > f.separatrix.lowestQuasiStaticPhi ? " (**inverted**: isochores out of order)"
+                : f.separatrix.insideBracket ? "" : " (**fit outside**)")
             << (f.separatrix.atMeasuredPhi ? " (**at a measured phi**: cusp of the cost)" : "") << " | "
             << (f.hasPeak ? withError(f.peak.phiPeak, f.peak.standardError) + " (gammaHat " + formatted(f.peak.gammaHat, 2) + ")"
                           : "— (" + f.peakProblem + ")")

@@ -129,3 +129,20 @@ TEST(BadData, FluctuationPeakAtTheEdgeIsReportedNotGuessed)
     EXPECT_FALSE(f.hasPeak);
     EXPECT_MENTIONS(f.peakProblem, "no interior peak");
 }
+
+TEST(BadData, FlatFluctuationsGiveNoPeakRatherThanAFarVertex)
+{
+    test::SyntheticDesign design;
+    design.peakWidth = 10.0;  // sigma_p/p practically constant: only noise
+    const FrictionFit f = fitRheology(paperStates(design), {}).friction(0.5);
+    if (f.hasPeak)
+    {
+        // A peak may still be resolved from noise, but then inside the states used.
+        EXPECT_GT(f.peak.phiPeak, 0.587 - 0.06);
+        EXPECT_LT(f.peak.phiPeak, 0.587 + 0.05);
+    }
+    else
+    {
+        EXPECT_FALSE(f.peakProblem.empty());
+    }
+}
