@@ -159,8 +159,11 @@ def fluctuations(fit, outdir):
         est = f["phiC"]
         peak = est["fluctuationPeak"]
         pts = [p for p in by_mu(fit["points"], f["mu"]) if p["sigmaPOverP"] is not None]
-        if "gammaHat" in peak:
-            pts = [p for p in pts if abs(p["gammaHat"] - peak["gammaHat"]) <= 1e-6 * peak["gammaHat"]]
+        if not pts:
+            continue
+        rate = peak["gammaHat"] if "gammaHat" in peak else min(p["gammaHat"] for p in pts)
+        pts = [p for p in pts if abs(p["gammaHat"] - rate) <= 1e-6 * rate]
+        if "value" in peak:
             ax.axvline(peak["value"], color=c, ls=":")
         pts.sort(key=lambda p: p["phi"])
         ax.plot([p["phi"] for p in pts], [p["sigmaPOverP"] for p in pts], "o-", color=c, ms=4,
@@ -168,7 +171,7 @@ def fluctuations(fit, outdir):
         ax.axvline(est["separatrix"]["value"], color=c, ls="--")
     ax.set_xlabel("phi")
     ax.set_ylabel("sigma_p / p")
-    ax.set_title("pressure fluctuations: peak (dotted) vs separatrix phiC (dashed)")
+    ax.set_title("sigma_p/p at the lowest rate: peak fit (dotted), separatrix phiC (dashed)", fontsize=9)
     ax.legend(fontsize=7)
     save(fig, outdir, "fluctuations.png")
 
