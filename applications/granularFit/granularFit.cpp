@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -82,7 +83,7 @@ int main(int argc, char** argv)
     std::string python = "/usr/bin/python3";
     double reportMu = std::nan("");
     double reportPressure = 1e-4;
-    bool twoStep = false, noPlots = false, fixSoftness = false;
+    bool twoStep = false, noPlots = false, fixSoftness = false, fixHardShape = false;
     RheologyFitSettings settings;
 
     CLI::App app{"granularFit: fits phiC(mu), the pressure law and the stress-ratio law of Chialvo, Sun & Sundaresan\n"
@@ -102,6 +103,8 @@ int main(int argc, char** argv)
     app.add_flag("--free-phic", settings.pressure.freePhiC, "refit phiC with the pressure law (default: the separatrix value)");
     app.add_flag("--two-step", twoStep, "stress ratio as the paper's two steps only, without the joint refinement "
                                         "(its softness errors are conditional on the hard law)");
+    app.add_flag("--fix-hard-shape", fixHardShape, "fit only etaS of the hard-particle law; keep I0, alpha1, beta1 at the "
+                                                   "paper's values (few low-rate states)");
     app.add_flag("--fix-softness", fixSoftness, "keep gammaHat0, alpha2, beta2 at the paper's values (data that do not "
                                                 "reach gammaHat ~ 0.1); the hard law is then fitted with that softness");
     app.add_option("--report-pressure", reportPressure, "pHat at which the rate-weakening range is reported, > 0")
@@ -111,6 +114,7 @@ int main(int argc, char** argv)
     CLI11_PARSE(app, argc, argv);
     settings.stressRatio.joint = !twoStep;
     settings.stressRatio.fitSoftness = !fixSoftness;
+    settings.stressRatio.fitHardShape = !fixHardShape;
 
     try
     {

@@ -136,7 +136,8 @@ nlohmann::json fitToJson(const RheologyFit& fit, double reportMu, const WellPose
                      {"freePhiC", fit.settings.pressure.freePhiC},
                      {"hardRateMax", fit.settings.stressRatio.hardRateMax},
                      {"jointStressRatio", fit.settings.stressRatio.joint},
-                     {"fitSoftness", fit.settings.stressRatio.fitSoftness}};
+                     {"fitSoftness", fit.settings.stressRatio.fitSoftness},
+                     {"fitHardShape", fit.settings.stressRatio.fitHardShape}};
     j["reportMu"] = reportMu;
     json frictionsJson = json::array(), points = json::array(), isochores = json::array(), etaCurves = json::array();
     for (const FrictionFit& f : fit.byFriction)

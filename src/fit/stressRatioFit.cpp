@@ -53,7 +53,8 @@ StressRatioFit fitStressRatio(const DataSet& data, const std::vector<double>& fr
            << ": the hard-particle law etaHard(I) is fitted to low-rate states (raise the low-rate cut or add slow states)";
         throw FitDataError(os.str());
     }
-    const std::vector<FreeConstant> hard(std::begin(hardConstants), std::end(hardConstants));
+    const std::vector<FreeConstant> hard(std::begin(hardConstants), settings.fitHardShape ? std::end(hardConstants)
+                                                                                       : std::begin(hardConstants) + 1);
     const std::vector<FreeConstant> soft(std::begin(softConstants), std::end(softConstants));
     // Step 1 uses eta - stressRatio with the softness at its start values: with
     // the paper's gammaHat0 = 0.1 that is etaHard to O(gammaHat/gammaHat0) at low rates.

@@ -24,6 +24,8 @@ struct StressRatioSettings
 {
     double hardRateMax = 3.2e-5;   // the paper's low-rate cut (Fig. 4 inset)
     bool joint = true;
+    bool fitHardShape = true;      // false: only etaS is fitted in step 1; I0, alpha1, beta1 stay at their
+                                   // start values (too few low-rate states for the shape of etaHard(I))
     bool fitSoftness = true;       // false: gammaHat0, alpha2, beta2 stay at their start values
                                    // (data that do not reach gammaHat ~ gammaHat0), steps 2-3 skipped
 };

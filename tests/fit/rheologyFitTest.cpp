@@ -152,3 +152,16 @@ TEST(RheologyFit, PhiCOnAMeasuredVolumeFractionGetsTheSpacingAsItsError)
     EXPECT_GE(f.separatrix.profileUpper + 5e-5, f.separatrix.phiC) << "within one profile step";
     EXPECT_TRUE(f.separatrix.atMeasuredPhi) << "this design does put the minimum on the cusp";
 }
+
+TEST(RheologyFit, FixedHardShapeFitsOnlyEtaS)
+{
+    RheologyFitSettings settings;
+    settings.stressRatio.fitHardShape = false;
+    settings.stressRatio.fitSoftness = false;
+    const RheologyFit fit = fitRheology(twoFrictions(), settings);
+    const FrictionFit& f = fit.friction(0.1);
+    EXPECT_TRUE(std::isnan(f.errors.I0));
+    EXPECT_EQ(f.constants.beta1, 1.5);
+    EXPECT_EQ(fit.stressRatio.hard.names.size(), 2u) << "etaS for each of the two frictions";
+    expectWithinThreeErrors("etaS", f.constants.etaS, f.errors.etaS, 0.268);
+}

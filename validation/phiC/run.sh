@@ -41,7 +41,8 @@ if [ "$mode" = quick ]; then
     particles=500
     strain=2
     transient=0.5
-    fitOptions=(--hard-rate-max 1e-3 --fix-softness)
+    # 6 low-rate states: etaS only; the shape of etaHard(I) and the softness stay the paper's.
+    fitOptions=(--hard-rate-max 1e-3 --fix-hard-shape --fix-softness)
 else
     frictions=(0 0.1 0.3 0.5 1.0)
     offsets=(-0.04 -0.02 -0.01 -0.005 -0.0025 0 0.0025 0.005 0.01 0.02)
