@@ -76,6 +76,16 @@ SweepOutcome runSweep(const std::vector<SweepState>& plan, const SweepSettings& 
         progress << "granularSweep: cut a torn last line off " << settings.resultsPath << " (that state runs again)\n";
     }
 
+    // Run a private copy of the engine: a rebuild of the original during the
+    // sweep must not mix engine versions in one table (or fail with ETXTBSY).
+    SweepSettings pinned = settings;
+    if (std::filesystem::is_regular_file(settings.engine.executable))
+    {
+        const std::filesystem::path copy = std::filesystem::path(settings.engine.workDirectory) / ("engine-" + std::to_string(::getpid()));
+        std::filesystem::copy_file(settings.engine.executable, copy, std::filesystem::copy_options::overwrite_existing);
+        pinned.engine.executable = copy.string();
+    }
+
     SweepOutcome outcome;
     std::vector<SweepState> pending;
     std::set<std::string> seen;
@@ -97,7 +107,7 @@ SweepOutcome runSweep(const std::vector<SweepState>& plan, const SweepSettings& 
     {
         while (!stopRequested && next < pending.size() && static_cast<int>(running.size()) < settings.jobs)
         {
-            running[launchEngine(pending[next], settings.engine)] = pending[next];
+            running[launchEngine(pending[next], pinned.engine)] = pending[next];
             ++next;
         }
         int status = 0;
@@ -133,6 +143,7 @@ SweepOutcome runSweep(const std::vector<SweepState>& plan, const SweepSettings& 
                  << clock(elapsed / attempted * static_cast<double>(remaining)) << std::endl;
     }
     outcome.interrupted = stopRequested != 0;
+    if (pinned.engine.executable != settings.engine.executable) std::filesystem::remove(pinned.engine.executable);
     return outcome;
 }
 

@@ -31,7 +31,9 @@ struct SweepOutcome
 // a time, appending each as it finishes (see ResultsTable). Duplicate states in
 // the plan are run once. Progress ("done/total, running, failed, ETA") goes to
 // `progress` after every finished state. A failed state is reported with its
-// log file and not retried in this run; the next run retries it.
+// log file and not retried in this run; the next run retries it. The engine
+// executable is copied into the work directory at the start and the copy is
+// run, so that rebuilding granularShear during a sweep does not mix versions.
 SweepOutcome runSweep(const std::vector<SweepState>& plan, const SweepSettings& settings, std::ostream& progress);
 
 // SIGINT/SIGTERM make runSweep stop launching, terminate the running engines

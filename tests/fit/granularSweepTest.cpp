@@ -23,9 +23,9 @@ namespace fs = std::filesystem;
 
 namespace
 {
-// Fails (exit 3) for phi listed in $DIR/fail, sleeps $DIR/sleep seconds, logs each call.
-const char* const fakeEngine = R"SH(#!/bin/sh
-dir=$(dirname "$0")
+// Fails (exit 3) for phi listed in DIR/fail, sleeps DIR/sleep seconds, logs each
+// call to DIR/calls; DIR is written into the script (the sweep runs a copy of it).
+const char* const fakeEngine = R"SH(
 while [ $# -gt 0 ]; do
   case "$1" in
     --phi) phi=$2; shift ;;
@@ -57,7 +57,7 @@ struct FakeSweep
         fs::remove_all(dir);
         fs::create_directories(dir);
         const fs::path engine = dir / "fakeShear";
-        std::ofstream(engine) << fakeEngine;
+        std::ofstream(engine) << "#!/bin/sh\ndir='" << dir.string() << "'" << fakeEngine;
         fs::permissions(engine, fs::perms::owner_all);
         settings.resultsPath = (dir / "results.csv").string();
         settings.jobs = 2;
