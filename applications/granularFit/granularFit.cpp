@@ -133,7 +133,8 @@ int main(int argc, char** argv)
                               {"granularRheologyCoeffs: constants of the Chialvo, Sun & Sundaresan (2012) rheology",
                                "fitted by granularFit " GRANULAR_FIT_VERSION " on " + utcNow(),
                                "from " + data.source + " (" + std::to_string(data.rows.size()) + " states)",
-                               "for friction coefficient mu = " + formatMu(mu) + "; phiC from the low-rate isochore separatrix",
+                               "for friction coefficient mu = " + formatMu(mu) + "; phiC from "
+                                   + (settings.pressure.freePhiC ? "the pressure-law fit (--free-phic)" : "the isochore separatrix"),
                                "use: ChialvoSunSundaresanCoeffs { d 1e-3; rhoS 2500; k 7e7; #include \"granularRheologyCoeffs\" }"});
         writeText(dir / "granularRheologyCoeffs", dictionary.str());
         writeText(dir / "fit.json", fitToJson(fit, mu, w).dump(1) + "\n");

@@ -33,6 +33,15 @@ void expectWithinThreeErrors(const char* name, double fitted, double error, doub
     ASSERT_TRUE(std::isfinite(error) && error > 0.0) << name << " has no standard error";
     EXPECT_LT(std::fabs(fitted - truth), 3.0 * error) << name << " = " << fitted << " +- " << error << ", truth " << truth;
 }
+// Each named constant of the fit within three of its standard errors of the truth.
+void expectRecovered(const FrictionFit& f, const ModelConstants& truth, std::initializer_list<const char*> names)
+{
+    for (const char* name : names)
+    {
+        expectWithinThreeErrors(name, constantByName(f.constants, name), constantByName(f.errors, name),
+                                constantByName(truth, name));
+    }
+}
 }  // namespace
 
 TEST(RheologyFit, PhiCFromSeparatrixWithinTwoThousandths)
@@ -67,9 +76,7 @@ TEST(RheologyFit, PressureLawRecoveredWithinThreeStandardErrors)
     {
         const FrictionFit& f = paperFit().friction(mu);
         const ModelConstants truth = tableII(mu);
-        expectWithinThreeErrors("alphaQS", f.constants.alphaQS, f.errors.alphaQS, truth.alphaQS);
-        expectWithinThreeErrors("alphaInt", f.constants.alphaInt, f.errors.alphaInt, truth.alphaInt);
-        expectWithinThreeErrors("alphaInert", f.constants.alphaInert, f.errors.alphaInert, truth.alphaInert);
+        expectRecovered(f, truth, {"alphaQS", "alphaInt", "alphaInert"});
         EXPECT_TRUE(std::isnan(f.errors.exponentQS)) << "exponents are fixed by default";
     }
     // 2 % multiplicative noise: the rms residual of ln p is about 0.02.
@@ -85,13 +92,7 @@ TEST(RheologyFit, StressRatioLawRecoveredWithinThreeStandardErrors)
     {
         const FrictionFit& f = paperFit().friction(mu);
         const ModelConstants truth = tableII(mu);
-        expectWithinThreeErrors("etaS", f.constants.etaS, f.errors.etaS, truth.etaS);
-        expectWithinThreeErrors("I0", f.constants.I0, f.errors.I0, truth.I0);
-        expectWithinThreeErrors("alpha1", f.constants.alpha1, f.errors.alpha1, truth.alpha1);
-        expectWithinThreeErrors("beta1", f.constants.beta1, f.errors.beta1, truth.beta1);
-        expectWithinThreeErrors("gammaHat0", f.constants.gammaHat0, f.errors.gammaHat0, truth.gammaHat0);
-        expectWithinThreeErrors("alpha2", f.constants.alpha2, f.errors.alpha2, truth.alpha2);
-        expectWithinThreeErrors("beta2", f.constants.beta2, f.errors.beta2, truth.beta2);
+        expectRecovered(f, truth, {"etaS", "I0", "alpha1", "beta1", "gammaHat0", "alpha2", "beta2"});
     }
 }
 
@@ -102,10 +103,7 @@ TEST(RheologyFit, FreedExponentsRecoverThePapersChoice)
     settings.pressure.freePhiC = true;
     const RheologyFit fit = fitRheology(twoFrictions(), settings);
     const FrictionFit& f = fit.friction(0.5);
-    expectWithinThreeErrors("exponentQS", f.constants.exponentQS, f.errors.exponentQS, 2.0 / 3.0);
-    expectWithinThreeErrors("exponentInt", f.constants.exponentInt, f.errors.exponentInt, 0.5);
-    expectWithinThreeErrors("exponentInert", f.constants.exponentInert, f.errors.exponentInert, 2.0);
-    expectWithinThreeErrors("phiC", f.constants.phiC, f.errors.phiC, 0.587);
+    expectRecovered(f, tableII(0.5), {"exponentQS", "exponentInt", "exponentInert", "phiC"});
 }
 
 TEST(RheologyFit, TwoStepHardLawAloneRecoversItsConstants)
@@ -119,10 +117,7 @@ TEST(RheologyFit, TwoStepHardLawAloneRecoversItsConstants)
     for (double mu : {0.1, 0.5})
     {
         const FrictionFit& f = fit.friction(mu);
-        expectWithinThreeErrors("etaS", f.constants.etaS, f.errors.etaS, tableII(mu).etaS);
-        expectWithinThreeErrors("I0", f.constants.I0, f.errors.I0, 0.32);
-        expectWithinThreeErrors("alpha1", f.constants.alpha1, f.errors.alpha1, 0.37);
-        expectWithinThreeErrors("beta1", f.constants.beta1, f.errors.beta1, 1.5);
+        expectRecovered(f, tableII(mu), {"etaS", "I0", "alpha1", "beta1"});
     }
 }
 
@@ -136,8 +131,7 @@ TEST(RheologyFit, FixedSoftnessFitsOnlyTheHardLaw)
     EXPECT_TRUE(std::isnan(f.errors.alpha2));
     EXPECT_EQ(f.constants.gammaHat0, 0.1);
     EXPECT_EQ(fit.stressRatio.hardData.rows.size(), fit.data.rows.size());
-    expectWithinThreeErrors("etaS", f.constants.etaS, f.errors.etaS, 0.382);
-    expectWithinThreeErrors("beta1", f.constants.beta1, f.errors.beta1, 1.5);
+    expectRecovered(f, tableII(0.5), {"etaS", "beta1"});
 }
 
 TEST(RheologyFit, PhiCOnAMeasuredVolumeFractionGetsTheSpacingAsItsError)
