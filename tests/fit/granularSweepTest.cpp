@@ -186,7 +186,7 @@ TEST(GranularSweep, ASecondSweepOnTheSameTableIsRefused)
 TEST(GranularSweep, SigkillLosesAtMostTheRunningStates)
 {
     FakeSweep sweep("sweepKill");
-    sweep.write("sleep", "0.3\n");
+    sweep.write("sleep", "0.5\n");
     const std::vector<std::string> args = {GRANULAR_SWEEP_EXE, "--mu", "0.5", "--phi", "0.55,0.56,0.57,0.58",
                                            "--shear-rate", "1e-3,1e-2", "--jobs", "2",
                                            "--engine", sweep.settings.engine.executable,
@@ -206,7 +206,7 @@ TEST(GranularSweep, SigkillLosesAtMostTheRunningStates)
         return pid;
     };
     const pid_t pid = start();
-    // Kill it once a few rows are in (8 states x 0.3 s / 2 jobs = 1.2 s in all).
+    // Kill it once a few rows are in (8 states x 0.5 s / 2 jobs = 2 s in all).
     for (int i = 0; i < 200 && (!fs::exists(sweep.settings.resultsPath) || sweep.keys().size() < 3); ++i)
     {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
