@@ -9,6 +9,7 @@ set(caseTests
     nonNewtonianIcoFoamCouette # transient single-phase solver, uniform p: tau = eta(I) p
     siloTutorial        # steady discharge rate, independent of the fill height
     shearCellSoftGrains # soft grains: inferred phi straddles phiC, rate-weakening census
+    fittedCoefficients  # DEM -> sweep -> fit -> dictionary -> OpenFOAM case (quick)
 )
 foreach(name ${caseTests})
     add_test(NAME openfoam.${name}
