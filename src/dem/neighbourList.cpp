@@ -81,43 +81,71 @@ void addPair(const NeighbourList& list, NeighbourList::Rows& rows, std::uint32_t
 // Floor division for the image number of a wrapped cell index.
 int imageOf(int raw, int n) { return raw >= 0 ? raw / n : -((n - 1 - raw) / n); }
 
+// Neighbour cells of one cell with the image each is seen through.
+struct Stencil {
+    int count = 0;
+    std::uint32_t cell[36];
+    int code[36];
+    Vec3 shift[36];
+};
+
+Stencil stencilOf(const CellGrid& g, const LeesEdwardsBox& box, const ImageTable& images, int ix, int iy,
+                  int iz)
+{
+    Stencil s;
+    for (int dz = -1; dz <= 1; ++dz) {
+        const int zImage = imageOf(iz + dz, g.n[2]);
+        const int jz = iz + dz - zImage * g.n[2];
+        // Across a z face the image row is shifted by the Lees-Edwards
+        // offset, so four x cells are needed to cover the stencil.
+        int xFirst = ix - 1, xCount = 3;
+        if (zImage != 0) {
+            // Image zImage of row jz sits at x + zImage * offset.
+            xFirst = static_cast<int>(std::floor(ix - 1 - zImage * box.offset / g.size[0]));
+            xCount = 4;
+        }
+        for (int dy = -1; dy <= 1; ++dy) {
+            const int yImage = imageOf(iy + dy, g.n[1]);
+            const int jy = iy + dy - yImage * g.n[1];
+            for (int cx = 0; cx < xCount; ++cx) {
+                // The cell tells the image: no minimum-image search needed.
+                const int xImage = imageOf(xFirst + cx, g.n[0]);
+                const int jx = xFirst + cx - xImage * g.n[0];
+                s.cell[s.count] = static_cast<std::uint32_t>((jz * g.n[1] + jy) * g.n[0] + jx);
+                s.code[s.count] = imageCode(xImage, yImage, zImage);
+                s.shift[s.count] = images.shift[s.code[s.count]];
+                ++s.count;
+            }
+        }
+    }
+    return s;
+}
+
 void buildWithCells(const NeighbourList& list, NeighbourList::Rows& rows, const Particles& particles,
                     const LeesEdwardsBox& box, std::uint32_t begin, std::uint32_t end)
 {
     const CellGrid& g = list.grid;
     const double cut2 = list.cutoff * list.cutoff;
     const ImageTable images = imageTable(box);
+    // Particles are sorted by cell: the stencil is worked out once per cell.
+    Stencil stencil;
+    int lastCell = -1;
     for (std::uint32_t i = begin; i < end; ++i) {
         rows.start.push_back(static_cast<std::uint32_t>(rows.partner.size()));
         const Vec3 ri = particles.position[i];
         const int ix = std::min(g.n[0] - 1, static_cast<int>(ri.x / g.size[0]));
         const int iy = std::min(g.n[1] - 1, static_cast<int>(ri.y / g.size[1]));
         const int iz = std::min(g.n[2] - 1, static_cast<int>(ri.z / g.size[2]));
-        for (int dz = -1; dz <= 1; ++dz) {
-            const int zImage = imageOf(iz + dz, g.n[2]);
-            const int jz = iz + dz - zImage * g.n[2];
-            // Across a z face the image row is shifted by the Lees-Edwards
-            // offset, so four x cells are needed to cover the stencil.
-            int xFirst = ix - 1, xCount = 3;
-            if (zImage != 0) {
-                // Image zImage of row jz sits at x + zImage * offset.
-                xFirst = static_cast<int>(std::floor(ix - 1 - zImage * box.offset / g.size[0]));
-                xCount = 4;
-            }
-            for (int dy = -1; dy <= 1; ++dy) {
-                const int yImage = imageOf(iy + dy, g.n[1]);
-                const int jy = iy + dy - yImage * g.n[1];
-                for (int cx = 0; cx < xCount; ++cx) {
-                    // The cell tells the image: no minimum-image search needed.
-                    const int xImage = imageOf(xFirst + cx, g.n[0]);
-                    const int jx = xFirst + cx - xImage * g.n[0];
-                    const int code = imageCode(xImage, yImage, zImage);
-                    const Vec3 shift = images.shift[code];
-                    const int c = (jz * g.n[1] + jy) * g.n[0] + jx;
-                    for (std::uint32_t j = std::max(list.cellStart[c], i + 1); j < list.cellStart[c + 1]; ++j)
-                        if (norm2(ri - particles.position[j] - shift) < cut2) addPair(list, rows, i, j, code);
-                }
-            }
+        const int own = (iz * g.n[1] + iy) * g.n[0] + ix;
+        if (own != lastCell) {
+            stencil = stencilOf(g, box, images, ix, iy, iz);
+            lastCell = own;
+        }
+        for (int s = 0; s < stencil.count; ++s) {
+            const std::uint32_t c = stencil.cell[s];
+            const Vec3 shift = stencil.shift[s];
+            for (std::uint32_t j = std::max(list.cellStart[c], i + 1); j < list.cellStart[c + 1]; ++j)
+                if (norm2(ri - particles.position[j] - shift) < cut2) addPair(list, rows, i, j, stencil.code[s]);
         }
     }
 }
