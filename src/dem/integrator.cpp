@@ -4,14 +4,14 @@
 
 namespace dem {
 
-double kickDrift(Particles& particles, ForceBuffers& buffers, const LeesEdwardsBox& box,
+TopTwo kickDrift(Particles& particles, ForceBuffers& buffers, const LeesEdwardsBox& box,
                  double dt, std::size_t begin, std::size_t end)
 {
     const double kv = 0.5 * dt / particles.mass;
     const double kw = 0.5 * dt / particles.inertia;
     const double rate = box.shearRate;
-    // Distinct arrays (restrict) and no reduction in the update loop let the
-    // compiler vectorise it; the maximum is a second, cheap pass.
+    // Distinct arrays (restrict) and no reduction in the update loop; the
+    // largest displacements are found in a second, cheap pass.
     Vec3* __restrict f = buffers.force[0].data();
     Vec3* __restrict t = buffers.torque[0].data();
     Vec3* __restrict x = particles.position.data();
@@ -27,9 +27,11 @@ double kickDrift(Particles& particles, ForceBuffers& buffers, const LeesEdwardsB
         d[i] += dt * Vec3{v[i].x - rate * x[i].z, v[i].y, v[i].z};
         x[i] += dt * v[i];
     }
-    double max2 = 0.0;
-    for (std::size_t i = begin; i < end; ++i) max2 = std::max(max2, norm2(d[i]));
-    return std::sqrt(max2);
+    TopTwo top; // of squared lengths, then square-rooted
+    for (std::size_t i = begin; i < end; ++i) top.add(norm2(d[i]));
+    top.first = std::sqrt(top.first);
+    top.second = std::sqrt(top.second);
+    return top;
 }
 
 void reduceForces(ForceBuffers& buffers, std::size_t begin, std::size_t end)

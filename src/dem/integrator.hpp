@@ -10,12 +10,33 @@
 
 namespace dem {
 
+// The two largest values seen (of particle displacements): their sum bounds
+// how much any pair has moved apart or together.
+struct TopTwo {
+    double first = 0.0, second = 0.0;
+    void add(double v)
+    {
+        if (v > first) {
+            second = first;
+            first = v;
+        } else if (v > second) {
+            second = v;
+        }
+    }
+    void merge(const TopTwo& o)
+    {
+        add(o.first);
+        add(o.second);
+    }
+    double sum() const { return first + second; }
+};
+
 // First half-kick and drift of particles [begin, end) using the total force
 // in buffer 0, which it clears for the next force evaluation (no wrapping:
 // that waits for the next rebuild). Accumulates each particle's displacement
-// relative to the streaming flow and returns the largest one (feeds the
+// relative to the streaming flow and returns the two largest (feeds the
 // neighbour-list rebuild criterion).
-double kickDrift(Particles& particles, ForceBuffers& buffers, const LeesEdwardsBox& box,
+TopTwo kickDrift(Particles& particles, ForceBuffers& buffers, const LeesEdwardsBox& box,
                  double dt, std::size_t begin, std::size_t end);
 
 // Sums the per-thread buffers into buffer 0 for [begin, end) (fixed order, so

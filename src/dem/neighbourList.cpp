@@ -257,7 +257,7 @@ void append(std::vector<T>& to, const std::vector<T>& from)
 
 void resetAfterBuild(Particles& particles, NeighbourList& list)
 {
-    list.maxDisplacement = 0.0;
+    list.pairDisplacement = 0.0;
     list.affine = 0.0;
     std::fill(particles.displacement.begin(), particles.displacement.end(), Vec3{0, 0, 0});
     list.valid = true;

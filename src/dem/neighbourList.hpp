@@ -31,11 +31,11 @@ struct NeighbourList {
     std::vector<std::uint8_t> springSet;
 
     // Rebuild bookkeeping. Since the build, a pair separation has changed by
-    // at most 2 maxDisplacement + affine: maxDisplacement is the largest
-    // displacement of a particle relative to the streaming flow (from the
-    // integrator), affine bounds what the flow itself (shear rate * cutoff *
-    // time) and box compression do to pairs within the cutoff.
-    double maxDisplacement = 0.0;
+    // at most pairDisplacement + affine: pairDisplacement is the sum of the
+    // two largest displacements of particles relative to the streaming flow
+    // (from the integrator), affine bounds what the flow itself (shear rate *
+    // cutoff * time) and box compression do to pairs within the cutoff.
+    double pairDisplacement = 0.0;
     double affine = 0.0;
     bool valid = false;
     std::size_t builds = 0;
@@ -67,7 +67,7 @@ struct NeighbourList {
 
 inline bool needsRebuild(const NeighbourList& list)
 {
-    return !list.valid || 2.0 * list.maxDisplacement + list.affine >= list.skin;
+    return !list.valid || list.pairDisplacement + list.affine >= list.skin;
 }
 
 // Separation change of a pair within the cutoff due to the shear flow in dt.

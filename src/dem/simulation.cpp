@@ -22,16 +22,17 @@ Range particleRange(std::size_t n, int thread, int threads)
     return {n * thread / threads, n * (thread + 1) / threads};
 }
 
-double largest(const std::vector<double>& perThread)
+// Bound on the relative displacement of any pair, from the threads' parts.
+double pairDisplacement(const std::vector<TopTwo>& perThread)
 {
-    double m = 0.0;
-    for (double v : perThread) m = std::max(m, v);
-    return m;
+    TopTwo all;
+    for (const TopTwo& t : perThread) all.merge(t);
+    return all.sum();
 }
 
 void rebuildIfNeeded(Simulation& sim)
 {
-    sim.list.maxDisplacement = largest(sim.threadMaxDisplacement);
+    sim.list.pairDisplacement = pairDisplacement(sim.threadMaxDisplacement);
     sim.list.affine += affineBound(sim.box.shearRate, sim.list.cutoff, sim.dt);
     if (needsRebuild(sim.list)) rebuildNeighbourList(sim.particles, sim.list, sim.box, sim.threads);
 }
@@ -85,7 +86,7 @@ void setThreads(Simulation& sim, int threads)
 {
     sim.threads = availableThreads(threads);
     sim.buffers.resize(sim.threads, sim.particles.size());
-    sim.threadMaxDisplacement.assign(sim.threads, 0.0);
+    sim.threadMaxDisplacement.assign(sim.threads, TopTwo{});
     sim.threadSums.assign(sim.threads, ContactSums{});
     // The ownership split depends on the thread count: rebuild (keeping the
     // contact history) before the next force evaluation. Callers follow with
@@ -120,9 +121,9 @@ void advance(Simulation& sim, std::uint64_t steps, ContactSums* sums)
                 if (t == 0) sim.box.advance(sim.dt); // nobody reads the offset before the barrier
                 firstHalf(sim, t);
                 barrier.wait();
-                const double maxDisplacement = largest(sim.threadMaxDisplacement);
+                const double moved = pairDisplacement(sim.threadMaxDisplacement);
                 affine += affineBound(sim.box.shearRate, sim.list.cutoff, sim.dt);
-                if (!sim.list.valid || 2.0 * maxDisplacement + affine >= sim.list.skin) {
+                if (!sim.list.valid || moved + affine >= sim.list.skin) {
                     if (t == 0) beginRebuild(sim.particles, sim.list, sim.box, sim.threads);
                     barrier.wait();
                     buildRows(sim.particles, sim.list, sim.box, t);
@@ -138,7 +139,7 @@ void advance(Simulation& sim, std::uint64_t steps, ContactSums* sums)
             barrier.wait();
             if (t == 0) {
                 sim.list.affine = affine;
-                sim.list.maxDisplacement = largest(sim.threadMaxDisplacement);
+                sim.list.pairDisplacement = pairDisplacement(sim.threadMaxDisplacement);
             }
         }
         sim.time += sim.dt * static_cast<double>(steps);

@@ -4,6 +4,7 @@
 // and every quantity is in the paper's dimensionless form).
 #include "contactLaw.hpp"
 #include "forces.hpp"
+#include "integrator.hpp"
 #include "leesEdwardsBox.hpp"
 #include "neighbourList.hpp"
 #include "particles.hpp"
@@ -25,7 +26,7 @@ struct Simulation {
     int threads = 1;
 
     // Per-thread scratch (sized once by setThreads).
-    std::vector<double> threadMaxDisplacement;
+    std::vector<TopTwo> threadMaxDisplacement;
     std::vector<ContactSums> threadSums;
 };
 
