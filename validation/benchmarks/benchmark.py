@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Speed of granularShear against LAMMPS on the same case, in one run.
 
 Case (issue 3): N = 2000, mu = 0.5, e = 0.7, phi = 0.58, gamma_hat = 1e-2,

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Run the same simple-shear states with granularShear and with LAMMPS and
 print a Markdown table of p, tau, eta, Z (mean +- block-average standard
 error) side by side, with pass/fail per state.
