@@ -4,8 +4,7 @@
 . "$(dirname "$0")/caseTestFunctions.sh"
 copyCase "$GRANULAR_PROJECT_DIR/tutorials/shearCell" "$1"
 cd "$1"
-restore0Dir() { cp -r 0.orig 0; }
-restore0Dir
+cp -r 0.orig 0
 blockMesh > log.blockMesh 2>&1
 
 coeffs=constant/transportProperties
