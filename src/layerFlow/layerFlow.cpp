@@ -5,6 +5,7 @@
 #include "stressRatioLaw.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -66,8 +67,8 @@ Profile shearCell(const ShearCell& cell, int points, const Material& material, c
 
     // u(height) grows with tau; bisect between rest and the largest tau the
     // law carries at the top, where the least pressure is.
-    double lower = 0.0, upper = (constants.etaS + constants.alpha1) * cell.topPressure;
-    Profile best;
+    double lower = 0.0, upper = etaHard(std::numeric_limits<double>::infinity(), constants) * cell.topPressure;
+    Profile last;  // the profile of the last tau that the law could carry
     for (int iteration = 0; iteration < 200 && upper - lower > 1e-13 * upper; ++iteration)
     {
         const double tau = 0.5 * (lower + upper);
@@ -76,18 +77,18 @@ Profile shearCell(const ShearCell& cell, int points, const Material& material, c
             Profile p = integrate([tau](double) { return tau; }, pressure, cell.height, points, material,
                                   constants);
             (p.velocity.back() < cell.topVelocity ? lower : upper) = tau;
-            best = std::move(p);
+            last = std::move(p);
         }
         catch (const std::domain_error&)
         {
             upper = tau;
         }
     }
-    if (best.z.empty() || std::fabs(best.velocity.back() - cell.topVelocity) > 1e-6 * cell.topVelocity)
+    if (last.z.empty() || std::fabs(last.velocity.back() - cell.topVelocity) > 1e-6 * cell.topVelocity)
     {
         throw std::domain_error("shear cell: the law cannot carry the top velocity at this top pressure");
     }
-    return best;
+    return last;
 }
 
 Profile chute(const Chute& chute, int points, const Material& material, const ModelConstants& constants)
