@@ -31,12 +31,12 @@ for tool in granularShear granularSweep granularFit; do
     [ -x "$bin/$tool" ] || { echo "run.sh: $bin/$tool is missing; build it first" >&2; exit 1; }
 done
 
-# Paper's Table I, used only to centre each mu's volume fractions (the fit does not see it).
-declare -A paperPhiC=([0]=0.636 [0.1]=0.613 [0.3]=0.596 [0.5]=0.587 [1.0]=0.581)
-
+# The volume fractions are one uniform grid for every mu, chosen without the
+# paper's phiC (the fit must find phiC, not be told where to look).
+grid() { /usr/bin/python3 -c "import sys; a, b, h = map(float, sys.argv[1:]); n = int(round((b - a) / h)); print(','.join('%.4f' % (a + i * h) for i in range(n + 1)))" "$@"; }
 if [ "$mode" = quick ]; then
     frictions=(0.5)
-    offsets=(-0.027 -0.017 -0.007 0.003 0.013 0.023)
+    phis=$(grid 0.56 0.61 0.01)
     rates=1e-3,1e-2
     particles=500
     strain=2
@@ -45,18 +45,16 @@ if [ "$mode" = quick ]; then
     fitOptions=(--hard-rate-max 1e-3 --fix-hard-shape --fix-softness)
 else
     frictions=(0 0.1 0.3 0.5 1.0)
-    offsets=(-0.04 -0.02 -0.01 -0.005 -0.0025 0 0.0025 0.005 0.01 0.02)
-    rates=2e-4,1e-3,1e-2,1e-1
+    phis=$(grid 0.556 0.652 0.004)
+    rates=1e-4,1e-3,1e-2,1e-1,3e-1
     particles=1000
     strain=4
     transient=1
-    fitOptions=(--hard-rate-max 2e-4)
+    fitOptions=(--hard-rate-max 1e-4)
 fi
 
 start=$(date +%s)
 for mu in "${frictions[@]}"; do
-    phis=$(/usr/bin/python3 -c "import sys; c=float(sys.argv[1]); print(','.join('%.4f' % (c + float(o)) for o in sys.argv[2:]))" \
-        "${paperPhiC[$mu]}" "${offsets[@]}")
     echo "run.sh: mu = $mu, phi = $phis, gammaHat = $rates, N = $particles, strain = $strain" >&2
     # Exit status 2 = some states failed: they are listed above and rerun next time; fit what there is.
     "$bin/granularSweep" --mu "$mu" --phi "$phis" --shear-rate "$rates" --particles "$particles" \
