@@ -31,6 +31,11 @@ void gather(const PairData& d, ContactBatch& b)
 {
     for (std::uint32_t q = 0; q < b.count; ++q) {
         const std::uint32_t i = b.owner[q], j = b.other[q], k = b.pair[q];
+        const Vec3 r = d.pos[i] - d.pos[j] - d.images.shift[d.image[k]];
+        b.rx[q] = r.x;
+        b.ry[q] = r.y;
+        b.rz[q] = r.z;
+        b.r2[q] = norm2(r);
         const Vec3 vi = d.vel[i], vj = d.vel[j], wi = d.spin[i], wj = d.spin[j], u = d.history[k];
         b.dvx[q] = vi.x - vj.x - d.images.velocityShift[d.image[k]];
         b.dvy[q] = vi.y - vj.y;
@@ -96,19 +101,19 @@ void pairLoop(const Particles& particles, NeighbourList& list, const LeesEdwards
                 const Vec3 r = ri - d.pos[j] - d.images.shift[d.image[k]];
                 const double r2 = norm2(r);
                 const bool touch = r2 < contact2;
+                // Only indices are kept (r is recomputed for the touching
+                // pairs in gather): four fewer stores for every listed pair.
                 batch.pair[m] = k;
                 batch.owner[m] = i;
                 batch.other[m] = j;
-                batch.rx[m] = r.x;
-                batch.ry[m] = r.y;
-                batch.rz[m] = r.z;
-                batch.r2[m] = r2;
                 m += touch;
                 // Separated pairs forget their spring (history starts anew at
                 // the next touch, as in LAMMPS' gran/*/history). Contacts
                 // last many steps, so this branch is rarely taken.
-                if (!touch && d.springSet[k]) d.history[k] = Vec3{0, 0, 0};
-                d.springSet[k] = touch;
+                if (d.springSet[k] != touch) {
+                    if (!touch) d.history[k] = Vec3{0, 0, 0};
+                    d.springSet[k] = touch;
+                }
             }
             batch.count = m;
             if (batch.count > ContactBatch::capacity - rowChunk) flush();

@@ -1,7 +1,9 @@
 #pragma once
 // Pair-force loop over the neighbour list. Each thread accumulates into its
-// own force/torque buffer (no atomics, no races); buffers are summed in a fixed
-// order afterwards, so a run is bit-reproducible for a given thread count.
+// own force/torque buffer (no atomics, no races). A thread's buffer holds, for
+// the particles it kicks, the total force once the ghost forces of the lower
+// threads are added in a fixed order, so a run is bit-reproducible for a
+// given thread count.
 #include "contactBatch.hpp"
 #include "contactLaw.hpp"
 #include "leesEdwardsBox.hpp"
@@ -50,8 +52,9 @@ struct alignas(64) ContactSums {
 };
 
 // Adds the forces of the pairs owned by thread `thread` to its buffers, which
-// must be zero on entry (kickDrift and reduceAndKick leave them so). With
-// `sums` non-null the contact sums are accumulated.
+// must be zero on entry over its range and its ghosts (kickDrift and
+// clearGhostForces leave them so). With `sums` non-null the contact sums are
+// accumulated.
 void computePairForces(const Particles& particles, NeighbourList& list,
                        const LeesEdwardsBox& box, const ContactParameters& contact,
                        double dt, ForceBuffers& buffers, int thread, ContactSums* sums);

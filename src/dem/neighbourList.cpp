@@ -179,6 +179,21 @@ void splitOwners(NeighbourList& list, std::size_t n, int nThreads)
     int t = 1;
     for (std::uint32_t i = 0; i < n && t < nThreads; ++i)
         while (t < nThreads && list.start[i] >= total * t / nThreads) list.ownerSplit[t++] = i;
+
+    // Partners always have higher indices than owners, so a thread's ghosts
+    // lie above its own range.
+    list.ghosts.resize(nThreads);
+    for (int part = 0; part < nThreads; ++part) {
+        std::vector<std::uint32_t>& ghosts = list.ghosts[part];
+        ghosts.clear();
+        const std::uint32_t ownEnd = list.ownerSplit[part + 1];
+        if (ownEnd >= n) continue;
+        list.isGhost.assign(n, 0);
+        for (std::uint32_t k = list.start[list.ownerSplit[part]]; k < list.start[ownEnd]; ++k)
+            if (list.partner[k] >= ownEnd) list.isGhost[list.partner[k]] = 1;
+        for (std::uint32_t j = ownEnd; j < n; ++j)
+            if (list.isGhost[j]) ghosts.push_back(j);
+    }
 }
 
 } // namespace

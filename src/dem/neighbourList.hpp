@@ -41,8 +41,13 @@ struct NeighbourList {
     std::size_t builds = 0;
     bool usedCells = false;         // false: small box, all-pairs search
 
-    // Thread t handles owners [ownerSplit[t], ownerSplit[t+1]) (equal pair counts).
+    // Thread t handles owners [ownerSplit[t], ownerSplit[t+1]) (equal pair
+    // counts) and kicks the same particles.
     std::vector<std::uint32_t> ownerSplit;
+    // ghosts[t]: partners of thread t's owners that a later thread kicks (in
+    // increasing order). Thread t's forces on them are the only ones another
+    // thread has to read: few cache lines cross between cores per step.
+    std::vector<std::vector<std::uint32_t>> ghosts;
 
     // Scratch kept between rebuilds so rebuilding does not allocate once warm.
     struct OldPair {
@@ -63,6 +68,7 @@ struct NeighbourList {
     std::vector<Vec3> permuteScratch;
     std::vector<std::uint32_t> idScratch;
     std::vector<OldPair> oldSorted;
+    std::vector<std::uint8_t> isGhost;
 };
 
 inline bool needsRebuild(const NeighbourList& list)

@@ -17,9 +17,13 @@ struct Range {
     std::size_t begin, end;
 };
 
-Range particleRange(std::size_t n, int thread, int threads)
+// Each thread kicks the particles it owns in the pair loop (its buffer holds
+// their total force); all of them before the first list exists.
+Range particleRange(const Simulation& sim, int thread)
 {
-    return {n * thread / threads, n * (thread + 1) / threads};
+    const std::vector<std::uint32_t>& split = sim.list.ownerSplit;
+    if (split.size() == static_cast<std::size_t>(sim.threads) + 1) return {split[thread], split[thread + 1]};
+    return {0, sim.particles.size()};
 }
 
 // Bound on the relative displacement of any pair, from the threads' parts.
@@ -41,8 +45,8 @@ void rebuildIfNeeded(Simulation& sim)
 // the caller provides (serially or inside an OpenMP region).
 void firstHalf(Simulation& sim, int t)
 {
-    const Range r = particleRange(sim.particles.size(), t, sim.threads);
-    sim.threadMaxDisplacement[t] = kickDrift(sim.particles, sim.buffers, sim.box, sim.dt, r.begin, r.end);
+    const Range r = particleRange(sim, t);
+    sim.threadMaxDisplacement[t] = kickDrift(sim.particles, sim.buffers, sim.box, t, sim.dt, r.begin, r.end);
 }
 
 // springDt: time over which the tangential springs advance (0 re-evaluates
@@ -59,8 +63,8 @@ void forcesOf(Simulation& sim, int t, bool measure, double springDt)
 
 void secondHalf(Simulation& sim, int t)
 {
-    const Range r = particleRange(sim.particles.size(), t, sim.threads);
-    reduceAndKick(sim.particles, sim.buffers, sim.dt, r.begin, r.end);
+    const Range r = particleRange(sim, t);
+    reduceAndKick(sim.particles, sim.buffers, sim.list, t, sim.dt, r.begin, r.end);
 }
 
 void collectSums(const Simulation& sim, ContactSums* sums)
@@ -99,13 +103,18 @@ void refreshForces(Simulation& sim)
     rebuildNeighbourList(sim.particles, sim.list, sim.box, sim.threads);
     sim.buffers.clear();
     for (int t = 0; t < sim.threads; ++t) forcesOf(sim, t, false, 0.0);
-    reduceForces(sim.buffers, 0, sim.particles.size());
+    for (int t = 0; t < sim.threads; ++t) {
+        const Range r = particleRange(sim, t);
+        addGhostForces(sim.buffers, sim.list, t, r.begin, r.end);
+    }
 }
 
 void advance(Simulation& sim, std::uint64_t steps, ContactSums* sums)
 {
 #ifdef DEM_HAVE_OPENMP
     if (sim.threads > 1 && steps > 0) {
+        // The threads' ranges come from the list: build one if there is none.
+        if (sim.list.ownerSplit.size() != static_cast<std::size_t>(sim.threads) + 1) refreshForces(sim);
         // One parallel region for all the steps and two barriers per step:
         // the second kick of a step and the first of the next touch only the
         // thread's own particles, so they follow each other without a sync.
@@ -121,6 +130,9 @@ void advance(Simulation& sim, std::uint64_t steps, ContactSums* sums)
                 if (t == 0) sim.box.advance(sim.dt); // nobody reads the offset before the barrier
                 firstHalf(sim, t);
                 barrier.wait();
+                // Everyone has added this thread's ghost forces (last step's
+                // kick): clear them before the list may change.
+                clearGhostForces(sim.buffers, sim.list, t);
                 const double moved = pairDisplacement(sim.threadMaxDisplacement);
                 affine += affineBound(sim.box.shearRate, sim.list.cutoff, sim.dt);
                 if (!sim.list.valid || moved + affine >= sim.list.skin) {
