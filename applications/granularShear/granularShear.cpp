@@ -154,7 +154,10 @@ int main(int argc, char** argv)
     Progress progress(!quiet);
 
     try {
-        dem::Simulation sim = dem::prepare(s, [&](double f) { progress.show("compress", f, ""); });
+        // A stop during compression leaves runShear nothing to do: the summary
+        // is then written with no samples and marked incomplete.
+        dem::Simulation sim =
+            dem::prepare(s, [&](double f) { progress.show("compress", f, ""); }, &stopRequested);
         if (!dataPath.empty()) dem::writeLammpsData(dataPath, sim.particles, sim.box, 1.0);
         const double prepareSeconds = secondsSince(wallStart);
         const std::uint64_t prepareSteps = sim.steps;

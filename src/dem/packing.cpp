@@ -59,7 +59,8 @@ void compressToVolumeFraction(Simulation& sim, const CompressionSettings& settin
     refreshForces(sim);
     const std::uint64_t total = settings.compressionSteps + settings.relaxSteps;
     double phiNow = phi0;
-    for (std::uint64_t k = 1; k <= settings.compressionSteps; ++k) {
+    const auto stopped = [&] { return settings.stop && settings.stop->load(std::memory_order_relaxed); };
+    for (std::uint64_t k = 1; k <= settings.compressionSteps && !stopped(); ++k) {
         const double phiNext = phi0 + (settings.phi - phi0) * static_cast<double>(k) /
                                           static_cast<double>(settings.compressionSteps);
         const double s = std::cbrt(phiNow / phiNext);
@@ -71,7 +72,7 @@ void compressToVolumeFraction(Simulation& sim, const CompressionSettings& settin
         step(sim);
         if (progress && k % 1000 == 0) progress(static_cast<double>(k) / total);
     }
-    for (std::uint64_t k = 1; k <= settings.relaxSteps; ++k) {
+    for (std::uint64_t k = 1; k <= settings.relaxSteps && !stopped(); ++k) {
         step(sim);
         if (progress && k % 1000 == 0)
             progress(static_cast<double>(settings.compressionSteps + k) / total);

@@ -7,6 +7,7 @@
 // startShear().
 #include "simulation.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 
@@ -36,6 +37,9 @@ struct CompressionSettings {
     double phi = 0.58;
     std::uint64_t compressionSteps = 20000;
     std::uint64_t relaxSteps = 5000;
+    // Polled every step; once set, compression and relaxation stop where
+    // they are (the packing is then left at a lower phi).
+    const std::atomic<bool>* stop = nullptr;
 };
 
 // Compresses (see above). `progress` (may be empty) gets the fraction done.

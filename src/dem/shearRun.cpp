@@ -77,7 +77,8 @@ double timeStep(const ShearSettings& s, const ContactParameters& c)
     return collisionTime(c.kn, c.gammaN, c.meff) / s.dtFraction;
 }
 
-Simulation prepare(const ShearSettings& s, const std::function<void(double)>& progress)
+Simulation prepare(const ShearSettings& s, const std::function<void(double)>& progress,
+                   const std::atomic<bool>* stop)
 {
     Simulation sim;
     sim.particles.setMaterial(1.0, 1.0);
@@ -90,6 +91,7 @@ Simulation prepare(const ShearSettings& s, const std::function<void(double)>& pr
     cs.phi = s.phi;
     cs.compressionSteps = s.compressionSteps;
     cs.relaxSteps = s.relaxSteps;
+    cs.stop = stop;
     compressToVolumeFraction(sim, cs, progress);
     return sim;
 }

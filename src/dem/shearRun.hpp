@@ -49,7 +49,8 @@ ContactParameters contactParameters(const ShearSettings& s);
 double timeStep(const ShearSettings& s, const ContactParameters& c);
 
 // Builds the state: random packing, compression to phi (progress: 0..1).
-Simulation prepare(const ShearSettings& s, const std::function<void(double)>& progress = {});
+Simulation prepare(const ShearSettings& s, const std::function<void(double)>& progress = {},
+                   const std::atomic<bool>* stop = nullptr);
 
 struct ShearObserver {
     std::function<void(const Sample&)> onSample;      // every sample

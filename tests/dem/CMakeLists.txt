@@ -21,3 +21,14 @@ if(TARGET granularShear)
     set_tests_properties(dem.cli.rejectsContact PROPERTIES
         PASS_REGULAR_EXPRESSION "--contact must be one of hooke, hertz")
 endif()
+
+# Interrupted runs keep what they measured (summary marked incomplete).
+if(TARGET granularShear)
+    foreach(phase shear compress)
+        foreach(signal INT TERM)
+            add_test(NAME dem.cli.interrupted.${phase}.${signal}
+                COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh $<TARGET_FILE:granularShear> ${phase} ${signal})
+            set_tests_properties(dem.cli.interrupted.${phase}.${signal} PROPERTIES TIMEOUT 120)
+        endforeach()
+    endforeach()
+endif()
