@@ -14,9 +14,12 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 # Outputs where the OpenFOAM side (FOAM_USER_LIBBIN/APPBIN) and users find them.
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_SOURCE_DIR}/platforms/lib)
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_SOURCE_DIR}/platforms/lib)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_SOURCE_DIR}/platforms/bin)
+# A second build tree (a debug or experimental build) should get its own
+# prefix, or it overwrites the binaries that running sweeps and tests use.
+set(GRANULAR_PLATFORMS ${PROJECT_SOURCE_DIR}/platforms CACHE PATH "where bin/ and lib/ go")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${GRANULAR_PLATFORMS}/lib)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${GRANULAR_PLATFORMS}/lib)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${GRANULAR_PLATFORMS}/bin)
 
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)

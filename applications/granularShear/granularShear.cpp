@@ -1,6 +1,7 @@
 // granularShear: steady homogeneous simple shear of frictional soft spheres
 // with Lees-Edwards boundaries (Chialvo, Sun & Sundaresan 2012). A thin shell
 // around the dem library: options, progress, output files.
+#include "gitVersion.hpp"
 #include "lammpsData.hpp"
 #include "outputFiles.hpp"
 #include "shearRun.hpp"

@@ -29,8 +29,10 @@ if(DEM_NATIVE)
     include(CheckCXXCompilerFlag)
     check_cxx_compiler_flag(-march=native DEM_HAS_MARCH_NATIVE)
     if(DEM_HAS_MARCH_NATIVE)
-        # PUBLIC: the inline contact law must be compiled alike everywhere.
-        target_compile_options(dem PUBLIC -march=native)
+        # PRIVATE: the hot loops live in the library's own sources. A PUBLIC
+        # flag reached code that also uses Eigen and changed Eigen's
+        # alignment ABI between translation units (double free in the sweep).
+        target_compile_options(dem PRIVATE -march=native)
     endif()
 endif()
 
