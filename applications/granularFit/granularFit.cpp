@@ -101,6 +101,8 @@ int main(int argc, char** argv)
                    "states with gammaHat <= this fix the hard-particle law etaHard(I)")->capture_default_str();
     app.add_flag("--free-exponents", settings.pressure.freeExponents, "also fit the exponents 2/3, 1/2, 2 of the pressure law");
     app.add_flag("--free-phic", settings.pressure.freePhiC, "refit phiC with the pressure law (default: the separatrix value)");
+    app.add_flag("--phic-from-blend-fit", settings.phiCFromBlendFit,
+                 "take phiC from the blended law fitted to the low-rate isochores instead of their slope crossing");
     app.add_flag("--two-step", twoStep, "stress ratio as the paper's two steps only, without the joint refinement "
                                         "(its softness errors are conditional on the hard law)");
     app.add_flag("--fix-hard-shape", fixHardShape, "fit only etaS of the hard-particle law; keep I0, alpha1, beta1 at the "
@@ -134,7 +136,7 @@ int main(int argc, char** argv)
                                "fitted by granularFit " GRANULAR_FIT_VERSION " on " + utcNow(),
                                "from " + data.source + " (" + std::to_string(data.rows.size()) + " states)",
                                "for friction coefficient mu = " + formatMu(mu) + "; phiC from "
-                                   + (settings.pressure.freePhiC ? "the pressure-law fit (--free-phic)" : "the isochore separatrix"),
+                                   + (settings.pressure.freePhiC ? "the pressure-law fit (--free-phic)" : "the isochore separatrix (" + reported.phiCMethod + ")"),
                                "use: ChialvoSunSundaresanCoeffs { d 1e-3; rhoS 2500; k 7e7; #include \"granularRheologyCoeffs\" }"});
         writeText(dir / "granularRheologyCoeffs", dictionary.str());
         writeText(dir / "fit.json", fitToJson(fit, mu, w).dump(1) + "\n");

@@ -168,7 +168,7 @@ def fluctuations(fit, outdir):
         pts.sort(key=lambda p: p["phi"])
         ax.plot([p["phi"] for p in pts], [p["sigmaPOverP"] for p in pts], "o-", color=c, ms=4,
                 label="mu = %g" % f["mu"])
-        ax.axvline(est["separatrix"]["value"], color=c, ls="--")
+        ax.axvline(est["used"]["value"], color=c, ls="--")
     ax.set_xlabel("phi")
     ax.set_ylabel("sigma_p / p")
     ax.set_title("sigma_p/p at the lowest rate: peak fit (dotted), separatrix phiC (dashed)", fontsize=9)

@@ -208,6 +208,104 @@ SeparatrixEstimate separatrixPhiC(const DataSet& oneFriction, const ModelConstan
     return estimate;
 }
 
+SlopeCrossingEstimate slopeCrossingPhiC(const DataSet& oneFriction, const ModelConstants& fixed, double lowRateMax)
+{
+    const double exponentInt = fixed.exponentInt;
+    const DataSet data = filtered(oneFriction, [&](const StateRow& r) { return r.gammaHat <= lowRateMax; });
+    const double mu = oneFriction.rows.empty() ? 0.0 : oneFriction.rows.front().mu;
+    const std::string where = oneFriction.source + ": " + frictionLabel(mu) + ": isochore slope crossing: ";
+    requireUsablePressures(data, frictionLabel(mu));
+
+    struct Point
+    {
+        double phi, slope, error;
+    };
+    std::vector<Point> points;
+    for (const auto& [phi, rows] : isochores(data))
+    {
+        if (rows.size() < 2 || rows[1].gammaHat <= rows[0].gammaHat * (1.0 + 1e-9)) continue;
+        const double span = std::log(rows[1].gammaHat / rows[0].gammaHat);
+        const auto relative = [](const StateRow& r) { return r.pHatErr > 0.0 ? r.pHatErr / r.pHat : 0.05; };
+        points.push_back({phi, std::log(rows[1].pHat / rows[0].pHat) / span,
+                          std::hypot(relative(rows[0]), relative(rows[1])) / span});
+    }
+    std::vector<std::size_t> straddles;  // i: m crosses 1/2 between points i and i + 1
+    for (std::size_t i = 0; i + 1 < points.size(); ++i)
+    {
+        if ((points[i].slope > exponentInt) != (points[i + 1].slope > exponentInt)) straddles.push_back(i);
+    }
+    if (straddles.empty())
+    {
+        std::ostringstream os;
+        os << where << "the isochores' exponent between their two lowest rates does not cross " << exponentInt << " among "
+           << points.size() << " isochores (phi = " << (points.empty() ? 0.0 : points.front().phi) << " .. "
+           << (points.empty() ? 0.0 : points.back().phi) << "): states on both sides of phiC are needed";
+        throw FitDataError(os.str());
+    }
+    const auto interpolate = [&](std::size_t i) {
+        const Point& a = points[i];
+        const Point& b = points[i + 1];
+        return a.phi + (a.slope - exponentInt) / (a.slope - b.slope) * (b.phi - a.phi);
+    };
+    std::vector<double> at;
+    for (std::size_t i : straddles) at.push_back(interpolate(i));
+    const double centre = median(at);
+    const std::size_t k = straddles[std::min_element(at.begin(), at.end(), [&](double x, double y) {
+                                        return std::fabs(x - centre) < std::fabs(y - centre);
+                                    }) - at.begin()];
+
+    SlopeCrossingEstimate estimate;
+    estimate.mu = mu;
+    estimate.crossings = static_cast<int>(straddles.size());
+    const Point& a = points[k];
+    const Point& b = points[k + 1];
+    estimate.phiBelow = a.phi;
+    estimate.slopeBelow = a.slope;
+    estimate.phiAbove = b.phi;
+    estimate.slopeAbove = b.slope;
+    // m(phi) is far from linear between the two (flat just below phiC, steep
+    // just above), so the crossing is located with the blended law's own shape,
+    // fitted to the two lowest rates of the two isochores on each side only
+    // (the far isochores, where the law's form fits worse, do not pull it).
+    const double phiFirst = points[k > 0 ? k - 1 : k].phi;
+    const double phiLast = points[std::min(k + 2, points.size() - 1)].phi;
+    DataSet local = filtered(data, [&](const StateRow& r) { return r.phi >= phiFirst - 1e-9 && r.phi <= phiLast + 1e-9; });
+    {
+        const auto byPhi = isochores(local);
+        local = filtered(local, [&](const StateRow& r) {
+            for (const auto& [phi, rows] : byPhi)
+                if (std::fabs(phi - r.phi) < 1e-9) return rows.size() < 2 || r.gammaHat <= rows[1].gammaHat * (1.0 + 1e-9);
+            return false;
+        });
+    }
+    estimate.phiC = interpolate(k);
+    estimate.method = "linear interpolation";
+    try
+    {
+        if (local.rows.size() > 4)
+        {
+            const SeparatrixEstimate fit = separatrixPhiC(local, fixed);
+            if (fit.phiC > a.phi && fit.phiC < b.phi)
+            {
+                estimate.phiC = fit.phiC;
+                estimate.standardError = fit.standardError;
+                estimate.method = "local blend fit";
+            }
+        }
+    }
+    catch (const FitDataError&)
+    {
+    }
+    if (estimate.method == "linear interpolation")
+    {
+        // Nothing better than the bracket: its uniform-distribution spread.
+        estimate.standardError = (b.phi - a.phi) / std::sqrt(12.0);
+    }
+    const auto [low, high] = std::minmax_element(at.begin(), at.end());
+    estimate.standardError = std::max(estimate.standardError, 0.5 * (*high - *low));
+    return estimate;
+}
+
 FluctuationPeakEstimate fluctuationPeakPhiC(const DataSet& oneFriction)
 {
     const DataSet data = filtered(oneFriction, [](const StateRow& r) { return std::isfinite(r.sigmaPOverP) && r.sigmaPOverP > 0.0; });

@@ -7,6 +7,7 @@
 #include "modelConstants.hpp"
 
 #include <limits>
+#include <string>
 
 namespace granular::fit
 {
@@ -45,6 +46,34 @@ struct SeparatrixEstimate
 
 SeparatrixEstimate separatrixPhiC(const DataSet& oneFriction, const ModelConstants& fixed,
                                   double lowRateMax = std::numeric_limits<double>::infinity());
+
+// (1b) Slope crossing, the separatrix read off the isochores directly (what
+// the paper's Fig. 1 shows): the local exponent m = d ln pHat / d ln gammaHat
+// of each isochore between its two lowest rates is above fixed.exponentInt (1/2)
+// below phiC and below it above phiC, and the blended law gives exactly 1/2
+// at phiC for any pair of rates. The two neighbouring isochores that straddle
+// 1/2 bracket phiC; inside the bracket phiC is located by the blend fit (1)
+// restricted to the two lowest rates of the two isochores on each side
+// (m(phi) is too far from linear to interpolate), or, if that fit fails or
+// leaves the bracket, by linear interpolation of m with the bracket's
+// uniform spread (width/sqrt 12) as error. If noise makes m cross 1/2 more
+// than once, the crossing nearest the median of all crossings is taken and
+// the error covers all of them. Unlike (1) on all states, the far isochores
+// (where the law's form fits worse) do not pull phiC.
+// Throws FitDataError without isochores on both sides.
+struct SlopeCrossingEstimate
+{
+    double mu = 0.0;
+    double phiC = 0.0;
+    double standardError = 0.0;
+    double phiBelow = 0.0, slopeBelow = 0.0;   // the straddling isochores
+    double phiAbove = 0.0, slopeAbove = 0.0;
+    int crossings = 0;                         // sign changes of m - 1/2 along phi
+    std::string method;                        // "local blend fit" or "linear interpolation"
+};
+
+SlopeCrossingEstimate slopeCrossingPhiC(const DataSet& oneFriction, const ModelConstants& fixed,
+                                        double lowRateMax = std::numeric_limits<double>::infinity());
 
 // (2) Peak of the relative pressure fluctuation sigma_p/p at the lowest shear
 // rate that has at least four volume fractions: ln(sigma_p/p) is fitted by a

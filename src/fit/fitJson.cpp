@@ -148,7 +148,15 @@ nlohmann::json fitToJson(const RheologyFit& fit, double reportMu, const WellPose
                                          {"lowestQuasiStaticPhi", f.separatrix.lowestQuasiStaticPhi},
                                          {"insideBracket", f.separatrix.insideBracket},
                                          {"profileRange", {f.separatrix.profileLower, f.separatrix.profileUpper}},
-                                         {"atMeasuredPhi", f.separatrix.atMeasuredPhi}}}};
+                                         {"atMeasuredPhi", f.separatrix.atMeasuredPhi}}},
+                         {"used", {{"value", f.phiC}, {"standardError", f.phiCError}, {"method", f.phiCMethod}}}};
+        if (f.hasCrossing)
+            entry["phiC"]["slopeCrossing"] = {{"value", f.crossing.phiC}, {"standardError", f.crossing.standardError},
+                                              {"phiBelow", f.crossing.phiBelow}, {"slopeBelow", f.crossing.slopeBelow},
+                                              {"phiAbove", f.crossing.phiAbove}, {"slopeAbove", f.crossing.slopeAbove},
+                                              {"crossings", f.crossing.crossings}, {"method", f.crossing.method}};
+        else
+            entry["phiC"]["slopeCrossing"] = {{"problem", f.crossingProblem}};
         if (f.hasPeak)
         {
             entry["phiC"]["fluctuationPeak"] = {{"value", f.peak.phiPeak}, {"standardError", f.peak.standardError},

@@ -57,27 +57,43 @@ void writeMarkdownReport(std::ostream& out, const RheologyFit& fit, double repor
            "standard errors (1 sigma) from the Jacobian of each least-squares fit, s^2 (J^T J)^-1.\n\n";
 
     out << "## Critical volume fraction (Table I)\n\n"
-        << "Separatrix: the blended pressure law fitted to ln pHat with phiC, alphaQS, alphaInert, alphaInt free "
-           << (std::isfinite(fit.settings.lowRateMax) ? "(states with gammaHat <= " + formatted(fit.settings.lowRateMax) + ")" : "(all states)")
-        << "; the bracket is the highest isochore "
-           "whose pressure grows faster than gammaHat^1/2 at its two lowest rates and the lowest that grows slower. "
-           "Peak: vertex of a parabola through ln(sigma_p/p) near its maximum at the lowest rate (the paper finds it "
-           "slightly below phiC). The separatrix error is the larger of the Jacobian's and half the range of phiC over "
-           "which the profiled cost stays within s^2 of its minimum.\n\n"
-        << "| mu | phiC separatrix | bracket | phiC from sigma_p/p peak | paper (Table I) | separatrix − paper |\n"
-        << "|---|---|---|---|---|---|\n";
+        << "Slope crossing (the paper's separatrix, used by the model unless --phic-from-blend-fit): the exponent "
+           "m = d ln pHat / d ln gammaHat of each isochore between its two lowest rates crosses 1/2 at phiC (exactly, "
+           "in the blended law); the two neighbouring isochores that straddle 1/2 bracket phiC, and inside the "
+           "bracket phiC comes from the blend fit restricted to the two lowest rates of the two isochores on each "
+           "side (local blend fit), or from linear interpolation of m with the bracket width/sqrt(12) as error; the "
+           "error is widened to cover every crossing if noise makes m cross 1/2 more than once. Blend fit: the blended pressure law fitted to ln pHat with phiC, alphaQS, alphaInert, "
+           "alphaInt free "
+        << (std::isfinite(fit.settings.lowRateMax) ? "(states with gammaHat <= " + formatted(fit.settings.lowRateMax) + ")" : "(all states)")
+        << "; its error is the larger of the Jacobian's and half the range of phiC over which the profiled cost "
+           "stays within s^2 of its minimum; it depends on how well the law's form fits away from phiC. Peak: "
+           "vertex of a parabola through ln(sigma_p/p) near its maximum at the lowest rate (the paper finds it "
+           "slightly below phiC).\n\n"
+        << "| mu | phiC slope crossing | straddling isochores (m) | phiC blend fit | phiC from sigma_p/p peak | paper (Table I) | used − paper |\n"
+        << "|---|---|---|---|---|---|---|\n";
     for (const FrictionFit& f : fit.byFriction)
     {
         const std::string paper = paperValue(tableIPhiC, f.mu);
-        out << "| " << f.mu << " | " << withError(f.separatrix.phiC, f.separatrix.standardError) << " | "
-            << formatted(f.separatrix.highestInertialPhi) << " – " << formatted(f.separatrix.lowestQuasiStaticPhi)
-            << (f.separatrix.highestInertialPhi > f.separatrix.lowestQuasiStaticPhi ? " (**inverted**: isochores out of order)"
-                : f.separatrix.insideBracket ? "" : " (**fit outside**)")
+        out << "| " << f.mu << " | ";
+        if (f.hasCrossing)
+        {
+            out << withError(f.crossing.phiC, f.crossing.standardError) << " (" << f.crossing.method
+                << (f.phiCMethod == "slope crossing" ? ", used)" : ")") << " | " << formatted(f.crossing.phiBelow) << " ("
+                << formatted(f.crossing.slopeBelow, 3) << ") – " << formatted(f.crossing.phiAbove) << " ("
+                << formatted(f.crossing.slopeAbove, 3) << ")"
+                << (f.crossing.crossings > 1 ? " (**" + std::to_string(f.crossing.crossings) + " crossings**: noisy isochores)" : "");
+        }
+        else
+        {
+            out << "— (" << f.crossingProblem << ") | —";
+        }
+        out << " | " << withError(f.separatrix.phiC, f.separatrix.standardError)
+            << (f.phiCMethod == "blend fit" ? " (used)" : "")
             << (f.separatrix.atMeasuredPhi ? " (**at a measured phi**: cusp of the cost)" : "") << " | "
             << (f.hasPeak ? withError(f.peak.phiPeak, f.peak.standardError) + " (gammaHat " + formatted(f.peak.gammaHat, 2) + ")"
                           : "— (" + f.peakProblem + ")")
             << " | " << paper << " | "
-            << (paper == "—" ? "—" : formatted(f.separatrix.phiC - std::stod(paper), 2)) << " |\n";
+            << (paper == "—" ? "—" : formatted(f.phiC - std::stod(paper), 2)) << " |\n";
     }
 
     out << "\n## Model constants (Table II)\n\n"

@@ -58,6 +58,19 @@ RheologyFit fitRheology(const DataSet& data, const RheologyFitSettings& settings
         f.separatrix = separatrixPhiC(oneFriction, settings.start, settings.lowRateMax);
         try
         {
+            f.crossing = slopeCrossingPhiC(oneFriction, settings.start, settings.lowRateMax);
+            f.hasCrossing = true;
+        }
+        catch (const FitDataError& e)
+        {
+            f.crossingProblem = e.what();
+        }
+        const bool crossing = f.hasCrossing && !settings.phiCFromBlendFit;
+        f.phiC = crossing ? f.crossing.phiC : f.separatrix.phiC;
+        f.phiCError = crossing ? f.crossing.standardError : f.separatrix.standardError;
+        f.phiCMethod = crossing ? "slope crossing" : "blend fit";
+        try
+        {
             f.peak = fluctuationPeakPhiC(oneFriction);
             f.hasPeak = true;
         }
@@ -66,11 +79,11 @@ RheologyFit fitRheology(const DataSet& data, const RheologyFitSettings& settings
             f.peakProblem = e.what();
         }
         ModelConstants c = settings.start;
-        c.phiC = f.separatrix.phiC;
+        c.phiC = f.phiC;
         c.alphaQS = f.separatrix.fit.value("alphaQS");
         c.etaS = startingEtaS(mu);
         ModelConstants e = notFitted();
-        e.phiC = f.separatrix.standardError;
+        e.phiC = f.phiCError;
         constants.push_back(c);
         errors.push_back(e);
         result.byFriction.push_back(f);

@@ -21,12 +21,21 @@ struct RheologyFitSettings
     PressureLawSettings pressure;
     StressRatioSettings stressRatio;
     ModelConstants start = tableII(0.5);  // start of the mu-independent constants; the fixed exponents
+    // phiC for the model: the isochore slope crossing (the paper's
+    // separatrix) unless this is set or there is no crossing; then the blend fit.
+    bool phiCFromBlendFit = false;
 };
 
 struct FrictionFit
 {
     double mu = 0.0;
-    SeparatrixEstimate separatrix;
+    SeparatrixEstimate separatrix;        // blend fit to the low-rate isochores
+    bool hasCrossing = false;
+    SlopeCrossingEstimate crossing;       // slope crossing of the isochores
+    std::string crossingProblem;          // why there is no crossing estimate
+    double phiC = 0.0;                    // the one the model uses (crossing or blend fit)
+    double phiCError = 0.0;
+    std::string phiCMethod;               // "slope crossing" or "blend fit"
     bool hasPeak = false;
     FluctuationPeakEstimate peak;
     std::string peakProblem;              // why there is no peak estimate

@@ -57,6 +57,22 @@ TEST(RheologyFit, PhiCFromSeparatrixWithinTwoThousandths)
     }
 }
 
+TEST(RheologyFit, PhiCFromSlopeCrossingWithinTwoThousandths)
+{
+    for (double mu : {0.1, 0.5})
+    {
+        const FrictionFit& f = paperFit().friction(mu);
+        ASSERT_TRUE(f.hasCrossing) << f.crossingProblem;
+        EXPECT_EQ(f.phiCMethod, "slope crossing") << "the default phiC";
+        EXPECT_NEAR(f.crossing.phiC, tableII(mu).phiC, 0.002) << "mu = " << mu;
+        expectWithinThreeErrors("phiC", f.crossing.phiC, f.crossing.standardError, tableII(mu).phiC);
+        EXPECT_LT(f.crossing.phiBelow, tableII(mu).phiC);
+        EXPECT_GT(f.crossing.phiAbove, tableII(mu).phiC);
+        EXPECT_GT(f.crossing.slopeBelow, 0.5);
+        EXPECT_LT(f.crossing.slopeAbove, 0.5);
+    }
+}
+
 TEST(RheologyFit, PhiCFromFluctuationPeakWithinTwoThousandths)
 {
     for (double mu : {0.1, 0.5})
@@ -79,9 +95,18 @@ TEST(RheologyFit, PressureLawRecoveredWithinThreeStandardErrors)
         expectRecovered(f, truth, {"alphaQS", "alphaInt", "alphaInert"});
         EXPECT_TRUE(std::isnan(f.errors.exponentQS)) << "exponents are fixed by default";
     }
-    // 2 % multiplicative noise: the rms residual of ln p is about 0.02.
+    // 2 % multiplicative noise. The pressure fit holds phiC fixed, and the
+    // states 0.003 from phiC move by 2 % for a 1e-4 shift of phiC, so the
+    // residual is the noise only with the best-fitting phiC (the blend fit's);
+    // the default phiC (slope crossing, 1e-4 off here) may add a little.
     const LeastSquaresResult& p = paperFit().pressure.fit;
-    EXPECT_NEAR(std::sqrt(p.residualVariance), 0.02, 0.004);
+    EXPECT_GT(std::sqrt(p.residualVariance), 0.016);
+    EXPECT_LT(std::sqrt(p.residualVariance), 1.5 * 0.02);
+    RheologyFitSettings blend;
+    blend.phiCFromBlendFit = true;
+    const RheologyFit withBlendPhiC = fitRheology(twoFrictions(), blend);
+    EXPECT_EQ(withBlendPhiC.friction(0.5).phiCMethod, "blend fit");
+    EXPECT_NEAR(std::sqrt(withBlendPhiC.pressure.fit.residualVariance), 0.02, 0.004);
 }
 
 TEST(RheologyFit, StressRatioLawRecoveredWithinThreeStandardErrors)

@@ -10,7 +10,12 @@ engines on one core (LAMMPS serial, granularShear --threads 1) and on two
 machine. Runs are interleaved and repeated; the best of the repeats counts
 (the machine may be shared, so only ratios within one run are meaningful).
 
-Usage: benchmark.py [--steps 20000] [--repeats 3] [--out results.md]
+A second, larger case (--large, default N = 16000, a tenth of the steps) shows
+how the two-thread speed-up depends on the size: in a small box a large share
+of the particles sits within a cutoff of the boundary between the threads'
+slabs, and their data must cross between the cores every step.
+
+Usage: benchmark.py [--steps 20000] [--repeats 3] [--large 16000] [--out results.md]
 """
 import argparse
 import datetime
@@ -18,6 +23,7 @@ import json
 import os
 import re
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -33,11 +39,11 @@ LAMMPS_INPUT = os.path.join(ROOT, "validation", "lammps", "in.shear")
 N, MU, E, PHI, RATE, EVERY = 2000, 0.5, 0.7, 0.58, 1e-2, 100
 
 
-def ours(args, dt, threads, work):
-    out = os.path.join(work, f"ours{threads}.json")
-    strain = args.steps * RATE * dt * (1 - 1e-9)
+def ours(args, dt, threads, n, steps, work):
+    out = os.path.join(work, f"ours{threads}-{n}.json")
+    strain = steps * RATE * dt * (1 - 1e-9)
     subprocess.run([args.shear, "--phi", str(PHI), "--shear-rate", str(RATE), "--mu", str(MU),
-                    "--restitution", str(E), "--particles", str(N), "--dt", repr(dt),
+                    "--restitution", str(E), "--particles", str(n), "--dt", repr(dt),
                     "--strain", repr(strain), "--transient", "0", "--sample-every", str(EVERY),
                     "--threads", str(threads), "--seed", "1", "--json", out, "--csv", "",
                     "--quiet"], check=True)
@@ -46,13 +52,13 @@ def ours(args, dt, threads, work):
     return m["shear_particle_steps_per_s"], m["shear_steps"]
 
 
-def lammps(args, dt, gamma_n, ranks, data, work):
+def lammps(args, dt, gamma_n, ranks, steps, data, work):
     log = os.path.join(work, f"log{ranks}.lammps")
     cmd = (["mpirun", "--allow-run-as-root", "-np", str(ranks)] if ranks > 1 else []) + args.lmp
     cmd += ["-in", LAMMPS_INPUT, "-log", log, "-screen", "none",
             "-var", "data", data, "-var", "kn", "1.0", "-var", "kt", repr(2.0 / 7.0),
             "-var", "gn", repr(gamma_n), "-var", "mu", str(MU), "-var", "dt", repr(dt),
-            "-var", "rate", str(RATE), "-var", "steps", str(args.steps),
+            "-var", "rate", str(RATE), "-var", "steps", str(steps),
             "-var", "every", str(EVERY), "-var", "out", os.path.join(work, f"series{ranks}.txt")]
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
     text = open(log).read()
@@ -61,10 +67,41 @@ def lammps(args, dt, gamma_n, ranks, data, work):
     return steps * atoms / seconds
 
 
+def packing(args, dt, n):
+    """The initial packing both engines start from (LAMMPS data file)."""
+    data = os.path.join(args.work, f"packing-{n}.data")
+    subprocess.run([args.shear, "--phi", str(PHI), "--particles", str(n), "--mu", str(MU),
+                    "--shear-rate", str(RATE), "--dt", repr(dt), "--strain", "1e-3",
+                    "--transient", "0", "--write-data", data, "--json",
+                    os.path.join(args.work, f"packing-{n}.json"), "--csv", "", "--quiet"], check=True)
+    return data
+
+
+def table(title, n, steps, rates, repeats):
+    best = {k: max(v) for k, v in rates.items()}
+    median = {k: statistics.median(v) for k, v in rates.items()}
+    lines = [f"### {title}: N = {n}, {steps} shear steps per run\n",
+             "| engine | cores | best particle-steps/s | median | steps/s (best) |",
+             "|---|---|---|---|---|"]
+    for key, name in (("lmp1", "LAMMPS (serial)"), ("ours1", "granularShear --threads 1"),
+                      ("lmp2", "LAMMPS (mpirun -np 2)"), ("ours2", "granularShear --threads 2")):
+        lines.append(f"| {name} | {key[-1]} | {best[key]:.3g} | {median[key]:.3g} | {best[key] / n:.0f} |")
+    lines += ["",
+              f"- ours / LAMMPS, one core: **{best['ours1'] / best['lmp1']:.2f}x** (median "
+              f"{median['ours1'] / median['lmp1']:.2f}x; target >= 3)",
+              f"- ours / LAMMPS, two cores: **{best['ours2'] / best['lmp2']:.2f}x**",
+              f"- ours two threads / ours one thread: **{best['ours2'] / best['ours1']:.2f}x** (median "
+              f"{median['ours2'] / median['ours1']:.2f}x; target >= 1.7)",
+              f"- LAMMPS two ranks / one rank: {best['lmp2'] / best['lmp1']:.2f}x", ""]
+    return lines
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=int, default=20000, help="shear steps per run")
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--large", type=int, default=16000,
+                    help="particles of the second case (run for steps/10); 0 = skip it")
     ap.add_argument("--shear", default=os.path.join(ROOT, "platforms", "bin", "granularShear"))
     ap.add_argument("--lmp", default="lmp")
     ap.add_argument("--work", default=os.path.join(tempfile.gettempdir(), "granularShear-benchmark"),
@@ -74,6 +111,8 @@ def main():
     args.lmp = args.lmp.split()
     if args.steps < 1000 or args.repeats < 1:
         sys.exit("error: --steps must be >= 1000 and --repeats >= 1")
+    if args.large and args.large < N:
+        sys.exit(f"error: --large must be 0 or >= {N}")
     if not os.access(args.shear, os.X_OK):
         sys.exit(f"error: --shear {args.shear} is not executable (build granularShear first)")
     for tool in (args.lmp[0], "mpirun"):
@@ -82,45 +121,37 @@ def main():
     os.makedirs(args.work, exist_ok=True)
     gamma_n, dt, _ = contact_parameters(E)
 
-    # The shared initial packing.
-    data = os.path.join(args.work, "packing.data")
-    subprocess.run([args.shear, "--phi", str(PHI), "--particles", str(N), "--mu", str(MU),
-                    "--shear-rate", str(RATE), "--dt", repr(dt), "--strain", "1e-3",
-                    "--transient", "0", "--write-data", data, "--json",
-                    os.path.join(args.work, "packing.json"), "--csv", "", "--quiet"], check=True)
-
-    best = {"ours1": 0.0, "ours2": 0.0, "lmp1": 0.0, "lmp2": 0.0}
+    cases = [("Issue case", N, args.steps)]
+    if args.large:
+        cases.append(("Larger box", args.large, max(1000, args.steps // 10)))
+    data = {n: packing(args, dt, n) for _, n, _ in cases}
+    rates = {n: {k: [] for k in ("ours1", "lmp1", "ours2", "lmp2")} for _, n, _ in cases}
     start = time.time()
-    runs = args.repeats * 4
+    runs = args.repeats * 4 * len(cases)
     done = 0
+    # Interleaved: every repeat runs every engine once, so a noisy minute hits all alike.
     for r in range(args.repeats):
-        for key in ("ours1", "lmp1", "ours2", "lmp2"):
-            cores = int(key[-1])
-            rate = ours(args, dt, cores, args.work)[0] if key.startswith("ours") else \
-                lammps(args, dt, gamma_n, cores, data, args.work)
-            best[key] = max(best[key], rate)
-            done += 1
-            el = time.time() - start
-            print(f"\r{done}/{runs} runs, elapsed {el:.0f} s, ETA {el / done * (runs - done):.0f} s   ",
-                  end="", file=sys.stderr, flush=True)
+        for _, n, steps in cases:
+            for key in ("ours1", "lmp1", "ours2", "lmp2"):
+                cores = int(key[-1])
+                rate = ours(args, dt, cores, n, steps, args.work)[0] if key.startswith("ours") else \
+                    lammps(args, dt, gamma_n, cores, steps, data[n], args.work)
+                rates[n][key].append(rate)
+                done += 1
+                el = time.time() - start
+                print(f"\r{done}/{runs} runs, elapsed {el:.0f} s, ETA {el / done * (runs - done):.0f} s   ",
+                      end="", file=sys.stderr, flush=True)
     print(file=sys.stderr)
 
     lines = [f"# granularShear vs LAMMPS speed ({datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC)\n",
              f"granularShear {args.version}; machine: {machine()}.  ",
-             f"Case: N = {N}, mu = {MU}, e = {E}, phi = {PHI}, gamma_hat = {RATE:g}, dt = t_c/50 = {dt:.6f}, "
-             f"LSD, {args.steps} shear steps per run from the same packing, stress sampled every "
-             f"{EVERY} steps; best of {args.repeats} interleaved repeats.\n",
-             "| engine | cores | particle-steps/s | steps/s |",
-             "|---|---|---|---|"]
-    for key, name in (("lmp1", "LAMMPS (serial)"), ("ours1", "granularShear --threads 1"),
-                      ("lmp2", "LAMMPS (mpirun -np 2)"), ("ours2", "granularShear --threads 2")):
-        lines.append(f"| {name} | {key[-1]} | {best[key]:.3g} | {best[key] / N:.0f} |")
-    lines += ["",
-              f"- ours / LAMMPS, one core: **{best['ours1'] / best['lmp1']:.2f}x** (target >= 3)",
-              f"- ours / LAMMPS, two cores: **{best['ours2'] / best['lmp2']:.2f}x**",
-              f"- ours two threads / ours one thread: **{best['ours2'] / best['ours1']:.2f}x** (target >= 1.7)",
-              f"- LAMMPS two ranks / one rank: {best['lmp2'] / best['lmp1']:.2f}x", ""]
+             f"Case: mu = {MU}, e = {E}, phi = {PHI}, gamma_hat = {RATE:g}, dt = t_c/50 = {dt:.6f}, "
+             f"LSD, both engines from the same packing, stress sampled every {EVERY} steps; "
+             f"{args.repeats} interleaved repeats (best and median).\n"]
+    for title, n, steps in cases:
+        lines += table(title, n, steps, rates[n], args.repeats)
     publish("\n".join(lines), args.out)
+
 
 if __name__ == "__main__":
     main()

@@ -85,15 +85,17 @@ mode, sweep, total, n, strain, rates = sys.argv[2:8]
 paper = {0.0: 0.636, 0.1: 0.613, 0.3: 0.596, 0.5: 0.587, 1.0: 0.581}
 print("Table I from our DEM (%s mode: N = %s, strain %s, gammaHat = %s; sweep %s s, total %s s wall)\n"
       % (mode, n, strain, rates, sweep, total))
-print("| mu | phiC separatrix | phiC sigma_p/p peak | paper | separatrix - paper | within 0.003 |")
-print("|---|---|---|---|---|---|")
+print("| mu | phiC slope crossing (used) | phiC blend fit | phiC sigma_p/p peak | paper | used - paper | within 0.003 |")
+print("|---|---|---|---|---|---|---|")
 for f in fit["frictions"]:
-    s = f["phiC"]["separatrix"]
+    used, blend = f["phiC"]["used"], f["phiC"]["separatrix"]
+    cross = f["phiC"]["slopeCrossing"]
     peak = f["phiC"]["fluctuationPeak"]
     p = paper.get(round(f["mu"], 3))
-    diff = s["value"] - p if p is not None else None
-    print("| %g | %.4f ± %.4f | %s | %s | %s | %s |" % (
-        f["mu"], s["value"], s["standardError"],
+    diff = used["value"] - p if p is not None else None
+    print("| %g | %s | %.4f ± %.4f | %s | %s | %s | %s |" % (
+        f["mu"], "%.4f ± %.4f" % (cross["value"], cross["standardError"]) if "value" in cross else "— (%s)" % cross["problem"],
+        blend["value"], blend["standardError"],
         "%.4f ± %.4f" % (peak["value"], peak["standardError"]) if "value" in peak else "— (%s)" % peak["problem"],
         p, "%+.4f" % diff if diff is not None else "—",
         ("yes" if abs(diff) <= 0.003 else "**no**") if diff is not None else "—"))
