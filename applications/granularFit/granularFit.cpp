@@ -101,6 +101,9 @@ int main(int argc, char** argv)
                    "states with gammaHat <= this fix the hard-particle law etaHard(I)")->capture_default_str();
     app.add_flag("--free-exponents", settings.pressure.freeExponents, "also fit the exponents 2/3, 1/2, 2 of the pressure law");
     app.add_flag("--free-phic", settings.pressure.freePhiC, "refit phiC with the pressure law (default: the separatrix value)");
+    app.add_option("--max-overlap", settings.maxOverlap,
+                   "leave out states whose mean overlap delta/d exceeds this (the paper keeps <= 0.07), > 0")
+        ->capture_default_str();
     app.add_flag("--phic-from-blend-fit", settings.phiCFromBlendFit,
                  "take phiC from the blended law fitted to the low-rate isochores instead of their slope crossing");
     app.add_flag("--two-step", twoStep, "stress ratio as the paper's two steps only, without the joint refinement "
@@ -121,10 +124,14 @@ int main(int argc, char** argv)
     try
     {
         requirePositive("--report-pressure", reportPressure);
+        requirePositive("--max-overlap", settings.maxOverlap);
         const DataSet data = readAll(inputs);
         const double mu = chooseFriction(data, reportMu);
         std::cerr << "granularFit: " << data.rows.size() << " states from " << data.source << "\n";
         const RheologyFit fit = fitRheology(data, settings);
+        if (fit.leftOutByOverlap > 0)
+            std::cerr << "granularFit: " << fit.leftOutByOverlap << " states with a mean overlap above " << settings.maxOverlap
+                      << " left out (--max-overlap)\n";
         const FrictionFit& reported = fit.friction(mu);
         const WellPosedness w = assessWellPosedness(reported.constants, reportPressure);
 

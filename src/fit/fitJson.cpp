@@ -131,13 +131,15 @@ nlohmann::json fitToJson(const RheologyFit& fit, double reportMu, const WellPose
     json j;
     j["source"] = fit.data.source;
     j["states"] = fit.data.rows.size();
+    j["leftOutByOverlap"] = fit.leftOutByOverlap;
     j["settings"] = {{"lowRateMax", number(fit.settings.lowRateMax)},
                      {"freeExponents", fit.settings.pressure.freeExponents},
                      {"freePhiC", fit.settings.pressure.freePhiC},
                      {"hardRateMax", fit.settings.stressRatio.hardRateMax},
                      {"jointStressRatio", fit.settings.stressRatio.joint},
                      {"fitSoftness", fit.settings.stressRatio.fitSoftness},
-                     {"fitHardShape", fit.settings.stressRatio.fitHardShape}};
+                     {"fitHardShape", fit.settings.stressRatio.fitHardShape},
+                     {"maxOverlap", number(fit.settings.maxOverlap)}};
     j["reportMu"] = reportMu;
     json frictionsJson = json::array(), points = json::array(), isochores = json::array(), etaCurves = json::array();
     for (const FrictionFit& f : fit.byFriction)

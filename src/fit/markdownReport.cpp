@@ -53,7 +53,11 @@ void writeMarkdownReport(std::ostream& out, const RheologyFit& fit, double repor
     out << "# Fitted rheology (Chialvo, Sun & Sundaresan 2012 model)\n\n"
         << "Source: `" << fit.data.source << "`, " << fit.data.rows.size() << " states, friction coefficients:";
     for (double mu : fit.frictions) out << " " << mu;
-    out << ".\nAll values in the paper's units (pHat = p d/k, gammaHat = gammaDot d/sqrt(k/(rho_s d))); "
+    out << ".\n";
+    if (fit.leftOutByOverlap > 0)
+        out << fit.leftOutByOverlap << " further states have a mean overlap delta/d above " << formatted(fit.settings.maxOverlap)
+            << " (the paper's bound, `--max-overlap`) and are left out.\n";
+    out << "All values in the paper's units (pHat = p d/k, gammaHat = gammaDot d/sqrt(k/(rho_s d))); "
            "standard errors (1 sigma) from the Jacobian of each least-squares fit, s^2 (J^T J)^-1.\n\n";
 
     out << "## Critical volume fraction (Table I)\n\n"

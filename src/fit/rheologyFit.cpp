@@ -41,10 +41,19 @@ const FrictionFit& RheologyFit::friction(double mu) const
     return byFriction.at(frictionIndex(frictions, mu));
 }
 
-RheologyFit fitRheology(const DataSet& data, const RheologyFitSettings& settings)
+RheologyFit fitRheology(const DataSet& all, const RheologyFitSettings& settings)
 {
-    requireCompleteStates(data);
+    requireCompleteStates(all);
+    const DataSet data = filtered(all, [&](const StateRow& r) { return !(r.overlap > settings.maxOverlap); });
+    if (data.rows.empty())
+    {
+        std::ostringstream os;
+        os << all.source << ": every state has a mean overlap above " << settings.maxOverlap
+           << " (--max-overlap): nothing to fit";
+        throw FitDataError(os.str());
+    }
     RheologyFit result;
+    result.leftOutByOverlap = all.rows.size() - data.rows.size();
     result.data = data;
     result.settings = settings;
     result.frictions = frictions(data);

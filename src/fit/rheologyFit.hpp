@@ -24,6 +24,10 @@ struct RheologyFitSettings
     // phiC for the model: the isochore slope crossing (the paper's
     // separatrix) unless this is set or there is no crossing; then the blend fit.
     bool phiCFromBlendFit = false;
+    // States whose mean overlap delta/d exceeds this are left out: the paper
+    // keeps delta/d ~ pd/k <= 0.07, beyond which its overlapping spheres stop
+    // being a model of grains (states without a measured overlap are kept).
+    double maxOverlap = 0.07;
 };
 
 struct FrictionFit
@@ -45,7 +49,8 @@ struct FrictionFit
 
 struct RheologyFit
 {
-    DataSet data;
+    DataSet data;                         // the states fitted
+    std::size_t leftOutByOverlap = 0;     // states above settings.maxOverlap
     RheologyFitSettings settings;
     std::vector<double> frictions;
     std::vector<FrictionFit> byFriction;

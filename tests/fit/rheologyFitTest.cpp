@@ -1,3 +1,4 @@
+#include "fitDataError.hpp"
 #include "rheologyFit.hpp"
 #include "syntheticData.hpp"
 
@@ -6,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 using namespace granular;
 using namespace granular::fit;
@@ -70,6 +72,35 @@ TEST(RheologyFit, PhiCFromSlopeCrossingWithinTwoThousandths)
         EXPECT_GT(f.crossing.phiAbove, tableII(mu).phiC);
         EXPECT_GT(f.crossing.slopeBelow, 0.5);
         EXPECT_LT(f.crossing.slopeAbove, 0.5);
+    }
+}
+
+TEST(RheologyFit, StatesBeyondTheOverlapBoundAreLeftOut)
+{
+    DataSet data = twoFrictions();
+    const std::size_t all = data.rows.size();
+    std::size_t marked = 0;
+    for (StateRow& row : data.rows)
+    {
+        row.overlap = row.pHat;  // delta/d ~ pd/k, as in the paper
+        marked += row.overlap > 0.07;
+    }
+    ASSERT_GT(marked, 0u) << "the synthetic design reaches the bound";
+    const RheologyFit fit = fitRheology(data, RheologyFitSettings{});
+    EXPECT_EQ(fit.leftOutByOverlap, marked);
+    EXPECT_EQ(fit.data.rows.size(), all - marked);
+    for (const StateRow& row : fit.data.rows) EXPECT_LE(row.overlap, 0.07);
+
+    RheologyFitSettings tight;
+    tight.maxOverlap = 1e-12;
+    try
+    {
+        fitRheology(data, tight);
+        FAIL() << "no state is left to fit";
+    }
+    catch (const FitDataError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("--max-overlap"), std::string::npos) << e.what();
     }
 }
 
