@@ -10,6 +10,10 @@ engines on one core (LAMMPS serial, granularShear --threads 1) and on two
 machine. Runs are interleaved and repeated; the best of the repeats counts
 (the machine may be shared, so only ratios within one run are meaningful).
 
+The issue case also runs our one-thread engine pinned to CPU 0 and to CPU 1
+(taskset): on a virtual machine the two CPUs need not be equally fast, and
+an even two-way split can then reach at most 2 x slower/faster.
+
 A second, larger case (--large, default N = 16000, a tenth of the steps) shows
 how the two-thread speed-up depends on the size: in a small box a large share
 of the particles sits within a cutoff of the boundary between the threads'
@@ -39,10 +43,11 @@ LAMMPS_INPUT = os.path.join(ROOT, "validation", "lammps", "in.shear")
 N, MU, E, PHI, RATE, EVERY = 2000, 0.5, 0.7, 0.58, 1e-2, 100
 
 
-def ours(args, dt, threads, n, steps, work):
+def ours(args, dt, threads, n, steps, work, cpu=None):
     out = os.path.join(work, f"ours{threads}-{n}.json")
     strain = steps * RATE * dt * (1 - 1e-9)
-    subprocess.run([args.shear, "--phi", str(PHI), "--shear-rate", str(RATE), "--mu", str(MU),
+    pin = ["taskset", "-c", str(cpu)] if cpu is not None else []
+    subprocess.run(pin + [args.shear, "--phi", str(PHI), "--shear-rate", str(RATE), "--mu", str(MU),
                     "--restitution", str(E), "--particles", str(n), "--dt", repr(dt),
                     "--strain", repr(strain), "--transient", "0", "--sample-every", str(EVERY),
                     "--threads", str(threads), "--seed", "1", "--json", out, "--csv", "",
@@ -83,17 +88,27 @@ def table(title, n, steps, rates, repeats):
     lines = [f"### {title}: N = {n}, {steps} shear steps per run\n",
              "| engine | cores | best particle-steps/s | median | steps/s (best) |",
              "|---|---|---|---|---|"]
-    for key, name in (("lmp1", "LAMMPS (serial)"), ("ours1", "granularShear --threads 1"),
-                      ("lmp2", "LAMMPS (mpirun -np 2)"), ("ours2", "granularShear --threads 2")):
-        lines.append(f"| {name} | {key[-1]} | {best[key]:.3g} | {median[key]:.3g} | {best[key] / n:.0f} |")
+    names = [("lmp1", "LAMMPS (serial)"), ("ours1", "granularShear --threads 1"),
+             ("lmp2", "LAMMPS (mpirun -np 2)"), ("ours2", "granularShear --threads 2"),
+             ("cpu0", "granularShear --threads 1, pinned to CPU 0"),
+             ("cpu1", "granularShear --threads 1, pinned to CPU 1")]
+    for key, name in names:
+        if key in best:
+            cores = 1 if key.startswith("cpu") else key[-1]
+            lines.append(f"| {name} | {cores} | {best[key]:.3g} | {median[key]:.3g} | {best[key] / n:.0f} |")
     lines += ["",
               f"- ours / LAMMPS, one core: **{best['ours1'] / best['lmp1']:.2f}x** (median "
               f"{median['ours1'] / median['lmp1']:.2f}x; target >= 3)",
               f"- ours / LAMMPS, two cores: **{best['ours2'] / best['lmp2']:.2f}x**",
               f"- ours two threads / ours one thread: **{best['ours2'] / best['ours1']:.2f}x** (median "
               f"{median['ours2'] / median['ours1']:.2f}x; target >= 1.7)",
-              f"- LAMMPS two ranks / one rank: {best['lmp2'] / best['lmp1']:.2f}x", ""]
-    return lines
+              f"- LAMMPS two ranks / one rank: {best['lmp2'] / best['lmp1']:.2f}x"]
+    if "cpu0" in median:
+        slow, fast = sorted((median["cpu0"], median["cpu1"]))
+        lines.append(f"- the same one-thread run on CPU 0 and on CPU 1 (medians): {median['cpu0']:.3g} and "
+                     f"{median['cpu1']:.3g}; two threads that split the work evenly wait for the slower CPU, "
+                     f"so they can reach at most 2 x {slow:.3g}/{fast:.3g} = **{2 * slow / fast:.2f}x**")
+    return lines + [""]
 
 
 def main():
@@ -125,17 +140,22 @@ def main():
     if args.large:
         cases.append(("Larger box", args.large, max(1000, args.steps // 10)))
     data = {n: packing(args, dt, n) for _, n, _ in cases}
-    rates = {n: {k: [] for k in ("ours1", "lmp1", "ours2", "lmp2")} for _, n, _ in cases}
+    pinned = shutil.which("taskset") is not None and (os.cpu_count() or 1) >= 2
+    keys = ("ours1", "lmp1", "ours2", "lmp2")
+    rates = {n: {k: [] for k in keys + (("cpu0", "cpu1") if pinned and n == N else ())} for _, n, _ in cases}
     start = time.time()
-    runs = args.repeats * 4 * len(cases)
+    runs = args.repeats * sum(len(r) for r in rates.values())
     done = 0
     # Interleaved: every repeat runs every engine once, so a noisy minute hits all alike.
     for r in range(args.repeats):
         for _, n, steps in cases:
-            for key in ("ours1", "lmp1", "ours2", "lmp2"):
-                cores = int(key[-1])
-                rate = ours(args, dt, cores, n, steps, args.work)[0] if key.startswith("ours") else \
-                    lammps(args, dt, gamma_n, cores, steps, data[n], args.work)
+            for key in rates[n]:
+                if key.startswith("cpu"):
+                    rate = ours(args, dt, 1, n, steps, args.work, cpu=int(key[-1]))[0]
+                elif key.startswith("ours"):
+                    rate = ours(args, dt, int(key[-1]), n, steps, args.work)[0]
+                else:
+                    rate = lammps(args, dt, gamma_n, int(key[-1]), steps, data[n], args.work)
                 rates[n][key].append(rate)
                 done += 1
                 el = time.time() - start
