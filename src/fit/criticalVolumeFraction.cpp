@@ -57,6 +57,18 @@ void requireUsablePressures(const DataSet& data, const std::string& label)
         }
     }
 }
+// Exponent m = d ln pHat / d ln gammaHat of an isochore (rows sorted by
+// gammaHat) between its two lowest rates, with the error propagated from
+// pHatErr (5 % where missing); false without two distinct rates.
+bool lowRateExponent(const std::vector<StateRow>& rows, double& slope, double& error)
+{
+    if (rows.size() < 2 || rows[1].gammaHat <= rows[0].gammaHat * (1.0 + 1e-9)) return false;
+    const double span = std::log(rows[1].gammaHat / rows[0].gammaHat);
+    const auto relative = [](const StateRow& r) { return r.pHatErr > 0.0 ? r.pHatErr / r.pHat : 0.05; };
+    slope = std::log(rows[1].pHat / rows[0].pHat) / span;
+    error = std::hypot(relative(rows[0]), relative(rows[1])) / span;
+    return true;
+}
 }  // namespace
 
 SeparatrixEstimate separatrixPhiC(const DataSet& oneFriction, const ModelConstants& fixed, double lowRateMax)
@@ -87,8 +99,8 @@ SeparatrixEstimate separatrixPhiC(const DataSet& oneFriction, const ModelConstan
     estimate.lowestQuasiStaticPhi = 1.0;
     for (const auto& [phi, rows] : byPhi)
     {
-        if (rows.size() < 2 || rows[1].gammaHat <= rows[0].gammaHat * (1.0 + 1e-9)) continue;
-        const double slope = std::log(rows[1].pHat / rows[0].pHat) / std::log(rows[1].gammaHat / rows[0].gammaHat);
+        double slope, error;
+        if (!lowRateExponent(rows, slope, error)) continue;
         if (slope > fixed.exponentInt)
         {
             anyInertial = true;
@@ -221,13 +233,11 @@ SlopeCrossingEstimate slopeCrossingPhiC(const DataSet& oneFriction, const ModelC
         double phi, slope, error;
     };
     std::vector<Point> points;
-    for (const auto& [phi, rows] : isochores(data))
+    const auto byPhi = isochores(data);
+    for (const auto& [phi, rows] : byPhi)
     {
-        if (rows.size() < 2 || rows[1].gammaHat <= rows[0].gammaHat * (1.0 + 1e-9)) continue;
-        const double span = std::log(rows[1].gammaHat / rows[0].gammaHat);
-        const auto relative = [](const StateRow& r) { return r.pHatErr > 0.0 ? r.pHatErr / r.pHat : 0.05; };
-        points.push_back({phi, std::log(rows[1].pHat / rows[0].pHat) / span,
-                          std::hypot(relative(rows[0]), relative(rows[1])) / span});
+        Point p{phi, 0.0, 0.0};
+        if (lowRateExponent(rows, p.slope, p.error)) points.push_back(p);
     }
     std::vector<std::size_t> straddles;  // i: m crosses 1/2 between points i and i + 1
     for (std::size_t i = 0; i + 1 < points.size(); ++i)
@@ -269,14 +279,13 @@ SlopeCrossingEstimate slopeCrossingPhiC(const DataSet& oneFriction, const ModelC
     // (the far isochores, where the law's form fits worse, do not pull it).
     const double phiFirst = points[k > 0 ? k - 1 : k].phi;
     const double phiLast = points[std::min(k + 2, points.size() - 1)].phi;
-    DataSet local = filtered(data, [&](const StateRow& r) { return r.phi >= phiFirst - 1e-9 && r.phi <= phiLast + 1e-9; });
+    DataSet local;
+    local.source = data.source;
+    for (const auto& [phi, rows] : byPhi)
     {
-        const auto byPhi = isochores(local);
-        local = filtered(local, [&](const StateRow& r) {
-            for (const auto& [phi, rows] : byPhi)
-                if (std::fabs(phi - r.phi) < 1e-9) return rows.size() < 2 || r.gammaHat <= rows[1].gammaHat * (1.0 + 1e-9);
-            return false;
-        });
+        if (phi < phiFirst - 1e-9 || phi > phiLast + 1e-9) continue;
+        for (const StateRow& r : rows)
+            if (rows.size() < 2 || r.gammaHat <= rows[1].gammaHat * (1.0 + 1e-9)) local.rows.push_back(r);
     }
     estimate.phiC = interpolate(k);
     estimate.method = "linear interpolation";
