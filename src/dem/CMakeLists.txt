@@ -5,6 +5,7 @@ add_library(dem STATIC
     neighbourList.cpp
     forces.cpp
     integrator.cpp
+    loadBalance.cpp
     simulation.cpp
     measurements.cpp
     packing.cpp

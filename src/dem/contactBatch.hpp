@@ -2,15 +2,18 @@
 // Touching pairs collected across owners into one structure-of-arrays batch,
 // so the contact law runs as a plain loop over arrays that the compiler
 // vectorises (square roots, divisions and the Coulomb cap of 4-8 contacts at
-// a time). Gathering particle data into the batch and scattering forces back
-// are separate scalar loops.
+// a time), including the conversion of forces to fixed point. Gathering
+// particle data into the batch and scattering forces back are separate scalar
+// loops.
 #include "contactLaw.hpp"
+#include "fixedPoint.hpp"
 
 #include <cstdint>
 
 namespace dem {
 
-struct ContactBatch {
+// Cache-line aligned: each thread fills its own batch all the time.
+struct alignas(64) ContactBatch {
     static constexpr std::uint32_t capacity = 128;
     std::uint32_t count = 0;
     std::uint32_t pair[capacity], owner[capacity], other[capacity];
@@ -18,15 +21,16 @@ struct ContactBatch {
     double dvx[capacity], dvy[capacity], dvz[capacity];                // v_i - v_j
     double wx[capacity], wy[capacity], wz[capacity];                   // w_i + w_j
     double ux[capacity], uy[capacity], uz[capacity];                   // spring u_t
-    double fx[capacity], fy[capacity], fz[capacity];                   // force on i
-    double tx[capacity], ty[capacity], tz[capacity];                   // torque on i and j
-    double overlap[capacity];
+    std::int64_t qfx[capacity], qfy[capacity], qfz[capacity];        // force on i, fixed point
+    std::int64_t qtx[capacity], qty[capacity], qtz[capacity];        // torque on i and j, fixed point
+    double fx[capacity], fy[capacity], fz[capacity], overlap[capacity]; // when measuring
 };
 
 // Evaluates the contact law for every pair of the batch (in place: the
-// springs are updated, forces and torques filled in).
-template <ContactModel model>
-inline void evaluateBatch(const ContactParameters& p, ContactBatch& b, double dt)
+// springs are updated, forces and torques filled in, also in units 1/scale).
+// Forces in double precision and overlaps only when `measure`d (stress).
+template <ContactModel model, bool measure>
+inline void evaluateBatch(const ContactParameters& p, ContactBatch& b, double dt, FixedPointScale scale)
 {
     const std::uint32_t m = b.count;
     for (std::uint32_t q = 0; q < m; ++q) {
@@ -38,13 +42,18 @@ inline void evaluateBatch(const ContactParameters& p, ContactBatch& b, double dt
         b.ux[q] = u.x;
         b.uy[q] = u.y;
         b.uz[q] = u.z;
-        b.fx[q] = c.force.x;
-        b.fy[q] = c.force.y;
-        b.fz[q] = c.force.z;
-        b.tx[q] = c.torque.x;
-        b.ty[q] = c.torque.y;
-        b.tz[q] = c.torque.z;
-        b.overlap[q] = c.overlap;
+        if constexpr (measure) {
+            b.fx[q] = c.force.x;
+            b.fy[q] = c.force.y;
+            b.fz[q] = c.force.z;
+            b.overlap[q] = c.overlap;
+        }
+        b.qfx[q] = toFixed(c.force.x, scale.force);
+        b.qfy[q] = toFixed(c.force.y, scale.force);
+        b.qfz[q] = toFixed(c.force.z, scale.force);
+        b.qtx[q] = toFixed(c.torque.x, scale.torque);
+        b.qty[q] = toFixed(c.torque.y, scale.torque);
+        b.qtz[q] = toFixed(c.torque.z, scale.torque);
     }
 }
 

@@ -1,6 +1,7 @@
 #include "forces.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace dem {
 
@@ -22,8 +23,8 @@ struct PairData {
     const std::uint8_t* image;
     Vec3* history;
     std::uint8_t* springSet;
-    Vec3* force;
-    Vec3* torque;
+    FixedVec3* force;
+    FixedVec3* torque;
     ImageTable images;
 };
 
@@ -54,15 +55,15 @@ void scatter(const PairData& d, const ContactBatch& b, ContactSums* sums)
 {
     for (std::uint32_t q = 0; q < b.count; ++q) {
         const std::uint32_t i = b.owner[q], j = b.other[q];
-        const Vec3 f{b.fx[q], b.fy[q], b.fz[q]};
-        const Vec3 t{b.tx[q], b.ty[q], b.tz[q]};
+        const FixedVec3 f{b.qfx[q], b.qfy[q], b.qfz[q]};
+        const FixedVec3 t{b.qtx[q], b.qty[q], b.qtz[q]};
         d.history[b.pair[q]] = Vec3{b.ux[q], b.uy[q], b.uz[q]};
         d.force[i] += f;
         d.force[j] -= f;
         d.torque[i] += t;
         d.torque[j] += t;
         if constexpr (measure) {
-            sums->virial.addOuter({b.rx[q], b.ry[q], b.rz[q]}, f);
+            sums->virial.addOuter({b.rx[q], b.ry[q], b.rz[q]}, {b.fx[q], b.fy[q], b.fz[q]});
             sums->overlapSum += b.overlap[q];
             sums->overlapMax = std::max(sums->overlapMax, b.overlap[q]);
         }
@@ -74,8 +75,9 @@ void scatter(const PairData& d, const ContactBatch& b, ContactSums* sums)
 // nothing for the stress bookkeeping.
 template <ContactModel model, bool measure>
 void pairLoop(const Particles& particles, NeighbourList& list, const LeesEdwardsBox& box,
-              const ContactParameters& contact, double dt, Vec3* force, Vec3* torque,
-              std::uint32_t ownerBegin, std::uint32_t ownerEnd, ContactBatch& batch, ContactSums* sums)
+              const ContactParameters& contact, double dt, FixedPointScale scale, FixedVec3* force,
+              FixedVec3* torque, std::uint32_t ownerBegin, std::uint32_t ownerEnd, ContactBatch& batch,
+              ContactSums* sums)
 {
     const PairData d{particles.position.data(), particles.velocity.data(), particles.omega.data(),
                      list.partner.data(), list.image.data(), list.history.data(), list.springSet.data(),
@@ -85,7 +87,7 @@ void pairLoop(const Particles& particles, NeighbourList& list, const LeesEdwards
     const double contact2 = contact.diameter * contact.diameter;
     const auto flush = [&] {
         gather(d, batch);
-        evaluateBatch<model>(contact, batch, dt);
+        evaluateBatch<model, measure>(contact, batch, dt, scale);
         scatter<measure>(d, batch, sums);
         batch.count = 0;
     };
@@ -124,26 +126,30 @@ void pairLoop(const Particles& particles, NeighbourList& list, const LeesEdwards
 
 } // namespace
 
-void computePairForces(const Particles& particles, NeighbourList& list,
-                       const LeesEdwardsBox& box, const ContactParameters& contact,
-                       double dt, ForceBuffers& buffers, int thread, ContactSums* sums)
+void computePairForces(const Particles& particles, NeighbourList& list, const LeesEdwardsBox& box,
+                       const ContactParameters& contact, double dt, FixedPointScale u,
+                       ForceBuffers& buffers, int thread, std::uint32_t begin, std::uint32_t end,
+                       ContactSums* sums)
 {
-    // The buffers arrive zeroed: the integrator clears each entry right after
-    // its last read, saving a separate pass over memory.
-    std::vector<Vec3>& f = buffers.force[thread];
-    std::vector<Vec3>& t = buffers.torque[thread];
-    const std::uint32_t begin = list.ownerSplit[thread];
-    const std::uint32_t end = list.ownerSplit[thread + 1];
+    FixedVec3* f = buffers.force[thread].data();
+    FixedVec3* t = buffers.torque[thread].data();
     ContactBatch& batch = buffers.batch[thread];
     const bool hertz = contact.model == ContactModel::hertz;
     if (sums && hertz)
-        pairLoop<ContactModel::hertz, true>(particles, list, box, contact, dt, f.data(), t.data(), begin, end, batch, sums);
+        pairLoop<ContactModel::hertz, true>(particles, list, box, contact, dt, u, f, t, begin, end, batch, sums);
     else if (sums)
-        pairLoop<ContactModel::hooke, true>(particles, list, box, contact, dt, f.data(), t.data(), begin, end, batch, sums);
+        pairLoop<ContactModel::hooke, true>(particles, list, box, contact, dt, u, f, t, begin, end, batch, sums);
     else if (hertz)
-        pairLoop<ContactModel::hertz, false>(particles, list, box, contact, dt, f.data(), t.data(), begin, end, batch, nullptr);
+        pairLoop<ContactModel::hertz, false>(particles, list, box, contact, dt, u, f, t, begin, end, batch, nullptr);
     else
-        pairLoop<ContactModel::hooke, false>(particles, list, box, contact, dt, f.data(), t.data(), begin, end, batch, nullptr);
+        pairLoop<ContactModel::hooke, false>(particles, list, box, contact, dt, u, f, t, begin, end, batch, nullptr);
+}
+
+FixedPointScale forceUnits(const ContactParameters& contact, const LeesEdwardsBox& box, double maxSpeed,
+                           std::uint32_t maxContacts)
+{
+    const double jump = std::fabs(box.shearRate) * box.length.z;
+    return fixedPointScale(contact, 2.0 * maxSpeed + jump, maxContacts);
 }
 
 } // namespace dem

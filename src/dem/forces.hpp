@@ -1,11 +1,11 @@
 #pragma once
 // Pair-force loop over the neighbour list. Each thread accumulates into its
-// own force/torque buffer (no atomics, no races). A thread's buffer holds, for
-// the particles it kicks, the total force once the ghost forces of the lower
-// threads are added in a fixed order, so a run is bit-reproducible for a
-// given thread count.
+// own force/torque buffer (no atomics, no races), in fixed point (see
+// fixedPoint.hpp): whatever the split of the pairs among threads, the sums
+// are exact, so a run is bit-identical for any thread count.
 #include "contactBatch.hpp"
 #include "contactLaw.hpp"
+#include "fixedPoint.hpp"
 #include "leesEdwardsBox.hpp"
 #include "neighbourList.hpp"
 #include "particles.hpp"
@@ -16,20 +16,21 @@
 namespace dem {
 
 struct ForceBuffers {
-    std::vector<std::vector<Vec3>> force;  // [thread][particle]
-    std::vector<std::vector<Vec3>> torque;
-    std::vector<ContactBatch> batch;       // [thread] scratch, reused every step
+    std::vector<std::vector<FixedVec3>> force;  // [thread][particle]
+    std::vector<std::vector<FixedVec3>> torque;
+    std::vector<ContactBatch> batch;            // [thread] scratch, reused every step
+    FixedPointScale units;                      // of the forces held
 
     void clear()
     {
-        for (auto& f : force) std::fill(f.begin(), f.end(), Vec3{0, 0, 0});
-        for (auto& t : torque) std::fill(t.begin(), t.end(), Vec3{0, 0, 0});
+        for (auto& f : force) std::fill(f.begin(), f.end(), FixedVec3{0, 0, 0});
+        for (auto& t : torque) std::fill(t.begin(), t.end(), FixedVec3{0, 0, 0});
     }
 
     void resize(int nThreads, std::size_t n)
     {
-        force.assign(nThreads, std::vector<Vec3>(n, Vec3{0, 0, 0}));
-        torque.assign(nThreads, std::vector<Vec3>(n, Vec3{0, 0, 0}));
+        force.assign(nThreads, std::vector<FixedVec3>(n, FixedVec3{0, 0, 0}));
+        torque.assign(nThreads, std::vector<FixedVec3>(n, FixedVec3{0, 0, 0}));
         batch.resize(nThreads);
     }
 };
@@ -51,12 +52,20 @@ struct alignas(64) ContactSums {
     }
 };
 
-// Adds the forces of the pairs owned by thread `thread` to its buffers, which
-// must be zero on entry over its range and its ghosts (kickDrift and
-// clearGhostForces leave them so). With `sums` non-null the contact sums are
-// accumulated.
-void computePairForces(const Particles& particles, NeighbourList& list,
-                       const LeesEdwardsBox& box, const ContactParameters& contact,
-                       double dt, ForceBuffers& buffers, int thread, ContactSums* sums);
+// Adds the forces of the pairs of owners [ownerBegin, ownerEnd) to buffer
+// `thread`, in fixed-point `units`. The buffer must be zero on entry from
+// ownerBegin on (kickDrift leaves it so). With `sums` non-null the contact
+// sums are accumulated.
+void computePairForces(const Particles& particles, NeighbourList& list, const LeesEdwardsBox& box,
+                       const ContactParameters& contact, double dt, FixedPointScale units,
+                       ForceBuffers& buffers, int thread, std::uint32_t ownerBegin, std::uint32_t ownerEnd,
+                       ContactSums* sums);
+
+// Fixed-point units for the contacts of particles whose speeds are at most
+// maxSpeed (the Lees-Edwards velocity jump is added here) and that have at
+// most maxContacts contacts each. Zero when no finite unit exists
+// (non-finite velocities: the run has blown up).
+FixedPointScale forceUnits(const ContactParameters& contact, const LeesEdwardsBox& box, double maxSpeed,
+                           std::uint32_t maxContacts);
 
 } // namespace dem

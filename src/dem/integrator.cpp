@@ -26,82 +26,75 @@ inline void prefetchForWrite(bool shared, std::initializer_list<const Vec3*> arr
 
 } // namespace
 
-TopTwo kickDrift(Particles& particles, ForceBuffers& buffers, const LeesEdwardsBox& box, int self,
-                 double dt, std::size_t begin, std::size_t end)
+void collectForces(ForceBuffers& buffers, int self, std::size_t begin, std::size_t end)
 {
-    const double kv = 0.5 * dt / particles.mass;
-    const double kw = 0.5 * dt / particles.inertia;
+    FixedVec3* __restrict f = buffers.force[self].data();
+    FixedVec3* __restrict t = buffers.torque[self].data();
+    for (int lower = 0; lower < self; ++lower) {
+        FixedVec3* __restrict fl = buffers.force[lower].data();
+        FixedVec3* __restrict tl = buffers.torque[lower].data();
+        for (std::size_t i = begin; i < end; ++i) {
+            f[i] += fl[i];
+            t[i] += tl[i];
+            fl[i] = FixedVec3{0, 0, 0};
+            tl[i] = FixedVec3{0, 0, 0};
+        }
+    }
+}
+
+KickSummary kickDrift(Particles& particles, ForceBuffers& buffers, FixedPointScale units,
+                      const LeesEdwardsBox& box, int self, double dt, std::size_t begin, std::size_t end,
+                      bool finishStep)
+{
+    // Both half-kicks in one multiplication; the fixed-point unit is folded
+    // into the factors (exact: a power of two).
+    const double halves = finishStep ? 1.0 : 0.5;
+    const double kv = halves * dt / particles.mass / units.force;
+    const double kw = halves * dt / particles.inertia / units.torque;
     const double rate = box.shearRate;
     const bool shared = buffers.force.size() > 1;
     // Distinct arrays (restrict) and no reduction in the update loop; the
-    // largest displacements are found in a second, cheap pass.
-    Vec3* __restrict f = buffers.force[self].data();
-    Vec3* __restrict t = buffers.torque[self].data();
+    // largest displacements and speeds are found in a second, cheap pass.
+    FixedVec3* __restrict f = buffers.force[self].data();
+    FixedVec3* __restrict t = buffers.torque[self].data();
     Vec3* __restrict x = particles.position.data();
     Vec3* __restrict v = particles.velocity.data();
     Vec3* __restrict w = particles.omega.data();
     Vec3* __restrict d = particles.displacement.data();
     for (std::size_t i = begin; i < end; ++i) {
         prefetchForWrite(shared, {x, v, w}, i, end);
-        v[i] += kv * f[i];
-        w[i] += kw * t[i];
-        f[i] = Vec3{0, 0, 0}; // ready for the next force evaluation
-        t[i] = Vec3{0, 0, 0};
+        v[i] += fromFixed(f[i], kv);
+        w[i] += fromFixed(t[i], kw);
+        f[i] = FixedVec3{0, 0, 0}; // ready for the next force evaluation
+        t[i] = FixedVec3{0, 0, 0};
         // Displacement relative to the streaming flow u_x = rate * z.
         d[i] += dt * Vec3{v[i].x - rate * x[i].z, v[i].y, v[i].z};
         x[i] += dt * v[i];
     }
-    TopTwo top; // of squared lengths, then square-rooted
-    for (std::size_t i = begin; i < end; ++i) top.add(norm2(d[i]));
-    top.first = std::sqrt(top.first);
-    top.second = std::sqrt(top.second);
-    return top;
-}
-
-void addGhostForces(ForceBuffers& buffers, const NeighbourList& list, int self, std::size_t begin,
-                    std::size_t end)
-{
-    Vec3* f = buffers.force[self].data();
-    Vec3* t = buffers.torque[self].data();
-    for (int lower = 0; lower < self; ++lower) {
-        const std::vector<std::uint32_t>& ghosts = list.ghosts[lower];
-        const Vec3* fl = buffers.force[lower].data();
-        const Vec3* tl = buffers.torque[lower].data();
-        auto g = std::lower_bound(ghosts.begin(), ghosts.end(), begin);
-        const auto last = std::lower_bound(g, ghosts.end(), end);
-        for (; g != last; ++g) {
-            f[*g] += fl[*g];
-            t[*g] += tl[*g];
-        }
+    KickSummary out; // displacements as squared lengths, then square-rooted
+    for (std::size_t i = begin; i < end; ++i) {
+        out.displacement.add(norm2(d[i]));
+        out.maxSpeed2 = std::max(out.maxSpeed2, norm2(v[i]));
     }
+    out.displacement.first = std::sqrt(out.displacement.first);
+    out.displacement.second = std::sqrt(out.displacement.second);
+    return out;
 }
 
-void clearGhostForces(ForceBuffers& buffers, const NeighbourList& list, int self)
+void kick(Particles& particles, const ForceBuffers& buffers, FixedPointScale units, int self, double dt,
+          std::size_t begin, std::size_t end)
 {
-    if (static_cast<std::size_t>(self) >= list.ghosts.size()) return;
-    Vec3* f = buffers.force[self].data();
-    Vec3* t = buffers.torque[self].data();
-    for (std::uint32_t g : list.ghosts[self]) {
-        f[g] = Vec3{0, 0, 0};
-        t[g] = Vec3{0, 0, 0};
-    }
-}
-
-void reduceAndKick(Particles& particles, ForceBuffers& buffers, const NeighbourList& list, int self,
-                   double dt, std::size_t begin, std::size_t end)
-{
-    addGhostForces(buffers, list, self, begin, end);
-    const double kv = 0.5 * dt / particles.mass;
-    const double kw = 0.5 * dt / particles.inertia;
+    const double kv = 0.5 * dt / particles.mass / units.force;
+    const double kw = 0.5 * dt / particles.inertia / units.torque;
     const bool shared = buffers.force.size() > 1;
-    const Vec3* f = buffers.force[self].data();
-    const Vec3* t = buffers.torque[self].data();
+    const FixedVec3* f = buffers.force[self].data();
+    const FixedVec3* t = buffers.torque[self].data();
     Vec3* v = particles.velocity.data();
     Vec3* w = particles.omega.data();
     for (std::size_t i = begin; i < end; ++i) {
         prefetchForWrite(shared, {v, w}, i, end);
-        v[i] += kv * f[i];
-        w[i] += kw * t[i];
+        v[i] += fromFixed(f[i], kv);
+        w[i] += fromFixed(t[i], kw);
     }
 }
 

@@ -3,7 +3,10 @@
 //   v += dt/2 F/m, w += dt/2 T/I, x += dt v   (kickDrift)
 //   forces at the new positions with the half-step velocities
 //   v += dt/2 F/m, w += dt/2 T/I               (kick)
-// Both halves work on a particle range so threads can split the arrays.
+// Between two steps nothing reads the full-step velocities, so the second
+// half-kick of a step and the first of the next are one kick of dt F/m;
+// a separate half-kick ends a run of steps.
+// Every pass works on a particle range so threads can split the arrays.
 #include "forces.hpp"
 #include "leesEdwardsBox.hpp"
 #include "neighbourList.hpp"
@@ -32,29 +35,38 @@ struct TopTwo {
     double sum() const { return first + second; }
 };
 
-// Thread `self` kicks and drifts the particles it owns in the pair loop,
-// [begin, end) = [ownerSplit[self], ownerSplit[self+1]); its buffer holds
-// their total force.
+// Per-thread result of a kick pass, on its own cache line.
+struct alignas(64) KickSummary {
+    TopTwo displacement; // largest displacements since the last list build
+    double maxSpeed2 = 0.0; // largest |v|^2 after the kick (bounds the next contact forces)
 
-// First half-kick and drift of particles [begin, end) using the total force
-// in buffer `self`, which it clears for the next force evaluation (no
-// wrapping: that waits for the next rebuild). Accumulates each particle's
-// displacement relative to the streaming flow and returns the two largest
-// (feeds the neighbour-list rebuild criterion).
-TopTwo kickDrift(Particles& particles, ForceBuffers& buffers, const LeesEdwardsBox& box, int self,
-                 double dt, std::size_t begin, std::size_t end);
+    void merge(const KickSummary& o)
+    {
+        displacement.merge(o.displacement);
+        maxSpeed2 = maxSpeed2 > o.maxSpeed2 ? maxSpeed2 : o.maxSpeed2;
+    }
+};
 
-// Adds the forces that lower threads computed on thread `self`'s particles
-// [begin, end) (their ghosts) to its buffer, in a fixed order (deterministic).
-void addGhostForces(ForceBuffers& buffers, const NeighbourList& list, int self, std::size_t begin,
-                    std::size_t end);
+// Thread `self` kicks the particles [begin, end). The forces on them are in
+// its buffer and, for partners of lower threads' pairs, in those threads'
+// buffers (partners always follow their owner, so higher threads never hold
+// any): collectForces moves those into buffer `self`, leaving them zero.
+void collectForces(ForceBuffers& buffers, int self, std::size_t begin, std::size_t end);
 
-// Zeroes thread `self`'s ghost entries once the owners have added them (and
-// before the list changes), so its buffer is clean for the next pair loop.
-void clearGhostForces(ForceBuffers& buffers, const NeighbourList& list, int self);
+// `units` are those of the forces in the buffers.
+//
+// After collectForces: the second half-kick of the last step (if
+// `finishStep`) and the first of the next as one, and the drift, then clears
+// buffer `self` over [begin, end) for the next force evaluation. No wrapping:
+// that waits for the next rebuild. Accumulates each particle's displacement
+// relative to the streaming flow.
+KickSummary kickDrift(Particles& particles, ForceBuffers& buffers, FixedPointScale units,
+                      const LeesEdwardsBox& box, int self, double dt, std::size_t begin, std::size_t end,
+                      bool finishStep);
 
-// addGhostForces, then the second half-kick of [begin, end).
-void reduceAndKick(Particles& particles, ForceBuffers& buffers, const NeighbourList& list, int self,
-                   double dt, std::size_t begin, std::size_t end);
+// After collectForces: the second half-kick only (velocities at full step,
+// for measurements); the forces stay in buffer `self` for the next kickDrift.
+void kick(Particles& particles, const ForceBuffers& buffers, FixedPointScale units, int self, double dt,
+          std::size_t begin, std::size_t end);
 
 } // namespace dem

@@ -171,31 +171,6 @@ void buildAllPairs(const NeighbourList& list, NeighbourList::Rows& rows, const P
     }
 }
 
-void splitOwners(NeighbourList& list, std::size_t n, int nThreads)
-{
-    list.ownerSplit.assign(nThreads + 1, static_cast<std::uint32_t>(n));
-    list.ownerSplit[0] = 0;
-    const double total = static_cast<double>(list.partner.size());
-    int t = 1;
-    for (std::uint32_t i = 0; i < n && t < nThreads; ++i)
-        while (t < nThreads && list.start[i] >= total * t / nThreads) list.ownerSplit[t++] = i;
-
-    // Partners always have higher indices than owners, so a thread's ghosts
-    // lie above its own range.
-    list.ghosts.resize(nThreads);
-    for (int part = 0; part < nThreads; ++part) {
-        std::vector<std::uint32_t>& ghosts = list.ghosts[part];
-        ghosts.clear();
-        const std::uint32_t ownEnd = list.ownerSplit[part + 1];
-        if (ownEnd >= n) continue;
-        list.isGhost.assign(n, 0);
-        for (std::uint32_t k = list.start[list.ownerSplit[part]]; k < list.start[ownEnd]; ++k)
-            if (list.partner[k] >= ownEnd) list.isGhost[list.partner[k]] = 1;
-        for (std::uint32_t j = ownEnd; j < n; ++j)
-            if (list.isGhost[j]) ghosts.push_back(j);
-    }
-}
-
 } // namespace
 
 void setSkin(NeighbourList& list, double diameter, double skin)
@@ -270,8 +245,20 @@ void append(std::vector<T>& to, const std::vector<T>& from)
     to.insert(to.end(), from.begin(), from.end());
 }
 
+// Counts each particle's pairs (scratch: idScratch).
+std::uint32_t mostPairsOfOneParticle(NeighbourList& list, std::size_t n)
+{
+    std::vector<std::uint32_t>& count = list.idScratch;
+    count.assign(n, 0);
+    for (std::uint32_t j : list.partner) ++count[j];
+    std::uint32_t most = 0;
+    for (std::size_t i = 0; i < n; ++i) most = std::max(most, count[i] + list.start[i + 1] - list.start[i]);
+    return most;
+}
+
 void resetAfterBuild(Particles& particles, NeighbourList& list)
 {
+    list.maxPairs = mostPairsOfOneParticle(list, particles.size());
     list.pairDisplacement = 0.0;
     list.affine = 0.0;
     std::fill(particles.displacement.begin(), particles.displacement.end(), Vec3{0, 0, 0});
@@ -281,9 +268,8 @@ void resetAfterBuild(Particles& particles, NeighbourList& list)
 
 } // namespace
 
-void finishRebuild(Particles& particles, NeighbourList& list, int nThreads)
+void finishRebuild(Particles& particles, NeighbourList& list)
 {
-    const std::size_t n = particles.size();
     if (list.rows.size() == 1) {
         // One part: take its arrays as they are (the swap keeps both
         // capacities, so rebuilding still does not allocate).
@@ -294,7 +280,6 @@ void finishRebuild(Particles& particles, NeighbourList& list, int nThreads)
         list.history.swap(r.history);
         list.springSet.swap(r.springSet);
         list.start.push_back(static_cast<std::uint32_t>(list.partner.size()));
-        splitOwners(list, n, std::max(1, nThreads));
         resetAfterBuild(particles, list);
         return;
     }
@@ -312,17 +297,14 @@ void finishRebuild(Particles& particles, NeighbourList& list, int nThreads)
         append(list.springSet, r.springSet);
     }
     list.start.push_back(static_cast<std::uint32_t>(list.partner.size()));
-
-    splitOwners(list, n, std::max(1, nThreads));
     resetAfterBuild(particles, list);
 }
 
-void rebuildNeighbourList(Particles& particles, NeighbourList& list,
-                          LeesEdwardsBox& box, int nThreads)
+void rebuildNeighbourList(Particles& particles, NeighbourList& list, LeesEdwardsBox& box)
 {
     beginRebuild(particles, list, box, 1);
     buildRows(particles, list, box, 0);
-    finishRebuild(particles, list, nThreads);
+    finishRebuild(particles, list);
 }
 
 } // namespace dem

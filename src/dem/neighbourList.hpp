@@ -41,13 +41,9 @@ struct NeighbourList {
     std::size_t builds = 0;
     bool usedCells = false;         // false: small box, all-pairs search
 
-    // Thread t handles owners [ownerSplit[t], ownerSplit[t+1]) (equal pair
-    // counts) and kicks the same particles.
-    std::vector<std::uint32_t> ownerSplit;
-    // ghosts[t]: partners of thread t's owners that a later thread kicks (in
-    // increasing order). Thread t's forces on them are the only ones another
-    // thread has to read: few cache lines cross between cores per step.
-    std::vector<std::vector<std::uint32_t>> ghosts;
+    // Most listed pairs of any one particle (as owner or partner): bounds
+    // its number of contacts until the next build.
+    std::uint32_t maxPairs = 0;
 
     // Scratch kept between rebuilds so rebuilding does not allocate once warm.
     struct OldPair {
@@ -68,7 +64,6 @@ struct NeighbourList {
     std::vector<Vec3> permuteScratch;
     std::vector<std::uint32_t> idScratch;
     std::vector<OldPair> oldSorted;
-    std::vector<std::uint8_t> isGhost;
 };
 
 inline bool needsRebuild(const NeighbourList& list)
@@ -89,15 +84,14 @@ void setSkin(NeighbourList& list, double diameter, double skin);
 
 // Wraps particles and the image offset into the box, sorts particles by cell,
 // rebuilds the list and carries the contact history over.
-void rebuildNeighbourList(Particles& particles, NeighbourList& list,
-                          LeesEdwardsBox& box, int nThreads);
+void rebuildNeighbourList(Particles& particles, NeighbourList& list, LeesEdwardsBox& box);
 
 // The same in three phases, so threads can share the pair search:
 // beginRebuild (one thread: wrap, sort, save history; `parts` row blocks),
 // buildRows (each part p in [0, parts), concurrently), finishRebuild (one
-// thread, after all parts: concatenate, split owners among nThreads).
+// thread, after all parts: concatenate).
 void beginRebuild(Particles& particles, NeighbourList& list, LeesEdwardsBox& box, int parts);
 void buildRows(const Particles& particles, NeighbourList& list, const LeesEdwardsBox& box, int part);
-void finishRebuild(Particles& particles, NeighbourList& list, int nThreads);
+void finishRebuild(Particles& particles, NeighbourList& list);
 
 } // namespace dem

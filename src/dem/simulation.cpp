@@ -4,6 +4,10 @@
 #include "spinBarrier.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
 
 #ifdef DEM_HAVE_OPENMP
 #include <omp.h>
@@ -13,58 +17,18 @@ namespace dem {
 
 namespace {
 
-struct Range {
-    std::size_t begin, end;
-};
+using Clock = std::chrono::steady_clock;
 
-// Each thread kicks the particles it owns in the pair loop (its buffer holds
-// their total force); all of them before the first list exists.
-Range particleRange(const Simulation& sim, int thread)
+double secondsBetween(Clock::time_point a, Clock::time_point b)
 {
-    const std::vector<std::uint32_t>& split = sim.list.ownerSplit;
-    if (split.size() == static_cast<std::size_t>(sim.threads) + 1) return {split[thread], split[thread + 1]};
-    return {0, sim.particles.size()};
+    return std::chrono::duration<double>(b - a).count();
 }
 
-// Bound on the relative displacement of any pair, from the threads' parts.
-double pairDisplacement(const std::vector<TopTwo>& perThread)
+KickSummary mergedKicks(const std::vector<KickSummary>& perThread)
 {
-    TopTwo all;
-    for (const TopTwo& t : perThread) all.merge(t);
-    return all.sum();
-}
-
-void rebuildIfNeeded(Simulation& sim)
-{
-    sim.list.pairDisplacement = pairDisplacement(sim.threadMaxDisplacement);
-    sim.list.affine += affineBound(sim.box.shearRate, sim.list.cutoff, sim.dt);
-    if (needsRebuild(sim.list)) rebuildNeighbourList(sim.particles, sim.list, sim.box, sim.threads);
-}
-
-// The work of thread t in one step, between the synchronisation points that
-// the caller provides (serially or inside an OpenMP region).
-void firstHalf(Simulation& sim, int t)
-{
-    const Range r = particleRange(sim, t);
-    sim.threadMaxDisplacement[t] = kickDrift(sim.particles, sim.buffers, sim.box, t, sim.dt, r.begin, r.end);
-}
-
-// springDt: time over which the tangential springs advance (0 re-evaluates
-// the forces of the current springs without advancing them).
-void forcesOf(Simulation& sim, int t, bool measure, double springDt)
-{
-    ContactSums* s = nullptr;
-    if (measure) {
-        sim.threadSums[t] = ContactSums{};
-        s = &sim.threadSums[t];
-    }
-    computePairForces(sim.particles, sim.list, sim.box, sim.contact, springDt, sim.buffers, t, s);
-}
-
-void secondHalf(Simulation& sim, int t)
-{
-    const Range r = particleRange(sim, t);
-    reduceAndKick(sim.particles, sim.buffers, sim.list, t, sim.dt, r.begin, r.end);
+    KickSummary all;
+    for (const KickSummary& k : perThread) all.merge(k);
+    return all;
 }
 
 void collectSums(const Simulation& sim, ContactSums* sums)
@@ -72,6 +36,85 @@ void collectSums(const Simulation& sim, ContactSums* sums)
     if (!sums) return;
     *sums = ContactSums{};
     for (int t = 0; t < sim.threads; ++t) sums->merge(sim.threadSums[t]);
+}
+
+FixedPointScale unitsFor(const Simulation& sim, double maxSpeed2)
+{
+    return forceUnits(sim.contact, sim.box, std::sqrt(maxSpeed2), sim.list.maxPairs);
+}
+
+bool finite(FixedPointScale u) { return u.force > 0.0 && u.torque > 0.0; }
+
+[[noreturn]] void blewUp(const Simulation& sim)
+{
+    throw std::runtime_error("non-finite particle velocity at step " + std::to_string(sim.steps) +
+                             ": the run has blown up (try a smaller time step)");
+}
+
+// The steps of thread t of sim.threads; `sync` is a barrier of all of them
+// (nothing with one thread). Every decision (rebuild, force units, owner
+// ranges) is computed by each thread from the same shared values, so all
+// take the same branches without extra synchronisation. Returns the steps
+// done: fewer than asked only if the run blew up.
+template <class Sync>
+std::uint64_t runSteps(Simulation& sim, std::uint64_t steps, bool measureLast, int t, Sync&& sync)
+{
+    const bool timed = sim.threads > 1;
+    OwnerRange mine = sim.ownerRanges[t];
+    FixedPointScale units = sim.buffers.units;
+    double affine = sim.list.affine;
+    std::uint64_t done = 0;
+    for (; done < steps; ++done) {
+        const bool measure = measureLast && done + 1 == steps;
+        if (t == 0) sim.box.advance(sim.dt); // nobody reads the offset before the barrier
+        const Clock::time_point kickStart = timed ? Clock::now() : Clock::time_point{};
+        collectForces(sim.buffers, t, mine.begin, mine.end);
+        sim.kickSummary[t] = kickDrift(sim.particles, sim.buffers, units, sim.box, t, sim.dt, mine.begin,
+                                       mine.end, done > 0);
+        const double kickSeconds = timed ? secondsBetween(kickStart, Clock::now()) : 0.0;
+        sync();
+
+        const KickSummary moved = mergedKicks(sim.kickSummary);
+        affine += affineBound(sim.box.shearRate, sim.list.cutoff, sim.dt);
+        if (!sim.list.valid || moved.displacement.sum() + affine >= sim.list.skin) {
+            if (t == 0) beginRebuild(sim.particles, sim.list, sim.box, sim.threads);
+            sync();
+            buildRows(sim.particles, sim.list, sim.box, t);
+            sync();
+            if (t == 0) finishRebuild(sim.particles, sim.list);
+            sync();
+            affine = 0.0;
+        }
+        units = unitsFor(sim, moved.maxSpeed2);
+        if (!finite(units)) break;
+        mine = ownerRange(sim.list, sim.particles.size(), sim.balance.share, t);
+
+        const Clock::time_point pairStart = timed ? Clock::now() : Clock::time_point{};
+        ContactSums* s = nullptr;
+        if (measure) {
+            sim.threadSums[t] = ContactSums{};
+            s = &sim.threadSums[t];
+        }
+        computePairForces(sim.particles, sim.list, sim.box, sim.contact, sim.dt, units, sim.buffers, t,
+                          mine.begin, mine.end, s);
+        if (timed)
+            sim.balance.timing[t] = {kickSeconds + secondsBetween(pairStart, Clock::now()),
+                                     static_cast<double>(sim.list.start[mine.end] - sim.list.start[mine.begin])};
+        sync();
+        if (t == 0 && timed) sim.balance.update(); // the others read the shares after the next sync
+    }
+    collectForces(sim.buffers, t, mine.begin, mine.end);
+    kick(sim.particles, sim.buffers, units, t, sim.dt, mine.begin, mine.end);
+    sim.ownerRanges[t] = mine;
+    sync();
+    if (t == 0) {
+        sim.buffers.units = units;
+        sim.list.affine = affine;
+        sim.list.pairDisplacement = mergedKicks(sim.kickSummary).displacement.sum();
+        sim.time += sim.dt * static_cast<double>(done);
+        sim.steps += done;
+    }
+    return done;
 }
 
 } // namespace
@@ -90,86 +133,57 @@ void setThreads(Simulation& sim, int threads)
 {
     sim.threads = availableThreads(threads);
     sim.buffers.resize(sim.threads, sim.particles.size());
-    sim.threadMaxDisplacement.assign(sim.threads, TopTwo{});
+    sim.kickSummary.assign(sim.threads, KickSummary{});
     sim.threadSums.assign(sim.threads, ContactSums{});
-    // The ownership split depends on the thread count: rebuild (keeping the
-    // contact history) before the next force evaluation. Callers follow with
-    // refreshForces(), since the resized buffers hold no forces.
-    requestRebuild(sim.list);
+    sim.balance.reset(sim.threads);
+    // The resized buffers hold no forces: callers follow with refreshForces()
+    // (advance() does it if they did not).
+    sim.ownerRanges.clear();
 }
 
 void refreshForces(Simulation& sim)
 {
-    rebuildNeighbourList(sim.particles, sim.list, sim.box, sim.threads);
+    if (static_cast<int>(sim.buffers.force.size()) != sim.threads || sim.kickSummary.size() != static_cast<std::size_t>(sim.threads))
+        setThreads(sim, sim.threads);
+    rebuildNeighbourList(sim.particles, sim.list, sim.box);
     sim.buffers.clear();
-    for (int t = 0; t < sim.threads; ++t) forcesOf(sim, t, false, 0.0);
+    double maxSpeed2 = 0.0;
+    for (const Vec3& v : sim.particles.velocity) maxSpeed2 = std::max(maxSpeed2, norm2(v));
+    const FixedPointScale units = unitsFor(sim, maxSpeed2);
+    if (!finite(units)) blewUp(sim);
+    sim.ownerRanges.resize(sim.threads);
     for (int t = 0; t < sim.threads; ++t) {
-        const Range r = particleRange(sim, t);
-        addGhostForces(sim.buffers, sim.list, t, r.begin, r.end);
+        const OwnerRange r = ownerRange(sim.list, sim.particles.size(), sim.balance.share, t);
+        computePairForces(sim.particles, sim.list, sim.box, sim.contact, 0.0, units, sim.buffers, t, r.begin,
+                          r.end, nullptr);
+        sim.ownerRanges[t] = r;
     }
+    for (int t = 0; t < sim.threads; ++t)
+        collectForces(sim.buffers, t, sim.ownerRanges[t].begin, sim.ownerRanges[t].end);
+    sim.buffers.units = units;
 }
 
 void advance(Simulation& sim, std::uint64_t steps, ContactSums* sums)
 {
+    if (steps == 0) return;
+    if (sim.ownerRanges.size() != static_cast<std::size_t>(sim.threads)) refreshForces(sim);
+    std::uint64_t done = 0;
 #ifdef DEM_HAVE_OPENMP
-    if (sim.threads > 1 && steps > 0) {
-        // The threads' ranges come from the list: build one if there is none.
-        if (sim.list.ownerSplit.size() != static_cast<std::size_t>(sim.threads) + 1) refreshForces(sim);
-        // One parallel region for all the steps and two barriers per step:
-        // the second kick of a step and the first of the next touch only the
-        // thread's own particles, so they follow each other without a sync.
+    if (sim.threads > 1) {
+        // One parallel region for all the steps and two barriers per step.
         SpinBarrier barrier(sim.threads);
 #pragma omp parallel num_threads(sim.threads)
         {
             const int t = omp_get_thread_num();
-            // Each thread keeps the same (deterministic) copy of the affine
-            // bound, so deciding on a rebuild needs no extra synchronisation.
-            double affine = sim.list.affine;
-            for (std::uint64_t s = 0; s < steps; ++s) {
-                const bool measure = sums != nullptr && s + 1 == steps;
-                if (t == 0) sim.box.advance(sim.dt); // nobody reads the offset before the barrier
-                firstHalf(sim, t);
-                barrier.wait();
-                // Everyone has added this thread's ghost forces (last step's
-                // kick): clear them before the list may change.
-                clearGhostForces(sim.buffers, sim.list, t);
-                const double moved = pairDisplacement(sim.threadMaxDisplacement);
-                affine += affineBound(sim.box.shearRate, sim.list.cutoff, sim.dt);
-                if (!sim.list.valid || moved + affine >= sim.list.skin) {
-                    if (t == 0) beginRebuild(sim.particles, sim.list, sim.box, sim.threads);
-                    barrier.wait();
-                    buildRows(sim.particles, sim.list, sim.box, t);
-                    barrier.wait();
-                    if (t == 0) finishRebuild(sim.particles, sim.list, sim.threads);
-                    barrier.wait();
-                    affine = 0.0;
-                }
-                forcesOf(sim, t, measure, sim.dt);
-                barrier.wait();
-                secondHalf(sim, t);
-            }
-            barrier.wait();
-            if (t == 0) {
-                sim.list.affine = affine;
-                sim.list.pairDisplacement = pairDisplacement(sim.threadMaxDisplacement);
-            }
+            const std::uint64_t mine = runSteps(sim, steps, sums != nullptr, t, [&] { barrier.wait(); });
+            if (t == 0) done = mine;
         }
-        sim.time += sim.dt * static_cast<double>(steps);
-        sim.steps += steps;
-        collectSums(sim, sums);
-        return;
-    }
+    } else
 #endif
-    for (std::uint64_t s = 0; s < steps; ++s) {
-        const bool measure = sums != nullptr && s + 1 == steps;
-        sim.box.advance(sim.dt);
-        firstHalf(sim, 0);
-        rebuildIfNeeded(sim);
-        forcesOf(sim, 0, measure, sim.dt);
-        secondHalf(sim, 0);
-        sim.time += sim.dt;
-        ++sim.steps;
+    {
+        done = runSteps(sim, steps, sums != nullptr, 0, [] {});
     }
+    if (done < steps) blewUp(sim);
     collectSums(sim, sums);
 }
 

@@ -6,6 +6,7 @@
 #include "forces.hpp"
 #include "integrator.hpp"
 #include "leesEdwardsBox.hpp"
+#include "loadBalance.hpp"
 #include "neighbourList.hpp"
 #include "particles.hpp"
 
@@ -25,8 +26,13 @@ struct Simulation {
     std::uint64_t steps = 0;
     int threads = 1;
 
+    // Thread t's owners in the pair loop that produced the forces now held;
+    // it kicks the same particles.
+    std::vector<OwnerRange> ownerRanges;
+    LoadBalance balance;
+
     // Per-thread scratch (sized once by setThreads).
-    std::vector<TopTwo> threadMaxDisplacement;
+    std::vector<KickSummary> kickSummary;
     std::vector<ContactSums> threadSums;
 };
 
@@ -42,7 +48,8 @@ void setThreads(Simulation& sim, int threads);
 void refreshForces(Simulation& sim);
 
 // `steps` velocity-Verlet steps; with `sums` non-null the contact sums of the
-// last step's configuration are returned (for the stress of Eq. 2).
+// last step's configuration are returned (for the stress of Eq. 2). Throws
+// std::runtime_error if velocities stop being finite (the run blew up).
 void advance(Simulation& sim, std::uint64_t steps, ContactSums* sums = nullptr);
 
 // One step (advance by 1).

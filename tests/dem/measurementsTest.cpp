@@ -14,7 +14,8 @@ TEST(Stress, StaticConfigurationMatchesHandCalculation)
         10.0, {{5.0, 5.0, 5.0}, {5.9, 5.0, 5.0}, {5.0, 5.48, 5.64}}, {});
     ContactSums sums;
     sim.buffers.clear();
-    computePairForces(sim.particles, sim.list, sim.box, sim.contact, sim.dt, sim.buffers, 0, &sums);
+    computePairForces(sim.particles, sim.list, sim.box, sim.contact, sim.dt, sim.buffers.units, sim.buffers, 0, 0,
+                      static_cast<std::uint32_t>(sim.particles.size()), &sums);
     const Sample s = makeSample(sim.particles, sim.box, sums, 0.0, 0.0);
     // r F per contact, k_n = 1:  (0.9)(0.1) xx;  0.48*0.12 yy, 0.64*0.16 zz, 0.48*0.16 yz.
     const double V = 1000.0;

@@ -55,7 +55,7 @@ TEST(NeighbourList, CellSearchFindsExactlyThePairsWithinCutoff)
         box.offset = offset;
         NeighbourList list;
         setSkin(list, 1.0, 0.3);
-        rebuildNeighbourList(p, list, box, 1);
+        rebuildNeighbourList(p, list, box);
         ASSERT_TRUE(list.usedCells);
         std::set<IdPair> expected;
         for (std::size_t i = 0; i < p.size(); ++i)
@@ -78,7 +78,7 @@ TEST(NeighbourList, HistorySurvivesRebuildAndResorting)
     box.offset = 1.7;
     NeighbourList list;
     setSkin(list, 1.0, 0.3);
-    rebuildNeighbourList(p, list, box, 2);
+    rebuildNeighbourList(p, list, box);
     for (std::size_t i = 0; i < p.size(); ++i)
         for (std::uint32_t k = list.start[i]; k < list.start[i + 1]; ++k)
             list.history[k] = marker(p.id[i], p.id[list.partner[k]]);
@@ -90,7 +90,7 @@ TEST(NeighbourList, HistorySurvivesRebuildAndResorting)
         p.position[i] += Vec3{3.1, 2.3, 0.0};
         wrapIntoBox(box, p.position[i], v);
     }
-    rebuildNeighbourList(p, list, box, 2);
+    rebuildNeighbourList(p, list, box);
     ASSERT_NE(p.id, idsBefore) << "the test needs a permutation";
     ASSERT_EQ(listedPairs(p, list), before);
     for (std::size_t i = 0; i < p.size(); ++i)
