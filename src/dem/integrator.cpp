@@ -26,18 +26,20 @@ inline void prefetchForWrite(bool shared, std::initializer_list<const Vec3*> arr
 
 } // namespace
 
-void collectForces(ForceBuffers& buffers, int self, std::size_t begin, std::size_t end)
+void collectForces(ForceBuffers& buffers, int self, std::size_t begin, std::size_t end,
+                   const std::vector<OwnerRange>& pairRanges)
 {
     FixedVec3* __restrict f = buffers.force[self].data();
     FixedVec3* __restrict t = buffers.torque[self].data();
-    for (int lower = 0; lower < self; ++lower) {
-        FixedVec3* __restrict fl = buffers.force[lower].data();
-        FixedVec3* __restrict tl = buffers.torque[lower].data();
-        for (std::size_t i = begin; i < end; ++i) {
-            f[i] += fl[i];
-            t[i] += tl[i];
-            fl[i] = FixedVec3{0, 0, 0};
-            tl[i] = FixedVec3{0, 0, 0};
+    for (std::size_t other = 0; other < pairRanges.size(); ++other) {
+        if (other == static_cast<std::size_t>(self)) continue;
+        FixedVec3* __restrict fo = buffers.force[other].data();
+        FixedVec3* __restrict to = buffers.torque[other].data();
+        for (std::size_t i = std::max<std::size_t>(begin, pairRanges[other].begin); i < end; ++i) {
+            f[i] += fo[i];
+            t[i] += to[i];
+            fo[i] = FixedVec3{0, 0, 0};
+            to[i] = FixedVec3{0, 0, 0};
         }
     }
 }

@@ -9,6 +9,7 @@
 // Every pass works on a particle range so threads can split the arrays.
 #include "forces.hpp"
 #include "leesEdwardsBox.hpp"
+#include "loadBalance.hpp"
 #include "neighbourList.hpp"
 #include "particles.hpp"
 
@@ -48,10 +49,12 @@ struct alignas(64) KickSummary {
 };
 
 // Thread `self` kicks the particles [begin, end). The forces on them are in
-// its buffer and, for partners of lower threads' pairs, in those threads'
-// buffers (partners always follow their owner, so higher threads never hold
-// any): collectForces moves those into buffer `self`, leaving them zero.
-void collectForces(ForceBuffers& buffers, int self, std::size_t begin, std::size_t end);
+// the buffers of the threads whose pairs involve them; buffer u holds
+// entries only from the first owner of its pairs on (partners follow their
+// owner), pairRanges[u].begin. collectForces moves them all into buffer
+// `self`, leaving the others zero there.
+void collectForces(ForceBuffers& buffers, int self, std::size_t begin, std::size_t end,
+                   const std::vector<OwnerRange>& pairRanges);
 
 // `units` are those of the forces in the buffers.
 //

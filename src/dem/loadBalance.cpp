@@ -1,6 +1,7 @@
 #include "loadBalance.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace dem {
 
@@ -15,30 +16,51 @@ constexpr double responsiveness = 0.2;
 // delayed once (preempted) keeps work and is timed again.
 constexpr double minimumShareFraction = 0.1;
 
+// Sum of the shares of the threads before `upTo`, term by term in the same
+// order for every thread (so all compute the same boundary).
+double shareBefore(const std::vector<double>& share, int upTo)
+{
+    double before = 0.0;
+    for (int u = 0; u < upTo; ++u) before += share[u];
+    return before;
+}
+
 } // namespace
 
-void LoadBalance::reset(int threads)
+void PhaseBalance::reset(int threads)
 {
     share.assign(threads, 1.0 / threads);
     timing.assign(threads, ThreadTiming{});
 }
 
-void LoadBalance::update()
+void PhaseBalance::update()
 {
     const std::size_t n = share.size();
     double total = 0.0;
     for (const ThreadTiming& t : timing) {
-        if (!(t.seconds > 0.0) || !(t.pairs > 0.0)) return;
-        total += t.pairs / t.seconds;
+        if (!(t.seconds > 0.0) || !(t.work > 0.0)) return;
+        total += t.work / t.seconds;
     }
     const double floor = minimumShareFraction / static_cast<double>(n);
     double sum = 0.0;
     for (std::size_t t = 0; t < n; ++t) {
-        const double target = timing[t].pairs / timing[t].seconds / total;
+        const double target = timing[t].work / timing[t].seconds / total;
         share[t] = std::max(floor, share[t] + responsiveness * (target - share[t]));
         sum += share[t];
     }
     for (double& s : share) s /= sum;
+}
+
+OwnerRange particleRange(std::size_t n, const std::vector<double>& share, int t)
+{
+    const int threads = static_cast<int>(share.size());
+    const auto boundary = [&](int upTo) -> std::uint32_t {
+        if (upTo <= 0) return 0;
+        if (upTo >= threads) return static_cast<std::uint32_t>(n);
+        const double at = std::round(shareBefore(share, upTo) * static_cast<double>(n));
+        return static_cast<std::uint32_t>(std::min(static_cast<double>(n), std::max(0.0, at)));
+    };
+    return {boundary(t), boundary(t + 1)};
 }
 
 OwnerRange ownerRange(const NeighbourList& list, std::size_t n, const std::vector<double>& share, int t)
@@ -47,14 +69,11 @@ OwnerRange ownerRange(const NeighbourList& list, std::size_t n, const std::vecto
     const int threads = static_cast<int>(share.size());
     if (threads <= 1 || list.start.size() != n + 1) return {0, count};
     const double pairs = static_cast<double>(list.start.back());
-    // First owner whose pairs start at or after the cumulative share of the
-    // threads before `upTo` (the same sum, term by term, for every thread).
+    // First owner whose pairs start at or after the threads' share before it.
     const auto boundary = [&](int upTo) -> std::uint32_t {
         if (upTo <= 0) return 0;
         if (upTo >= threads) return count;
-        double before = 0.0;
-        for (int u = 0; u < upTo; ++u) before += share[u];
-        const double target = before * pairs;
+        const double target = shareBefore(share, upTo) * pairs;
         const auto it = std::lower_bound(list.start.begin(), list.start.end() - 1, target,
                                          [](std::uint32_t s, double v) { return static_cast<double>(s) < v; });
         return static_cast<std::uint32_t>(it - list.start.begin());

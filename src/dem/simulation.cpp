@@ -56,22 +56,40 @@ bool finite(FixedPointScale u) { return u.force > 0.0 && u.torque > 0.0; }
 // ranges) is computed by each thread from the same shared values, so all
 // take the same branches without extra synchronisation. Returns the steps
 // done: fewer than asked only if the run blew up.
+// All threads' ranges for the next step, from the shares (read after a sync,
+// while no thread changes them).
+void rangesFor(const Simulation& sim, std::vector<OwnerRange>& pairs, std::vector<OwnerRange>& kicks)
+{
+    const std::size_t n = sim.particles.size();
+    for (int u = 0; u < sim.threads; ++u) {
+        pairs[u] = ownerRange(sim.list, n, sim.balance.pairs.share, u);
+        kicks[u] = particleRange(n, sim.balance.kick.share, u);
+    }
+}
+
+// The steps of thread t of sim.threads; `sync` is a barrier of all of them
+// (nothing with one thread). Every decision (rebuild, force units, ranges) is
+// computed by each thread from the same shared values, so all take the same
+// branches without extra synchronisation. Returns the steps done: fewer than
+// asked only if the run blew up.
 template <class Sync>
 std::uint64_t runSteps(Simulation& sim, std::uint64_t steps, bool measureLast, int t, Sync&& sync)
 {
     const bool timed = sim.threads > 1;
-    OwnerRange mine = sim.ownerRanges[t];
+    std::vector<OwnerRange> pairs = sim.pairRanges, kicks = sim.kickRanges; // of the forces held
     FixedPointScale units = sim.buffers.units;
     double affine = sim.list.affine;
     std::uint64_t done = 0;
     for (; done < steps; ++done) {
         const bool measure = measureLast && done + 1 == steps;
         if (t == 0) sim.box.advance(sim.dt); // nobody reads the offset before the barrier
+        const OwnerRange kicked = kicks[t];
         const Clock::time_point kickStart = timed ? Clock::now() : Clock::time_point{};
-        collectForces(sim.buffers, t, mine.begin, mine.end);
-        sim.kickSummary[t] = kickDrift(sim.particles, sim.buffers, units, sim.box, t, sim.dt, mine.begin,
-                                       mine.end, done > 0);
-        const double kickSeconds = timed ? secondsBetween(kickStart, Clock::now()) : 0.0;
+        collectForces(sim.buffers, t, kicked.begin, kicked.end, pairs);
+        sim.kickSummary[t] = kickDrift(sim.particles, sim.buffers, units, sim.box, t, sim.dt, kicked.begin,
+                                       kicked.end, done > 0);
+        if (timed) sim.balance.kick.timing[t] = {secondsBetween(kickStart, Clock::now()),
+                                                 static_cast<double>(kicked.end - kicked.begin)};
         sync();
 
         const KickSummary moved = mergedKicks(sim.kickSummary);
@@ -87,8 +105,9 @@ std::uint64_t runSteps(Simulation& sim, std::uint64_t steps, bool measureLast, i
         }
         units = unitsFor(sim, moved.maxSpeed2);
         if (!finite(units)) break;
-        mine = ownerRange(sim.list, sim.particles.size(), sim.balance.share, t);
+        rangesFor(sim, pairs, kicks);
 
+        const OwnerRange mine = pairs[t];
         const Clock::time_point pairStart = timed ? Clock::now() : Clock::time_point{};
         ContactSums* s = nullptr;
         if (measure) {
@@ -98,16 +117,17 @@ std::uint64_t runSteps(Simulation& sim, std::uint64_t steps, bool measureLast, i
         computePairForces(sim.particles, sim.list, sim.box, sim.contact, sim.dt, units, sim.buffers, t,
                           mine.begin, mine.end, s);
         if (timed)
-            sim.balance.timing[t] = {kickSeconds + secondsBetween(pairStart, Clock::now()),
-                                     static_cast<double>(sim.list.start[mine.end] - sim.list.start[mine.begin])};
+            sim.balance.pairs.timing[t] = {secondsBetween(pairStart, Clock::now()),
+                                           static_cast<double>(sim.list.start[mine.end] - sim.list.start[mine.begin])};
         sync();
         if (t == 0 && timed) sim.balance.update(); // the others read the shares after the next sync
     }
-    collectForces(sim.buffers, t, mine.begin, mine.end);
-    kick(sim.particles, sim.buffers, units, t, sim.dt, mine.begin, mine.end);
-    sim.ownerRanges[t] = mine;
+    collectForces(sim.buffers, t, kicks[t].begin, kicks[t].end, pairs);
+    kick(sim.particles, sim.buffers, units, t, sim.dt, kicks[t].begin, kicks[t].end);
     sync();
     if (t == 0) {
+        sim.pairRanges = pairs;
+        sim.kickRanges = kicks;
         sim.buffers.units = units;
         sim.list.affine = affine;
         sim.list.pairDisplacement = mergedKicks(sim.kickSummary).displacement.sum();
@@ -138,7 +158,8 @@ void setThreads(Simulation& sim, int threads)
     sim.balance.reset(sim.threads);
     // The resized buffers hold no forces: callers follow with refreshForces()
     // (advance() does it if they did not).
-    sim.ownerRanges.clear();
+    sim.pairRanges.clear();
+    sim.kickRanges.clear();
 }
 
 void refreshForces(Simulation& sim)
@@ -151,22 +172,21 @@ void refreshForces(Simulation& sim)
     for (const Vec3& v : sim.particles.velocity) maxSpeed2 = std::max(maxSpeed2, norm2(v));
     const FixedPointScale units = unitsFor(sim, maxSpeed2);
     if (!finite(units)) blewUp(sim);
-    sim.ownerRanges.resize(sim.threads);
-    for (int t = 0; t < sim.threads; ++t) {
-        const OwnerRange r = ownerRange(sim.list, sim.particles.size(), sim.balance.share, t);
-        computePairForces(sim.particles, sim.list, sim.box, sim.contact, 0.0, units, sim.buffers, t, r.begin,
-                          r.end, nullptr);
-        sim.ownerRanges[t] = r;
-    }
+    sim.pairRanges.resize(sim.threads);
+    sim.kickRanges.resize(sim.threads);
+    rangesFor(sim, sim.pairRanges, sim.kickRanges);
     for (int t = 0; t < sim.threads; ++t)
-        collectForces(sim.buffers, t, sim.ownerRanges[t].begin, sim.ownerRanges[t].end);
+        computePairForces(sim.particles, sim.list, sim.box, sim.contact, 0.0, units, sim.buffers, t,
+                          sim.pairRanges[t].begin, sim.pairRanges[t].end, nullptr);
+    for (int t = 0; t < sim.threads; ++t)
+        collectForces(sim.buffers, t, sim.kickRanges[t].begin, sim.kickRanges[t].end, sim.pairRanges);
     sim.buffers.units = units;
 }
 
 void advance(Simulation& sim, std::uint64_t steps, ContactSums* sums)
 {
     if (steps == 0) return;
-    if (sim.ownerRanges.size() != static_cast<std::size_t>(sim.threads)) refreshForces(sim);
+    if (sim.pairRanges.size() != static_cast<std::size_t>(sim.threads)) refreshForces(sim);
     std::uint64_t done = 0;
 #ifdef DEM_HAVE_OPENMP
     if (sim.threads > 1) {

@@ -26,9 +26,9 @@ struct Simulation {
     std::uint64_t steps = 0;
     int threads = 1;
 
-    // Thread t's owners in the pair loop that produced the forces now held;
-    // it kicks the same particles.
-    std::vector<OwnerRange> ownerRanges;
+    // Per thread: the owners of its pairs for the forces now held, and the
+    // particles it kicks with them.
+    std::vector<OwnerRange> pairRanges, kickRanges;
     LoadBalance balance;
 
     // Per-thread scratch (sized once by setThreads).
