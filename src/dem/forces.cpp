@@ -25,6 +25,7 @@ struct PairData {
     std::uint8_t* springSet;
     FixedVec3* force;
     FixedVec3* torque;
+    OwnerSums* ownerSums;
     ImageTable images;
 };
 
@@ -63,8 +64,9 @@ void scatter(const PairData& d, const ContactBatch& b, ContactSums* sums)
         d.torque[i] += t;
         d.torque[j] += t;
         if constexpr (measure) {
-            sums->virial.addOuter({b.rx[q], b.ry[q], b.rz[q]}, {b.fx[q], b.fy[q], b.fz[q]});
-            sums->overlapSum += b.overlap[q];
+            OwnerSums& own = d.ownerSums[i];
+            own.virial.addOuter({b.rx[q], b.ry[q], b.rz[q]}, {b.fx[q], b.fy[q], b.fz[q]});
+            own.overlapSum += b.overlap[q];
             sums->overlapMax = std::max(sums->overlapMax, b.overlap[q]);
         }
     }
@@ -76,12 +78,12 @@ void scatter(const PairData& d, const ContactBatch& b, ContactSums* sums)
 template <ContactModel model, bool measure>
 void pairLoop(const Particles& particles, NeighbourList& list, const LeesEdwardsBox& box,
               const ContactParameters& contact, double dt, FixedPointScale scale, FixedVec3* force,
-              FixedVec3* torque, std::uint32_t ownerBegin, std::uint32_t ownerEnd, ContactBatch& batch,
+              FixedVec3* torque, OwnerSums* ownerSums, std::uint32_t ownerBegin, std::uint32_t ownerEnd, ContactBatch& batch,
               ContactSums* sums)
 {
     const PairData d{particles.position.data(), particles.velocity.data(), particles.omega.data(),
                      list.partner.data(), list.image.data(), list.history.data(), list.springSet.data(),
-                     force, torque,
+                     force, torque, ownerSums,
                      imageTable(box)};
     const std::uint32_t* start = list.start.data();
     const double contact2 = contact.diameter * contact.diameter;
@@ -94,6 +96,7 @@ void pairLoop(const Particles& particles, NeighbourList& list, const LeesEdwards
 
     batch.count = 0;
     for (std::uint32_t i = ownerBegin; i < ownerEnd; ++i) {
+        if constexpr (measure) d.ownerSums[i] = OwnerSums{}; // before any of its contacts is scattered
         const Vec3 ri = d.pos[i];
         for (std::uint32_t k0 = start[i]; k0 < start[i + 1]; k0 += rowChunk) {
             const std::uint32_t k1 = std::min(k0 + rowChunk, start[i + 1]);
@@ -133,16 +136,25 @@ void computePairForces(const Particles& particles, NeighbourList& list, const Le
 {
     FixedVec3* f = buffers.force[thread].data();
     FixedVec3* t = buffers.torque[thread].data();
+    OwnerSums* os = buffers.ownerSums.data();
     ContactBatch& batch = buffers.batch[thread];
     const bool hertz = contact.model == ContactModel::hertz;
     if (sums && hertz)
-        pairLoop<ContactModel::hertz, true>(particles, list, box, contact, dt, u, f, t, begin, end, batch, sums);
+        pairLoop<ContactModel::hertz, true>(particles, list, box, contact, dt, u, f, t, os, begin, end, batch, sums);
     else if (sums)
-        pairLoop<ContactModel::hooke, true>(particles, list, box, contact, dt, u, f, t, begin, end, batch, sums);
+        pairLoop<ContactModel::hooke, true>(particles, list, box, contact, dt, u, f, t, os, begin, end, batch, sums);
     else if (hertz)
-        pairLoop<ContactModel::hertz, false>(particles, list, box, contact, dt, u, f, t, begin, end, batch, nullptr);
+        pairLoop<ContactModel::hertz, false>(particles, list, box, contact, dt, u, f, t, os, begin, end, batch, nullptr);
     else
-        pairLoop<ContactModel::hooke, false>(particles, list, box, contact, dt, u, f, t, begin, end, batch, nullptr);
+        pairLoop<ContactModel::hooke, false>(particles, list, box, contact, dt, u, f, t, os, begin, end, batch, nullptr);
+}
+
+void addOwnerSums(const ForceBuffers& buffers, std::size_t begin, std::size_t end, ContactSums& sums)
+{
+    for (std::size_t i = begin; i < end; ++i) {
+        sums.virial += buffers.ownerSums[i].virial;
+        sums.overlapSum += buffers.ownerSums[i].overlapSum;
+    }
 }
 
 FixedPointScale forceUnits(const ContactParameters& contact, const LeesEdwardsBox& box, double maxSpeed,

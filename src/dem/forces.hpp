@@ -15,10 +15,19 @@
 
 namespace dem {
 
+// Contact sums of one owner's pairs at a measured step. Summed over owners
+// in index order afterwards, so the stress does not depend on how the
+// owners were split among threads either.
+struct OwnerSums {
+    Tensor3 virial;
+    double overlapSum = 0.0;
+};
+
 struct ForceBuffers {
     std::vector<std::vector<FixedVec3>> force;  // [thread][particle]
     std::vector<std::vector<FixedVec3>> torque;
     std::vector<ContactBatch> batch;            // [thread] scratch, reused every step
+    std::vector<OwnerSums> ownerSums;           // [particle], filled at measured steps
     FixedPointScale units;                      // of the forces held
 
     void clear()
@@ -32,11 +41,13 @@ struct ForceBuffers {
         force.assign(nThreads, std::vector<FixedVec3>(n, FixedVec3{0, 0, 0}));
         torque.assign(nThreads, std::vector<FixedVec3>(n, FixedVec3{0, 0, 0}));
         batch.resize(nThreads);
+        ownerSums.assign(n, OwnerSums{});
     }
 };
 
 // Contact sums needed by the measurements (Eq. 2 contact part, Z, overlap).
-// Cache-line aligned: each thread accumulates its own copy during a step.
+// Cache-line aligned: each thread accumulates its own count and maximum
+// during a step; virial and overlap sums come from addOwnerSums.
 struct alignas(64) ContactSums {
     Tensor3 virial;          // sum over contacts of r_ij F_ij
     std::size_t contacts = 0;
@@ -54,12 +65,16 @@ struct alignas(64) ContactSums {
 
 // Adds the forces of the pairs of owners [ownerBegin, ownerEnd) to buffer
 // `thread`, in fixed-point `units`. The buffer must be zero on entry from
-// ownerBegin on (kickDrift leaves it so). With `sums` non-null the contact
-// sums are accumulated.
+// ownerBegin on (kickDrift leaves it so). With `sums` non-null the contacts
+// are counted into it and each owner's virial and overlap sum are written to
+// buffers.ownerSums (see addOwnerSums).
 void computePairForces(const Particles& particles, NeighbourList& list, const LeesEdwardsBox& box,
                        const ContactParameters& contact, double dt, FixedPointScale units,
                        ForceBuffers& buffers, int thread, std::uint32_t ownerBegin, std::uint32_t ownerEnd,
                        ContactSums* sums);
+
+// Adds the owner sums of [begin, end), in index order, to `sums`.
+void addOwnerSums(const ForceBuffers& buffers, std::size_t begin, std::size_t end, ContactSums& sums);
 
 // Fixed-point units for the contacts of particles whose speeds are at most
 // maxSpeed (the Lees-Edwards velocity jump is added here) and that have at

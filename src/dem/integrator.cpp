@@ -76,7 +76,7 @@ KickSummary kickDrift(Particles& particles, ForceBuffers& buffers, FixedPointSca
     KickSummary out; // displacements as squared lengths, then square-rooted
     for (std::size_t i = begin; i < end; ++i) {
         out.displacement.add(norm2(d[i]));
-        out.maxSpeed2 = std::max(out.maxSpeed2, norm2(v[i]));
+        out.maxSpeed2 = maxKeepingNaN(out.maxSpeed2, norm2(v[i]));
     }
     out.displacement.first = std::sqrt(out.displacement.first);
     out.displacement.second = std::sqrt(out.displacement.second);

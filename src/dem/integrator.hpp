@@ -36,6 +36,10 @@ struct TopTwo {
     double sum() const { return first + second; }
 };
 
+// The larger of a and b, NaN if either is NaN (std::max drops a NaN in b):
+// a non-finite velocity must reach the check that stops a blown-up run.
+inline double maxKeepingNaN(double a, double b) { return (a != a || a >= b) ? a : b; }
+
 // Per-thread result of a kick pass, on its own cache line.
 struct alignas(64) KickSummary {
     TopTwo displacement; // largest displacements since the last list build
@@ -44,7 +48,7 @@ struct alignas(64) KickSummary {
     void merge(const KickSummary& o)
     {
         displacement.merge(o.displacement);
-        maxSpeed2 = maxSpeed2 > o.maxSpeed2 ? maxSpeed2 : o.maxSpeed2;
+        maxSpeed2 = maxKeepingNaN(maxSpeed2, o.maxSpeed2);
     }
 };
 

@@ -35,7 +35,8 @@ void collectSums(const Simulation& sim, ContactSums* sums)
 {
     if (!sums) return;
     *sums = ContactSums{};
-    for (int t = 0; t < sim.threads; ++t) sums->merge(sim.threadSums[t]);
+    for (int t = 0; t < sim.threads; ++t) sums->merge(sim.threadSums[t]); // counts and maxima
+    addOwnerSums(sim.buffers, 0, sim.particles.size(), *sums);
 }
 
 FixedPointScale unitsFor(const Simulation& sim, double maxSpeed2)
@@ -169,7 +170,7 @@ void refreshForces(Simulation& sim)
     rebuildNeighbourList(sim.particles, sim.list, sim.box);
     sim.buffers.clear();
     double maxSpeed2 = 0.0;
-    for (const Vec3& v : sim.particles.velocity) maxSpeed2 = std::max(maxSpeed2, norm2(v));
+    for (const Vec3& v : sim.particles.velocity) maxSpeed2 = maxKeepingNaN(maxSpeed2, norm2(v));
     const FixedPointScale units = unitsFor(sim, maxSpeed2);
     if (!finite(units)) blewUp(sim);
     sim.pairRanges.resize(sim.threads);

@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 using namespace dem;
 
@@ -62,33 +65,69 @@ TEST(Dynamics, DenseShearedPackingKeepsAllParticles)
     EXPECT_GT(smp.shearStress, 0.0);
 }
 
-TEST(Dynamics, TwoThreadsReproduceOneThread)
+TEST(Dynamics, AnyThreadCountGivesBitIdenticalResults)
 {
+    // Forces are summed in fixed point, so neither the thread count nor the
+    // (speed-balanced, hence timing-dependent) split of the work among
+    // threads may change a single bit.
     const Simulation start = demTest::shearedPacking(400, 0.6, 0.5, 1e-2, 0.2);
-    Simulation one = start, two = start;
-    refreshForces(one); // both start from forces of the same (end-of-step) state
-    setThreads(two, 2);
-    refreshForces(two);
-    if (two.threads < 2) GTEST_SKIP() << "built without OpenMP";
-    double worst = 0.0;
-    for (int k = 0; k < 200; ++k) {
-        ContactSums a, b;
-        step(one, &a);
-        step(two, &b);
-        worst = std::max(worst, std::fabs(a.virial(0, 2) - b.virial(0, 2)) / std::fabs(a.virial(0, 2)));
+    std::vector<Simulation> runs;
+    for (int threads : {1, 2, 3}) {
+        Simulation sim = start;
+        setThreads(sim, threads);
+        refreshForces(sim);
+        runs.push_back(sim);
     }
-    EXPECT_LT(worst, 1e-8);
-    // And two threads are deterministic run to run.
-    Simulation again = start;
-    setThreads(again, 2);
-    refreshForces(again);
-    Simulation twoAgain = start;
-    setThreads(twoAgain, 2);
-    refreshForces(twoAgain);
-    for (int k = 0; k < 200; ++k) {
-        step(again);
-        step(twoAgain);
+    if (runs[1].threads < 2) GTEST_SKIP() << "built without OpenMP";
+    std::vector<ContactSums> sums(runs.size());
+    for (int k = 0; k < 40; ++k)
+        for (std::size_t r = 0; r < runs.size(); ++r) advance(runs[r], 10, &sums[r]);
+    ASSERT_GT(runs[0].list.builds, start.list.builds) << "the test needs neighbour rebuilds";
+    for (std::size_t r = 1; r < runs.size(); ++r) {
+        ASSERT_EQ(runs[r].particles.id, runs[0].particles.id) << runs[r].threads << " threads";
+        for (std::size_t i = 0; i < runs[0].particles.size(); ++i) {
+            const Vec3 a = runs[0].particles.position[i], b = runs[r].particles.position[i];
+            const Vec3 va = runs[0].particles.velocity[i], vb = runs[r].particles.velocity[i];
+            const Vec3 wa = runs[0].particles.omega[i], wb = runs[r].particles.omega[i];
+            ASSERT_TRUE(a.x == b.x && a.y == b.y && a.z == b.z) << runs[r].threads << " threads, particle " << i;
+            ASSERT_TRUE(va.x == vb.x && va.y == vb.y && va.z == vb.z) << runs[r].threads << " threads, particle " << i;
+            ASSERT_TRUE(wa.x == wb.x && wa.y == wb.y && wa.z == wb.z) << runs[r].threads << " threads, particle " << i;
+        }
+        EXPECT_EQ(sums[r].contacts, sums[0].contacts);
+        EXPECT_EQ(sums[r].virial(0, 2), sums[0].virial(0, 2)) << "contact sums are added per thread, in order";
     }
-    for (std::size_t i = 0; i < again.particles.size(); ++i)
-        ASSERT_EQ(again.particles.position[i].x, twoAgain.particles.position[i].x);
+}
+
+TEST(Dynamics, ContactForcesCancelExactly)
+{
+    // Every contact adds +F to one particle and -F to the other in the same
+    // integer units: the total contact force is exactly zero.
+    Simulation sim = demTest::shearedPacking(300, 0.6, 0.5, 1e-2, 0.1, 2);
+    refreshForces(sim);
+    std::int64_t sum[6] = {0, 0, 0, 0, 0, 0};
+    std::size_t nonZero = 0;
+    for (int t = 0; t < sim.threads; ++t)
+        for (std::size_t i = 0; i < sim.particles.size(); ++i) {
+            const FixedVec3 f = sim.buffers.force[t][i];
+            sum[0] += f.x;
+            sum[1] += f.y;
+            sum[2] += f.z;
+            nonZero += (f.x != 0);
+        }
+    ASSERT_GT(nonZero, 100u) << "the test needs contacts";
+    EXPECT_EQ(sum[0], 0);
+    EXPECT_EQ(sum[1], 0);
+    EXPECT_EQ(sum[2], 0);
+}
+
+TEST(Dynamics, BlownUpRunThrowsNamingTheStep)
+{
+    Simulation sim = demTest::shearedPacking(200, 0.58, 0.5, 1e-2, 0.05);
+    sim.particles.velocity[7].x = std::nan("");
+    try {
+        advance(sim, 5);
+        FAIL() << "a non-finite velocity must stop the run";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("non-finite particle velocity at step"), std::string::npos) << e.what();
+    }
 }

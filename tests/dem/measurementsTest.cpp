@@ -16,6 +16,7 @@ TEST(Stress, StaticConfigurationMatchesHandCalculation)
     sim.buffers.clear();
     computePairForces(sim.particles, sim.list, sim.box, sim.contact, sim.dt, sim.buffers.units, sim.buffers, 0, 0,
                       static_cast<std::uint32_t>(sim.particles.size()), &sums);
+    addOwnerSums(sim.buffers, 0, sim.particles.size(), sums);
     const Sample s = makeSample(sim.particles, sim.box, sums, 0.0, 0.0);
     // r F per contact, k_n = 1:  (0.9)(0.1) xx;  0.48*0.12 yy, 0.64*0.16 zz, 0.48*0.16 yz.
     const double V = 1000.0;
