@@ -39,17 +39,27 @@ inline Vec3 fromFixed(FixedVec3 q, double unit)
     return {unit * static_cast<double>(q.x), unit * static_cast<double>(q.y), unit * static_cast<double>(q.z)};
 }
 
-// Units for the contacts of one step. maxRelativeSpeed bounds |v_i - v_j| of
-// any pair (Lees-Edwards velocity jump included) and maxContacts the number
-// of contacts of any particle. With delta <= d and f(delta/d) <= 1,
+// Strict bounds on |F| and |torque| of any contact whose relative velocity
+// |v_i - v_j| (Lees-Edwards velocity jump included) is at most
+// maxRelativeSpeed. With delta <= d and f(delta/d) <= 1, and F_t normal to n,
 //   |F_n| <= k_n d + gamma_n m_eff maxRelativeSpeed,  |F_t| <= mu |F_n|,
-//   |torque| <= (d/2) mu |F_n|,
-// and the units keep maxContacts such terms below 2^62. Returns zero scales
-// when the bound is not finite (a system that has blown up).
+//   |F| <= sqrt(1 + mu^2) |F_n|,  |torque| <= (d/2) mu |F_n|.
+struct ContactBound {
+    double force, torque;
+};
+
+inline ContactBound contactBound(const ContactParameters& p, double maxRelativeSpeed)
+{
+    const double fn = p.kn * p.diameter + p.gammaN * p.meff * maxRelativeSpeed;
+    return {std::sqrt(1.0 + p.mu * p.mu) * fn, 0.5 * p.diameter * p.mu * fn};
+}
+
+// Units for the contacts of one step: maxContacts terms of the bound stay
+// below 2^62 (no particle's sum can overflow). Zero when the bound is not
+// finite (a system that has blown up).
 inline FixedPointScale fixedPointScale(const ContactParameters& p, double maxRelativeSpeed,
                                        std::uint32_t maxContacts)
 {
-    const double fn = p.kn * p.diameter + p.gammaN * p.meff * maxRelativeSpeed;
     const double terms = static_cast<double>(maxContacts > 0 ? maxContacts : 1);
     const auto unitFor = [&](double bound) {
         if (!std::isfinite(bound)) return 0.0;
@@ -58,7 +68,8 @@ inline FixedPointScale fixedPointScale(const ContactParameters& p, double maxRel
         std::frexp(0x1p62 / (terms * bound), &e); // 2^(e-1) <= 2^62 / (terms bound) < 2^e
         return std::ldexp(1.0, e - 1);
     };
-    return {unitFor((1.0 + p.mu) * fn), unitFor(0.5 * p.diameter * p.mu * fn)};
+    const ContactBound b = contactBound(p, maxRelativeSpeed);
+    return {unitFor(b.force), unitFor(b.torque)};
 }
 
 } // namespace dem

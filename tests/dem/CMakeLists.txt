@@ -3,6 +3,8 @@ add_executable(demTests
     leesEdwardsTest.cpp
     neighbourListTest.cpp
     dynamicsTest.cpp
+    fixedPointTest.cpp
+    loadBalanceTest.cpp
     measurementsTest.cpp
     shearRunTest.cpp
 )
