@@ -42,4 +42,5 @@ endfunction()
 
 add_subdirectory(src)
 add_subdirectory(applications)
+add_subdirectory(validation/benchmarks)
 add_subdirectory(tests)

@@ -230,11 +230,17 @@ int main(int argc, char** argv)
                           shearSeconds > 0 ? run.steps * static_cast<double>(s.particles) / shearSeconds : 0.0},
                          {"version", std::string(DEM_VERSION) + "+" + DEM_GIT_HASH},
                          {"complete", run.complete}};
+        if (!run.failure.empty()) j["metadata"]["failure"] = run.failure;
         granularShear::writeFileAtomically(jsonPath, j.dump(2) + "\n");
 
         if (sum.overlapMean.mean > 0.07)
             std::cerr << "warning: mean overlap delta/d = " << sum.overlapMean.mean
                       << " exceeds the paper's bound 0.07\n";
+        if (!run.failure.empty()) {
+            std::cerr << "error: " << run.failure << "; " << run.samples.size()
+                      << " samples kept, summary marked incomplete\n";
+            return 1;
+        }
         if (!run.complete) {
             std::cerr << "interrupted after " << run.steps << " shear steps; summary marked incomplete\n";
             return 130;

@@ -112,7 +112,12 @@ ShearResult runShear(Simulation& sim, const ShearSettings& s, const ShearObserve
         // stay in one parallel region for the whole stretch.
         const std::uint64_t n = std::min(every - result.steps % every, total - result.steps);
         const bool measure = (result.steps + n) % every == 0;
-        advance(sim, n, measure ? &sums : nullptr);
+        try {
+            advance(sim, n, measure ? &sums : nullptr);
+        } catch (const std::runtime_error& e) {
+            result.failure = e.what();
+            break;
+        }
         const std::uint64_t before = result.steps;
         result.steps += n;
         const double strain = s.shearRate * (sim.time - t0);

@@ -62,9 +62,11 @@ struct ShearResult {
     std::vector<Sample> samples;
     bool complete = false;
     std::uint64_t steps = 0;
+    std::string failure; // why the run stopped early (a blow-up), empty otherwise
 };
 
-// Starts the linear profile and shears up to the settings' strain.
+// Starts the linear profile and shears up to the settings' strain. A run
+// that blows up stops with the samples taken so far and `failure` set.
 ShearResult runShear(Simulation& sim, const ShearSettings& s, const ShearObserver& observer);
 
 } // namespace dem

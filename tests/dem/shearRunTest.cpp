@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 using namespace dem;
@@ -94,4 +95,16 @@ TEST(Reproducibility, StopFlagEndsRunIncomplete)
     EXPECT_FALSE(r.complete);
     EXPECT_EQ(r.samples.size(), 1u);
     EXPECT_EQ(r.steps, static_cast<std::uint64_t>(s.sampleEvery));
+}
+
+TEST(Reproducibility, BlownUpRunKeepsItsSamplesAndSaysWhy)
+{
+    const ShearSettings s = tinyRun(1);
+    Simulation sim = prepare(s);
+    ShearObserver obs;
+    obs.onSample = [&](const Sample&) { sim.particles.velocity[3].x = std::nan(""); };
+    const ShearResult r = runShear(sim, s, obs);
+    EXPECT_FALSE(r.complete);
+    EXPECT_EQ(r.samples.size(), 1u) << "the sample taken before the blow-up is kept";
+    EXPECT_NE(r.failure.find("non-finite particle velocity"), std::string::npos) << r.failure;
 }

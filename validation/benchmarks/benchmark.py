@@ -12,7 +12,11 @@ machine. Runs are interleaved and repeated; the best of the repeats counts
 
 The issue case also runs our one-thread engine pinned to CPU 0 and to CPU 1
 (taskset): on a virtual machine the two CPUs need not be equally fast, and
-an even two-way split can then reach at most 2 x slower/faster.
+an even two-way split can then reach at most 2 x slower/faster. It also runs
+demTwoCopies (built beside granularShear): two copies of the simulation, each
+stepped by its own thread of one process with a barrier every step, sharing
+no data; their speed over one copy is what two threads can reach on this
+machine when nothing crosses between the cores.
 
 A second, larger case (--large, default N = 16000, a tenth of the steps) shows
 how the two-thread speed-up depends on the size: in a small box a large share
@@ -55,6 +59,14 @@ def ours(args, dt, threads, n, steps, work, cpu=None):
     m = json.load(open(out))["metadata"]
     args.version = m["version"]
     return m["shear_particle_steps_per_s"], m["shear_steps"]
+
+
+def two_copies(args, n, steps):
+    """Two copies stepped by two threads of one process, no shared data, over one copy."""
+    tool = os.path.join(os.path.dirname(args.shear), "demTwoCopies")
+    out = subprocess.run([tool, "--particles", str(n), "--steps", str(steps)], check=True,
+                         capture_output=True, text=True).stdout
+    return json.loads(out)["ratio"]
 
 
 def lammps(args, dt, gamma_n, ranks, steps, data, work):
@@ -103,6 +115,10 @@ def table(title, n, steps, rates, repeats):
               f"- ours two threads / ours one thread: **{best['ours2'] / best['ours1']:.2f}x** (median "
               f"{median['ours2'] / median['ours1']:.2f}x; target >= 1.7)",
               f"- LAMMPS two ranks / one rank: {best['lmp2'] / best['lmp1']:.2f}x"]
+    if "twin" in median:
+        lines.append(f"- two copies of this simulation, each stepped by its own thread of one process with a "
+                     f"barrier every step (demTwoCopies: no data shared): {best['twin']:.2f}x one copy "
+                     f"(median {median['twin']:.2f}x), the ceiling for two threads on this machine")
     if "cpu0" in median:
         slow, fast = sorted((median["cpu0"], median["cpu1"]))
         lines.append(f"- the same one-thread run on CPU 0 and on CPU 1 (medians): {median['cpu0']:.3g} and "
@@ -142,7 +158,8 @@ def main():
     data = {n: packing(args, dt, n) for _, n, _ in cases}
     pinned = shutil.which("taskset") is not None and (os.cpu_count() or 1) >= 2
     keys = ("ours1", "lmp1", "ours2", "lmp2")
-    rates = {n: {k: [] for k in keys + (("cpu0", "cpu1") if pinned and n == N else ())} for _, n, _ in cases}
+    extra = (("cpu0", "cpu1") if pinned else ()) + ("twin",)
+    rates = {n: {k: [] for k in keys + (extra if n == N else ())} for _, n, _ in cases}
     start = time.time()
     runs = args.repeats * sum(len(r) for r in rates.values())
     done = 0
@@ -150,7 +167,9 @@ def main():
     for r in range(args.repeats):
         for _, n, steps in cases:
             for key in rates[n]:
-                if key.startswith("cpu"):
+                if key == "twin":
+                    rate = two_copies(args, n, steps // 2)
+                elif key.startswith("cpu"):
                     rate = ours(args, dt, 1, n, steps, args.work, cpu=int(key[-1]))[0]
                 elif key.startswith("ours"):
                     rate = ours(args, dt, int(key[-1]), n, steps, args.work)[0]

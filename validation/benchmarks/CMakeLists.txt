@@ -1,0 +1,3 @@
+# Machine ceiling for two threads without shared data (run by benchmark.py).
+add_executable(demTwoCopies twoCopies.cpp)
+target_link_libraries(demTwoCopies PRIVATE dem CLI11::CLI11 Threads::Threads)
