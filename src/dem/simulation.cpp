@@ -52,11 +52,6 @@ bool finite(FixedPointScale u) { return u.force > 0.0 && u.torque > 0.0; }
                              ": the run has blown up (try a smaller time step)");
 }
 
-// The steps of thread t of sim.threads; `sync` is a barrier of all of them
-// (nothing with one thread). Every decision (rebuild, force units, owner
-// ranges) is computed by each thread from the same shared values, so all
-// take the same branches without extra synchronisation. Returns the steps
-// done: fewer than asked only if the run blew up.
 // All threads' ranges for the next step, from the shares (read after a sync,
 // while no thread changes them).
 void rangesFor(const Simulation& sim, std::vector<OwnerRange>& pairs, std::vector<OwnerRange>& kicks)
@@ -165,7 +160,9 @@ void setThreads(Simulation& sim, int threads)
 
 void refreshForces(Simulation& sim)
 {
-    if (static_cast<int>(sim.buffers.force.size()) != sim.threads || sim.kickSummary.size() != static_cast<std::size_t>(sim.threads))
+    // Buffers sized for another thread or particle count (or never sized).
+    const auto& f = sim.buffers.force;
+    if (f.size() != static_cast<std::size_t>(sim.threads) || f[0].size() != sim.particles.size())
         setThreads(sim, sim.threads);
     rebuildNeighbourList(sim.particles, sim.list, sim.box);
     sim.buffers.clear();
