@@ -7,7 +7,7 @@ namespace dem {
 
 namespace {
 
-// Lines of boundary particles are read by a lower thread's pair loop, so a
+// Lines of boundary particles are read by another thread's pair loop, so a
 // store to them waits until that core gives them up. Requesting them for
 // writing a few lines ahead overlaps those transfers instead of stalling on
 // each in turn. Pointless (and skipped) with one thread.
