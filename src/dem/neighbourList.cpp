@@ -259,7 +259,6 @@ std::uint32_t mostPairsOfOneParticle(NeighbourList& list, std::size_t n)
 void resetAfterBuild(Particles& particles, NeighbourList& list)
 {
     list.maxPairs = mostPairsOfOneParticle(list, particles.size());
-    list.pairDisplacement = 0.0;
     list.affine = 0.0;
     std::fill(particles.displacement.begin(), particles.displacement.end(), Vec3{0, 0, 0});
     list.valid = true;

@@ -30,12 +30,9 @@ struct NeighbourList {
     // when its pair stops touching, instead of rewriting every spring.
     std::vector<std::uint8_t> springSet;
 
-    // Rebuild bookkeeping. Since the build, a pair separation has changed by
-    // at most pairDisplacement + affine: pairDisplacement is the sum of the
-    // two largest displacements of particles relative to the streaming flow
-    // (from the integrator), affine bounds what the flow itself (shear rate *
-    // cutoff * time) and box compression do to pairs within the cutoff.
-    double pairDisplacement = 0.0;
+    // Rebuild bookkeeping (see needsRebuild): affine bounds what the flow
+    // itself (shear rate * cutoff * time) and box compression have done to
+    // pairs within the cutoff since the build.
     double affine = 0.0;
     bool valid = false;
     std::size_t builds = 0;
@@ -66,9 +63,13 @@ struct NeighbourList {
     std::vector<OldPair> oldSorted;
 };
 
-inline bool needsRebuild(const NeighbourList& list)
+// Since the build, a pair separation has changed by at most
+// pairDisplacement + affine: pairDisplacement is the sum of the two largest
+// displacements of particles relative to the streaming flow (from the
+// integrator), affine the list's bound for the flow (a running copy of it).
+inline bool needsRebuild(const NeighbourList& list, double pairDisplacement, double affine)
 {
-    return !list.valid || list.pairDisplacement + list.affine >= list.skin;
+    return !list.valid || pairDisplacement + affine >= list.skin;
 }
 
 // Separation change of a pair within the cutoff due to the shear flow in dt.

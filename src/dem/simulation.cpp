@@ -90,7 +90,7 @@ std::uint64_t runSteps(Simulation& sim, std::uint64_t steps, bool measureLast, i
 
         const KickSummary moved = mergedKicks(sim.kickSummary);
         affine += affineBound(sim.box.shearRate, sim.list.cutoff, sim.dt);
-        if (!sim.list.valid || moved.displacement.sum() + affine >= sim.list.skin) {
+        if (needsRebuild(sim.list, moved.displacement.sum(), affine)) {
             if (t == 0) beginRebuild(sim.particles, sim.list, sim.box, sim.threads);
             sync();
             buildRows(sim.particles, sim.list, sim.box, t);
@@ -126,7 +126,6 @@ std::uint64_t runSteps(Simulation& sim, std::uint64_t steps, bool measureLast, i
         sim.kickRanges = kicks;
         sim.buffers.units = units;
         sim.list.affine = affine;
-        sim.list.pairDisplacement = mergedKicks(sim.kickSummary).displacement.sum();
         sim.time += sim.dt * static_cast<double>(done);
         sim.steps += done;
     }
