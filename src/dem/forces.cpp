@@ -139,6 +139,12 @@ void computePairForces(const Particles& particles, NeighbourList& list, const Le
     OwnerSums* os = buffers.ownerSums.data();
     ContactBatch& batch = buffers.batch[thread];
     const bool hertz = contact.model == ContactModel::hertz;
+    // The bands are cleared here, by the thread that adds to them, not by
+    // the one that collects them: their lines then come back from the
+    // collecting core in one streaming pass, not one miss per scattered
+    // addition.
+    for (IndexInterval b : partnerBands(list, particles.size(), begin, end).band)
+        buffers.clear(thread, b.begin, b.end);
     if (sums && hertz)
         pairLoop<ContactModel::hertz, true>(particles, list, box, contact, dt, u, f, t, os, begin, end, batch, sums);
     else if (sums)

@@ -36,6 +36,13 @@ struct ForceBuffers {
         for (auto& t : torque) std::fill(t.begin(), t.end(), FixedVec3{0, 0, 0});
     }
 
+    // Clears buffer `thread` over particles [begin, end).
+    void clear(int thread, std::size_t begin, std::size_t end)
+    {
+        std::fill(force[thread].begin() + begin, force[thread].begin() + end, FixedVec3{0, 0, 0});
+        std::fill(torque[thread].begin() + begin, torque[thread].begin() + end, FixedVec3{0, 0, 0});
+    }
+
     void resize(int nThreads, std::size_t n)
     {
         force.assign(nThreads, std::vector<FixedVec3>(n, FixedVec3{0, 0, 0}));
@@ -63,11 +70,13 @@ struct alignas(64) ContactSums {
     }
 };
 
-// Adds the forces of the pairs of owners [ownerBegin, ownerEnd) to buffer
-// `thread`, in fixed-point `units`. The buffer must be zero on entry from
-// ownerBegin on (kickDrift leaves it so). With `sums` non-null the contacts
-// are counted into it and each owner's virial and overlap sum are written to
-// buffers.ownerSums (see addOwnerSums).
+// Adds the forces of the pairs of owners [ownerBegin, ownerEnd), in
+// fixed-point `units`, to buffer `thread`, which must be zero over those
+// owners on entry (kickDrift leaves it so); over their partner bands
+// (partnerBands) it is cleared first. Elsewhere the buffer is left as it
+// was. With `sums` non-null the contacts are counted into it and each
+// owner's virial and overlap sum are written to buffers.ownerSums (see
+// addOwnerSums).
 void computePairForces(const Particles& particles, NeighbourList& list, const LeesEdwardsBox& box,
                        const ContactParameters& contact, double dt, FixedPointScale units,
                        ForceBuffers& buffers, int thread, std::uint32_t ownerBegin, std::uint32_t ownerEnd,

@@ -26,20 +26,27 @@ inline void prefetchForWrite(bool shared, std::initializer_list<const Vec3*> arr
 
 } // namespace
 
-void collectForces(ForceBuffers& buffers, int self, std::size_t begin, std::size_t end,
-                   const std::vector<OwnerRange>& pairRanges)
+void collectForces(ForceBuffers& buffers, const NeighbourList& list, int self,
+                   const std::vector<OwnerRange>& ranges, bool clearSources)
 {
     FixedVec3* __restrict f = buffers.force[self].data();
     FixedVec3* __restrict t = buffers.torque[self].data();
-    for (std::size_t other = 0; other < pairRanges.size(); ++other) {
+    const std::size_t n = buffers.force[self].size();
+    const OwnerRange mine = ranges[self];
+    for (std::size_t other = 0; other < ranges.size(); ++other) {
         if (other == static_cast<std::size_t>(self)) continue;
         FixedVec3* __restrict fo = buffers.force[other].data();
         FixedVec3* __restrict to = buffers.torque[other].data();
-        for (std::size_t i = std::max<std::size_t>(begin, pairRanges[other].begin); i < end; ++i) {
-            f[i] += fo[i];
-            t[i] += to[i];
-            fo[i] = FixedVec3{0, 0, 0};
-            to[i] = FixedVec3{0, 0, 0};
+        for (IndexInterval band : partnerBands(list, n, ranges[other].begin, ranges[other].end).band) {
+            const std::size_t end = std::min(band.end, mine.end);
+            for (std::size_t i = std::max(band.begin, mine.begin); i < end; ++i) {
+                f[i] += fo[i];
+                t[i] += to[i];
+                if (clearSources) {
+                    fo[i] = FixedVec3{0, 0, 0};
+                    to[i] = FixedVec3{0, 0, 0};
+                }
+            }
         }
     }
 }

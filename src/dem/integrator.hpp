@@ -52,13 +52,15 @@ struct alignas(64) KickSummary {
     }
 };
 
-// Thread `self` kicks the particles [begin, end). The forces on them are in
-// the buffers of the threads whose pairs involve them; buffer u holds
-// entries only from the first owner of its pairs on (partners follow their
-// owner), pairRanges[u].begin. collectForces moves them all into buffer
-// `self`, leaving the others zero there.
-void collectForces(ForceBuffers& buffers, int self, std::size_t begin, std::size_t end,
-                   const std::vector<OwnerRange>& pairRanges);
+// Thread `self` kicks the owners of its pairs, ranges[self]. The forces on
+// them are in its buffer and, where they lie in the partner bands of other
+// threads' ranges (partnerBands), in those threads' buffers: collectForces
+// adds the latter into buffer `self`. It leaves the sources as they are
+// (each pair loop clears its own buffer where it adds) unless `clearSources`:
+// a run of steps ends with a collect whose forces stay for the next run's
+// first kick, which collects again.
+void collectForces(ForceBuffers& buffers, const NeighbourList& list, int self,
+                   const std::vector<OwnerRange>& ranges, bool clearSources);
 
 // `units` are those of the forces in the buffers.
 //

@@ -51,18 +51,6 @@ void PhaseBalance::update()
     for (double& s : share) s /= sum;
 }
 
-OwnerRange particleRange(std::size_t n, const std::vector<double>& share, int t)
-{
-    const int threads = static_cast<int>(share.size());
-    const auto boundary = [&](int upTo) -> std::uint32_t {
-        if (upTo <= 0) return 0;
-        if (upTo >= threads) return static_cast<std::uint32_t>(n);
-        const double at = std::round(shareBefore(share, upTo) * static_cast<double>(n));
-        return static_cast<std::uint32_t>(std::min(static_cast<double>(n), std::max(0.0, at)));
-    };
-    return {boundary(t), boundary(t + 1)};
-}
-
 OwnerRange ownerRange(const NeighbourList& list, std::size_t n, const std::vector<double>& share, int t)
 {
     const auto count = static_cast<std::uint32_t>(n);

@@ -1,13 +1,11 @@
 #pragma once
-// Splits the work of a step among threads so that they finish each phase
-// together. The kick (per particle) and the pair loop (per listed pair) are
-// balanced separately: each is followed by a barrier, and their costs per
-// thread differ (a thread's particles are partners of a lower thread's pairs
-// at the slab faces, and rows are longer at the bottom of the box, where
-// pairs across the Lees-Edwards face are listed). The two CPUs of a shared
-// virtual machine do not run equally fast either (one was measured up to
-// 30 % slower for minutes), so each share follows the thread's measured
-// speed. Forces are summed in fixed point (fixedPoint.hpp): no split changes
+// Splits the work of a step among threads so that they finish it together.
+// Each thread takes a contiguous range of owners (particles are sorted by
+// cell, so a range is a slab of the box) holding a share of the listed
+// pairs, and kicks the same particles. The two CPUs of a shared virtual
+// machine do not run equally fast (one was measured up to 30 % slower for
+// minutes), so the shares follow the threads' measured speeds in the pair
+// loop. Forces are summed in fixed point (fixedPoint.hpp): no split changes
 // any result.
 #include "neighbourList.hpp"
 
@@ -23,12 +21,12 @@ struct OwnerRange {
 // One thread's work in one phase of the last step, on its own cache line.
 struct alignas(64) ThreadTiming {
     double seconds = 0.0;
-    double work = 0.0; // particles kicked or listed pairs handled
+    double work = 0.0; // listed pairs handled
 };
 
-// The shares of one phase.
+// The threads' shares of the pair loop.
 struct PhaseBalance {
-    std::vector<double> share;         // fraction of the phase's work per thread, sums to 1
+    std::vector<double> share;         // fraction of the listed pairs per thread, sums to 1
     std::vector<ThreadTiming> timing;  // written by each thread for itself
 
     // Equal shares for `threads` threads.
@@ -40,27 +38,9 @@ struct PhaseBalance {
     void update();
 };
 
-struct LoadBalance {
-    PhaseBalance kick, pairs;
-
-    void reset(int threads)
-    {
-        kick.reset(threads);
-        pairs.reset(threads);
-    }
-    void update()
-    {
-        kick.update();
-        pairs.update();
-    }
-};
-
-// Thread t's part of [0, n) holding about share[t] of the particles.
+// Thread t's range of owners holding about share[t] of the listed pairs.
 // Every thread computes the same boundaries from the same shares, so the
 // ranges tile [0, n) without communication.
-OwnerRange particleRange(std::size_t n, const std::vector<double>& share, int t);
-
-// The same holding about share[t] of the listed pairs (owners are contiguous).
 OwnerRange ownerRange(const NeighbourList& list, std::size_t n, const std::vector<double>& share, int t);
 
 } // namespace dem

@@ -73,7 +73,8 @@ void addPair(const NeighbourList& list, NeighbourList::Rows& rows, std::uint32_t
 {
     rows.partner.push_back(j);
     rows.image.push_back(static_cast<std::uint8_t>(code));
-    const Vec3 h = oldHistory(list, i, j);
+    // Saved as (a < b, u_ab); u_ij is antisymmetric.
+    const Vec3 h = i < j ? oldHistory(list, i, j) : -oldHistory(list, j, i);
     rows.history.push_back(h);
     rows.springSet.push_back(norm2(h) > 0.0 ? 1 : 0);
 }
@@ -86,6 +87,7 @@ struct Stencil {
     int count = 0;
     std::uint32_t cell[36];
     int code[36];
+    int zImage[36];
     Vec3 shift[36];
 };
 
@@ -113,6 +115,7 @@ Stencil stencilOf(const CellGrid& g, const LeesEdwardsBox& box, const ImageTable
                 const int jx = xFirst + cx - xImage * g.n[0];
                 s.cell[s.count] = static_cast<std::uint32_t>((jz * g.n[1] + jy) * g.n[0] + jx);
                 s.code[s.count] = imageCode(xImage, yImage, zImage);
+                s.zImage[s.count] = zImage;
                 s.shift[s.count] = images.shift[s.code[s.count]];
                 ++s.count;
             }
@@ -142,9 +145,16 @@ void buildWithCells(const NeighbourList& list, NeighbourList::Rows& rows, const 
             lastCell = own;
         }
         for (int s = 0; s < stencil.count; ++s) {
+            // A pair across the z face is listed in the row of its upper
+            // particle (partner in the bottom layer, j < i), every other pair
+            // in the row of its lower index: so every cell layer lists about
+            // as many pairs, and a thread's slab reads particles of the next
+            // slab up only, or of the bottom one (see partnerBands).
+            if (stencil.zImage[s] < 0) continue;
             const std::uint32_t c = stencil.cell[s];
             const Vec3 shift = stencil.shift[s];
-            for (std::uint32_t j = std::max(list.cellStart[c], i + 1); j < list.cellStart[c + 1]; ++j)
+            const std::uint32_t first = stencil.zImage[s] > 0 ? list.cellStart[c] : std::max(list.cellStart[c], i + 1);
+            for (std::uint32_t j = first; j < list.cellStart[c + 1]; ++j)
                 if (norm2(ri - particles.position[j] - shift) < cut2) addPair(list, rows, i, j, stencil.code[s]);
         }
     }
@@ -297,6 +307,26 @@ void finishRebuild(Particles& particles, NeighbourList& list)
     }
     list.start.push_back(static_cast<std::uint32_t>(list.partner.size()));
     resetAfterBuild(particles, list);
+}
+
+PartnerBands partnerBands(const NeighbourList& list, std::size_t count, std::uint32_t begin, std::uint32_t end)
+{
+    PartnerBands out;
+    const auto n = static_cast<std::uint32_t>(count);
+    if (begin >= end) return out;
+    if (!list.usedCells || list.start.size() != count + 1) { // all pairs (j > i), or no list
+        out.band[0] = {end, n};
+        return out;
+    }
+    // Sorted by cell, z slowest: the particles of layer z start at cellStart[z * layer].
+    const std::size_t layer = static_cast<std::size_t>(list.grid.n[0]) * list.grid.n[1];
+    const auto nz = static_cast<std::size_t>(list.grid.n[2]);
+    const auto layerStart = [&](std::size_t z) { return list.cellStart[std::min(z, nz) * layer]; };
+    std::size_t last = 0; // layer of the range's last owner
+    while (last + 1 < nz && layerStart(last + 1) <= end - 1) ++last;
+    out.band[0] = {end, std::max(end, layerStart(last + 2))};
+    if (last + 1 == nz) out.band[1] = {0, std::min(begin, layerStart(1))}; // across the z face
+    return out;
 }
 
 void rebuildNeighbourList(Particles& particles, NeighbourList& list, LeesEdwardsBox& box)

@@ -1,7 +1,7 @@
 #pragma once
 // Verlet neighbour list with a skin, built from a cell grid after sorting the
 // particles by cell (neighbours then sit close in memory). Each listed pair
-// (i < j) owns its tangential spring, which is handed over from the previous
+// owns its tangential spring, which is handed over from the previous
 // list at every rebuild so contact history survives rebuilds, re-sorting and
 // Lees-Edwards face crossings (pairs are matched by particle, not by image).
 #include "leesEdwardsBox.hpp"
@@ -82,6 +82,22 @@ inline double affineBound(double shearRate, double cutoff, double dt)
 inline void requestRebuild(NeighbourList& list) { list.affine = list.skin; }
 
 void setSkin(NeighbourList& list, double diameter, double skin);
+
+// Indices [begin, end).
+struct IndexInterval {
+    std::uint32_t begin = 0, end = 0;
+};
+
+// Where the partners of owners [begin, end) outside that range can be: the
+// next cell layer above it and, when it holds part of the top layer, the
+// bottom layer (pairs across the Lees-Edwards face are listed in the row of
+// the upper particle); a superset, as at most two intervals (empty ones with
+// begin == end). These are the particles whose data a thread's pair loop
+// reads from other threads, and whose forces it hands to them.
+struct PartnerBands {
+    IndexInterval band[2];
+};
+PartnerBands partnerBands(const NeighbourList& list, std::size_t n, std::uint32_t begin, std::uint32_t end);
 
 // Wraps particles and the image offset into the box, sorts particles by cell,
 // rebuilds the list and carries the contact history over.

@@ -54,13 +54,9 @@ bool finite(FixedPointScale u) { return u.force > 0.0 && u.torque > 0.0; }
 
 // All threads' ranges for the next step, from the shares (read after a sync,
 // while no thread changes them).
-void rangesFor(const Simulation& sim, std::vector<OwnerRange>& pairs, std::vector<OwnerRange>& kicks)
+void rangesFor(const Simulation& sim, std::vector<OwnerRange>& ranges)
 {
-    const std::size_t n = sim.particles.size();
-    for (int u = 0; u < sim.threads; ++u) {
-        pairs[u] = ownerRange(sim.list, n, sim.balance.pairs.share, u);
-        kicks[u] = particleRange(n, sim.balance.kick.share, u);
-    }
+    for (int u = 0; u < sim.threads; ++u) ranges[u] = ownerRange(sim.list, sim.particles.size(), sim.balance.share, u);
 }
 
 // The steps of thread t of sim.threads; `sync` is a barrier of all of them
@@ -72,20 +68,19 @@ template <class Sync>
 std::uint64_t runSteps(Simulation& sim, std::uint64_t steps, bool measureLast, int t, Sync&& sync)
 {
     const bool timed = sim.threads > 1;
-    std::vector<OwnerRange> pairs = sim.pairRanges, kicks = sim.kickRanges; // of the forces held
+    std::vector<OwnerRange> ranges = sim.ranges; // of the forces held
     FixedPointScale units = sim.buffers.units;
     double affine = sim.list.affine;
     std::uint64_t done = 0;
     for (; done < steps; ++done) {
         const bool measure = measureLast && done + 1 == steps;
         if (t == 0) sim.box.advance(sim.dt); // nobody reads the offset before the barrier
-        const OwnerRange kicked = kicks[t];
-        const Clock::time_point kickStart = timed ? Clock::now() : Clock::time_point{};
-        collectForces(sim.buffers, t, kicked.begin, kicked.end, pairs);
-        sim.kickSummary[t] = kickDrift(sim.particles, sim.buffers, units, sim.box, t, sim.dt, kicked.begin,
-                                       kicked.end, done > 0);
-        if (timed) sim.balance.kick.timing[t] = {secondsBetween(kickStart, Clock::now()),
-                                                 static_cast<double>(kicked.end - kicked.begin)};
+        // A thread kicks the owners of its pairs: it alone reads their data
+        // in the pair loop, apart from the partner bands of other threads.
+        const OwnerRange mine = ranges[t];
+        collectForces(sim.buffers, sim.list, t, ranges, false);
+        sim.kickSummary[t] = kickDrift(sim.particles, sim.buffers, units, sim.box, t, sim.dt, mine.begin,
+                                       mine.end, done > 0);
         sync();
 
         const KickSummary moved = mergedKicks(sim.kickSummary);
@@ -101,9 +96,12 @@ std::uint64_t runSteps(Simulation& sim, std::uint64_t steps, bool measureLast, i
         }
         units = unitsFor(sim, moved.maxSpeed2);
         if (!finite(units)) break;
-        rangesFor(sim, pairs, kicks);
+        rangesFor(sim, ranges);
 
-        const OwnerRange mine = pairs[t];
+        // Owners new to this thread (the shares moved) have no cleared forces yet.
+        const OwnerRange pairs = ranges[t];
+        if (pairs.begin < mine.begin) sim.buffers.clear(t, pairs.begin, std::min(mine.begin, pairs.end));
+        if (pairs.end > mine.end) sim.buffers.clear(t, std::max(mine.end, pairs.begin), pairs.end);
         const Clock::time_point pairStart = timed ? Clock::now() : Clock::time_point{};
         ContactSums* s = nullptr;
         if (measure) {
@@ -111,19 +109,18 @@ std::uint64_t runSteps(Simulation& sim, std::uint64_t steps, bool measureLast, i
             s = &sim.threadSums[t];
         }
         computePairForces(sim.particles, sim.list, sim.box, sim.contact, sim.dt, units, sim.buffers, t,
-                          mine.begin, mine.end, s);
+                          pairs.begin, pairs.end, s);
         if (timed)
-            sim.balance.pairs.timing[t] = {secondsBetween(pairStart, Clock::now()),
-                                           static_cast<double>(sim.list.start[mine.end] - sim.list.start[mine.begin])};
+            sim.balance.timing[t] = {secondsBetween(pairStart, Clock::now()),
+                                     static_cast<double>(sim.list.start[pairs.end] - sim.list.start[pairs.begin])};
         sync();
         if (t == 0 && timed) sim.balance.update(); // the others read the shares after the next sync
     }
-    collectForces(sim.buffers, t, kicks[t].begin, kicks[t].end, pairs);
-    kick(sim.particles, sim.buffers, units, t, sim.dt, kicks[t].begin, kicks[t].end);
+    collectForces(sim.buffers, sim.list, t, ranges, true);
+    kick(sim.particles, sim.buffers, units, t, sim.dt, ranges[t].begin, ranges[t].end);
     sync();
     if (t == 0) {
-        sim.pairRanges = pairs;
-        sim.kickRanges = kicks;
+        sim.ranges = ranges;
         sim.buffers.units = units;
         sim.list.affine = affine;
         sim.time += sim.dt * static_cast<double>(done);
@@ -153,8 +150,7 @@ void setThreads(Simulation& sim, int threads)
     sim.balance.reset(sim.threads);
     // The resized buffers hold no forces: callers follow with refreshForces()
     // (advance() does it if they did not).
-    sim.pairRanges.clear();
-    sim.kickRanges.clear();
+    sim.ranges.clear();
 }
 
 void refreshForces(Simulation& sim)
@@ -169,21 +165,19 @@ void refreshForces(Simulation& sim)
     for (const Vec3& v : sim.particles.velocity) maxSpeed2 = maxKeepingNaN(maxSpeed2, norm2(v));
     const FixedPointScale units = unitsFor(sim, maxSpeed2);
     if (!finite(units)) blewUp(sim);
-    sim.pairRanges.resize(sim.threads);
-    sim.kickRanges.resize(sim.threads);
-    rangesFor(sim, sim.pairRanges, sim.kickRanges);
+    sim.ranges.resize(sim.threads);
+    rangesFor(sim, sim.ranges);
     for (int t = 0; t < sim.threads; ++t)
         computePairForces(sim.particles, sim.list, sim.box, sim.contact, 0.0, units, sim.buffers, t,
-                          sim.pairRanges[t].begin, sim.pairRanges[t].end, nullptr);
-    for (int t = 0; t < sim.threads; ++t)
-        collectForces(sim.buffers, t, sim.kickRanges[t].begin, sim.kickRanges[t].end, sim.pairRanges);
+                          sim.ranges[t].begin, sim.ranges[t].end, nullptr);
+    for (int t = 0; t < sim.threads; ++t) collectForces(sim.buffers, sim.list, t, sim.ranges, true);
     sim.buffers.units = units;
 }
 
 void advance(Simulation& sim, std::uint64_t steps, ContactSums* sums)
 {
     if (steps == 0) return;
-    if (sim.pairRanges.size() != static_cast<std::size_t>(sim.threads)) refreshForces(sim);
+    if (sim.ranges.size() != static_cast<std::size_t>(sim.threads)) refreshForces(sim);
     std::uint64_t done = 0;
 #ifdef DEM_HAVE_OPENMP
     if (sim.threads > 1) {

@@ -26,10 +26,10 @@ struct Simulation {
     std::uint64_t steps = 0;
     int threads = 1;
 
-    // Per thread: the owners of its pairs for the forces now held, and the
-    // particles it kicks with them.
-    std::vector<OwnerRange> pairRanges, kickRanges;
-    LoadBalance balance;
+    // Per thread: the owners of its pairs for the forces now held, which are
+    // also the particles it kicks.
+    std::vector<OwnerRange> ranges;
+    PhaseBalance balance;
 
     // Per-thread scratch (sized once by setThreads).
     std::vector<KickSummary> kickSummary;

@@ -16,22 +16,17 @@ TEST(LoadBalance, RangesTileAllParticlesForAnyShares)
     for (std::size_t i = 0; i <= n; ++i) list.start[i] = static_cast<std::uint32_t>(i * i / 50); // uneven rows
     for (const std::vector<double>& share :
          {std::vector<double>{1.0}, {0.5, 0.5}, {0.9, 0.1}, {0.02, 0.98}, {0.2, 0.3, 0.5}}) {
-        std::uint32_t nextOwner = 0, nextParticle = 0;
+        std::uint32_t nextOwner = 0;
         for (int t = 0; t < static_cast<int>(share.size()); ++t) {
-            const OwnerRange o = ownerRange(list, n, share, t), p = particleRange(n, share, t);
+            const OwnerRange o = ownerRange(list, n, share, t);
             EXPECT_EQ(o.begin, nextOwner);
-            EXPECT_EQ(p.begin, nextParticle);
             EXPECT_LE(o.begin, o.end);
-            EXPECT_LE(p.begin, p.end);
-            // About the share of the pairs (within one row) and of the particles.
+            // About the share of the pairs (within one row).
             const double pairs = list.start[o.end] - list.start[o.begin];
             EXPECT_NEAR(pairs / list.start[n], share[t], 2.0 * n / 50 / list.start[n]) << "thread " << t;
-            EXPECT_NEAR(static_cast<double>(p.end - p.begin) / n, share[t], 1.0 / n);
             nextOwner = o.end;
-            nextParticle = p.end;
         }
         EXPECT_EQ(nextOwner, n);
-        EXPECT_EQ(nextParticle, n);
     }
 }
 

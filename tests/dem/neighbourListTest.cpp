@@ -69,6 +69,45 @@ TEST(NeighbourList, CellSearchFindsExactlyThePairsWithinCutoff)
     }
 }
 
+TEST(NeighbourList, PartnerBandsHoldEveryPartnerOutsideTheRange)
+{
+    // A thread adds forces on the partners of its owners and another thread
+    // collects them only from the bands: a partner outside them is a lost force.
+    const double L = 9.0;
+    Particles p = randomParticles(700, L, 5);
+    LeesEdwardsBox box;
+    box.length = {L, L, L};
+    box.offset = 3.1;
+    NeighbourList list;
+    setSkin(list, 1.0, 0.3);
+    rebuildNeighbourList(p, list, box);
+    ASSERT_TRUE(list.usedCells);
+    const auto n = static_cast<std::uint32_t>(p.size());
+    std::size_t outside = 0, acrossTheFace = 0;
+    for (std::uint32_t begin : {0u, 1u, 211u, 350u, 500u})
+        for (std::uint32_t end : {1u, 212u, 351u, 420u, 699u, 700u}) {
+            if (end <= begin) continue;
+            const PartnerBands bands = partnerBands(list, n, begin, end);
+            const auto inBand = [&](std::uint32_t j) {
+                for (IndexInterval b : bands.band)
+                    if (j >= b.begin && j < b.end) return true;
+                return false;
+            };
+            for (IndexInterval b : bands.band)
+                EXPECT_TRUE(b.end <= begin || b.begin >= end || b.begin == b.end) << "a band overlaps its range";
+            for (std::uint32_t i = begin; i < end; ++i)
+                for (std::uint32_t k = list.start[i]; k < list.start[i + 1]; ++k) {
+                    const std::uint32_t j = list.partner[k];
+                    if (j >= begin && j < end) continue;
+                    ++outside;
+                    acrossTheFace += j < begin;
+                    EXPECT_TRUE(inBand(j)) << "owners [" << begin << ", " << end << "): partner " << j << " of " << i;
+                }
+        }
+    EXPECT_GT(outside, 1000u) << "the test needs partners outside the ranges";
+    EXPECT_GT(acrossTheFace, 100u) << "and pairs across the z face, listed by the upper particle";
+}
+
 TEST(NeighbourList, HistorySurvivesRebuildAndResorting)
 {
     const double L = 8.0;
