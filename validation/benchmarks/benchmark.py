@@ -18,6 +18,12 @@ stepped by its own thread of one process with a barrier every step, sharing
 no data; their speed over one copy is what two threads can reach on this
 machine when nothing crosses between the cores.
 
+The two vCPUs of a virtual machine may sit on cores of one die or of two,
+and the host moves them: every line of particle data the two threads share
+then costs about 60-100 ns or 200-300 ns (measured here). demCoreLatency
+(cache-line ping-pong) measures it before and after each two-thread run, and
+the two-thread speed-up is reported per placement as well as over all runs.
+
 A second, larger case (--large, default N = 16000, a tenth of the steps) shows
 how the two-thread speed-up depends on the size: in a small box a large share
 of the particles sits within a cutoff of the boundary between the threads'
@@ -69,6 +75,30 @@ def two_copies(args, n, steps):
     return json.loads(out)["ratio"]
 
 
+# Core-to-core latencies seen here cluster at 55-100 ns (one die) and
+# 200-300 ns (two); the threshold only separates the two groups.
+FAR_NS = 150.0
+
+
+def core_latency(args):
+    """One-way core-to-core latency between CPUs 0 and 1 in ns (None on a single CPU)."""
+    if (os.cpu_count() or 1) < 2:
+        return None
+    tool = os.path.join(os.path.dirname(args.shear), "demCoreLatency")
+    out = subprocess.run([tool], check=True, capture_output=True, text=True).stdout
+    return json.loads(out)["one_way_ns"]
+
+
+def placement(before, after):
+    if before is None or after is None:
+        return "unknown"
+    if before < FAR_NS and after < FAR_NS:
+        return "one die"
+    if before >= FAR_NS and after >= FAR_NS:
+        return "two dies"
+    return "moved"
+
+
 def lammps(args, dt, gamma_n, ranks, steps, data, work):
     log = os.path.join(work, f"log{ranks}.lammps")
     cmd = (["mpirun", "--allow-run-as-root", "-np", str(ranks)] if ranks > 1 else []) + args.lmp
@@ -94,7 +124,7 @@ def packing(args, dt, n):
     return data
 
 
-def table(title, n, steps, rates, repeats):
+def table(title, n, steps, rates, repeats, latencies):
     best = {k: max(v) for k, v in rates.items()}
     median = {k: statistics.median(v) for k, v in rates.items()}
     lines = [f"### {title}: N = {n}, {steps} shear steps per run\n",
@@ -115,6 +145,21 @@ def table(title, n, steps, rates, repeats):
               f"- ours two threads / ours one thread: **{best['ours2'] / best['ours1']:.2f}x** (median "
               f"{median['ours2'] / median['ours1']:.2f}x; target >= 1.7)",
               f"- LAMMPS two ranks / one rank: {best['lmp2'] / best['lmp1']:.2f}x"]
+    if latencies:
+        lines += ["", "Each repeat (two-thread runs: core-to-core latency before/after, see demCoreLatency):", "",
+                  "| repeat | latency ns | placement | ours 2 threads / 1 | LAMMPS 2 ranks / 1 |", "|---|---|---|---|---|"]
+        groups = {}
+        for r, (before, after) in enumerate(latencies):
+            where = placement(before, after)
+            ours_ratio = rates["ours2"][r] / rates["ours1"][r]
+            lmp_ratio = rates["lmp2"][r] / rates["lmp1"][r]
+            groups.setdefault(where, []).append((ours_ratio, lmp_ratio))
+            lines.append(f"| {r + 1} | {before:.0f} / {after:.0f} | {where} | {ours_ratio:.2f}x | {lmp_ratio:.2f}x |")
+        lines.append("")
+        for where, pairs in sorted(groups.items()):
+            lines.append(f"- placement '{where}' ({len(pairs)} of {repeats} repeats): ours two threads / one "
+                         f"median **{statistics.median(p[0] for p in pairs):.2f}x** (target >= 1.7), LAMMPS "
+                         f"{statistics.median(p[1] for p in pairs):.2f}x")
     if "twin" in median:
         lines.append(f"- two copies of this simulation, each stepped by its own thread of one process with a "
                      f"barrier every step (demTwoCopies: no data shared): {best['twin']:.2f}x one copy "
@@ -160,6 +205,7 @@ def main():
     keys = ("ours1", "lmp1", "ours2", "lmp2")
     extra = (("cpu0", "cpu1") if pinned else ()) + ("twin",)
     rates = {n: {k: [] for k in keys + (extra if n == N else ())} for _, n, _ in cases}
+    latencies = {n: [] for _, n, _ in cases}  # (before, after) the two-thread run of each repeat
     start = time.time()
     runs = args.repeats * sum(len(r) for r in rates.values())
     done = 0
@@ -171,6 +217,10 @@ def main():
                     rate = two_copies(args, n, steps // 2)
                 elif key.startswith("cpu"):
                     rate = ours(args, dt, 1, n, steps, args.work, cpu=int(key[-1]))[0]
+                elif key == "ours2":
+                    before = core_latency(args)
+                    rate = ours(args, dt, 2, n, steps, args.work)[0]
+                    latencies[n].append((before, core_latency(args)))
                 elif key.startswith("ours"):
                     rate = ours(args, dt, int(key[-1]), n, steps, args.work)[0]
                 else:
@@ -188,7 +238,8 @@ def main():
              f"LSD, both engines from the same packing, stress sampled every {EVERY} steps; "
              f"{args.repeats} interleaved repeats (best and median).\n"]
     for title, n, steps in cases:
-        lines += table(title, n, steps, rates[n], args.repeats)
+        lines += table(title, n, steps, rates[n], args.repeats,
+                       latencies[n] if all(b is not None for b, _ in latencies[n]) else [])
     publish("\n".join(lines), args.out)
 
 
