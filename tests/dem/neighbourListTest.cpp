@@ -42,20 +42,31 @@ Particles randomParticles(std::size_t n, double L, std::uint64_t seed)
     return p;
 }
 
+// n random particles in a cubic box of side L with the given Lees-Edwards
+// offset, listed with skin 0.3.
+struct ListedBox {
+    Particles p;
+    LeesEdwardsBox box;
+    NeighbourList list;
+};
+
+ListedBox listedRandomBox(std::size_t n, double L, std::uint64_t seed, double offset, double shearRate = 0.0)
+{
+    ListedBox b{randomParticles(n, L, seed), LeesEdwardsBox{}, NeighbourList{}};
+    b.box.length = {L, L, L};
+    b.box.shearRate = shearRate;
+    b.box.offset = offset;
+    setSkin(b.list, 1.0, 0.3);
+    rebuildNeighbourList(b.p, b.list, b.box);
+    return b;
+}
+
 } // namespace
 
 TEST(NeighbourList, CellSearchFindsExactlyThePairsWithinCutoff)
 {
     for (double offset : {0.0, 2.7, 8.95}) {
-        const double L = 9.0;
-        Particles p = randomParticles(700, L, 11);
-        LeesEdwardsBox box;
-        box.length = {L, L, L};
-        box.shearRate = 0.01;
-        box.offset = offset;
-        NeighbourList list;
-        setSkin(list, 1.0, 0.3);
-        rebuildNeighbourList(p, list, box);
+        auto [p, box, list] = listedRandomBox(700, 9.0, 11, offset, 0.01);
         ASSERT_TRUE(list.usedCells);
         std::set<IdPair> expected;
         for (std::size_t i = 0; i < p.size(); ++i)
@@ -73,14 +84,7 @@ TEST(NeighbourList, PartnerBandsHoldEveryPartnerOutsideTheRange)
 {
     // A thread adds forces on the partners of its owners and another thread
     // collects them only from the bands: a partner outside them is a lost force.
-    const double L = 9.0;
-    Particles p = randomParticles(700, L, 5);
-    LeesEdwardsBox box;
-    box.length = {L, L, L};
-    box.offset = 3.1;
-    NeighbourList list;
-    setSkin(list, 1.0, 0.3);
-    rebuildNeighbourList(p, list, box);
+    const auto [p, box, list] = listedRandomBox(700, 9.0, 5, 3.1);
     ASSERT_TRUE(list.usedCells);
     const auto n = static_cast<std::uint32_t>(p.size());
     std::size_t outside = 0, acrossTheFace = 0;
@@ -110,14 +114,7 @@ TEST(NeighbourList, PartnerBandsHoldEveryPartnerOutsideTheRange)
 
 TEST(NeighbourList, HistorySurvivesRebuildAndResorting)
 {
-    const double L = 8.0;
-    Particles p = randomParticles(500, L, 5);
-    LeesEdwardsBox box;
-    box.length = {L, L, L};
-    box.offset = 1.7;
-    NeighbourList list;
-    setSkin(list, 1.0, 0.3);
-    rebuildNeighbourList(p, list, box);
+    auto [p, box, list] = listedRandomBox(500, 8.0, 5, 1.7);
     for (std::size_t i = 0; i < p.size(); ++i)
         for (std::uint32_t k = list.start[i]; k < list.start[i + 1]; ++k)
             list.history[k] = marker(p.id[i], p.id[list.partner[k]]);
