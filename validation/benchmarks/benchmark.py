@@ -29,7 +29,11 @@ how the two-thread speed-up depends on the size: in a small box a large share
 of the particles sits within a cutoff of the boundary between the threads'
 slabs, and their data must cross between the cores every step.
 
+With --per-placement K the repeats go on past --repeats (at most
+--max-minutes in all) until each placement has K repeats of the issue case.
+
 Usage: benchmark.py [--steps 20000] [--repeats 3] [--large 16000] [--out results.md]
+                    [--per-placement K --max-minutes 60]
 """
 import argparse
 import datetime
@@ -183,10 +187,16 @@ def main():
     ap.add_argument("--work", default=os.path.join(tempfile.gettempdir(), "granularShear-benchmark"),
                     help="scratch directory for the runs")
     ap.add_argument("--out", default=os.path.join(HERE, "results.md"))
+    ap.add_argument("--per-placement", type=int, default=0,
+                    help="repeat until both placements (one die, two dies) have this many repeats")
+    ap.add_argument("--max-minutes", type=float, default=60.0,
+                    help="time limit for the extra repeats of --per-placement")
     args = ap.parse_args()
     args.lmp = args.lmp.split()
     if args.steps < 1000 or args.repeats < 1:
         sys.exit("error: --steps must be >= 1000 and --repeats >= 1")
+    if args.per_placement < 0 or args.max_minutes <= 0:
+        sys.exit("error: --per-placement must be >= 0 and --max-minutes > 0")
     if args.large and args.large < N:
         sys.exit(f"error: --large must be 0 or >= {N}")
     if not os.access(args.shear, os.X_OK):
@@ -207,10 +217,23 @@ def main():
     rates = {n: {k: [] for k in keys + (extra if n == N else ())} for _, n, _ in cases}
     latencies = {n: [] for _, n, _ in cases}  # (before, after) the two-thread run of each repeat
     start = time.time()
-    runs = args.repeats * sum(len(r) for r in rates.values())
+    per_repeat = sum(len(r) for r in rates.values())
+    runs = args.repeats * per_repeat
     done = 0
+
+    def more_repeats(r):
+        if r < args.repeats:
+            return True
+        if args.per_placement == 0 or time.time() - start > 60 * args.max_minutes:
+            return False
+        seen = [placement(b, a) for b, a in latencies[N]]
+        return min(seen.count("one die"), seen.count("two dies")) < args.per_placement
+
     # Interleaved: every repeat runs every engine once, so a noisy minute hits all alike.
-    for r in range(args.repeats):
+    r = 0
+    while more_repeats(r):
+        r += 1
+        runs = max(runs, r * per_repeat)
         for _, n, steps in cases:
             for key in rates[n]:
                 if key == "twin":
@@ -228,17 +251,17 @@ def main():
                 rates[n][key].append(rate)
                 done += 1
                 el = time.time() - start
-                print(f"\r{done}/{runs} runs, elapsed {el:.0f} s, ETA {el / done * (runs - done):.0f} s   ",
-                      end="", file=sys.stderr, flush=True)
+                print(f"\r{done}/{runs} runs (repeat {r}), elapsed {el:.0f} s, "
+                      f"ETA {el / done * (runs - done):.0f} s   ", end="", file=sys.stderr, flush=True)
     print(file=sys.stderr)
 
     lines = [f"# granularShear vs LAMMPS speed ({datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC)\n",
              f"granularShear {args.version}; machine: {machine()}.  ",
              f"Case: mu = {MU}, e = {E}, phi = {PHI}, gamma_hat = {RATE:g}, dt = t_c/50 = {dt:.6f}, "
              f"LSD, both engines from the same packing, stress sampled every {EVERY} steps; "
-             f"{args.repeats} interleaved repeats (best and median).\n"]
+             f"{r} interleaved repeats (best and median).\n"]
     for title, n, steps in cases:
-        lines += table(title, n, steps, rates[n], args.repeats,
+        lines += table(title, n, steps, rates[n], r,
                        latencies[n] if all(b is not None for b, _ in latencies[n]) else [])
     publish("\n".join(lines), args.out)
 
