@@ -27,13 +27,13 @@ double shareBefore(const std::vector<double>& share, int upTo)
 
 } // namespace
 
-void PhaseBalance::reset(int threads)
+void LoadBalance::reset(int threads)
 {
     share.assign(threads, 1.0 / threads);
     timing.assign(threads, ThreadTiming{});
 }
 
-void PhaseBalance::update()
+void LoadBalance::update()
 {
     const std::size_t n = share.size();
     double total = 0.0;

@@ -14,18 +14,17 @@
 
 namespace dem {
 
-struct OwnerRange {
-    std::uint32_t begin = 0, end = 0;
-};
+// A thread's owners [begin, end).
+using OwnerRange = IndexInterval;
 
-// One thread's work in one phase of the last step, on its own cache line.
+// One thread's pair loop in the last step, on its own cache line.
 struct alignas(64) ThreadTiming {
     double seconds = 0.0;
     double work = 0.0; // listed pairs handled
 };
 
 // The threads' shares of the pair loop.
-struct PhaseBalance {
+struct LoadBalance {
     std::vector<double> share;         // fraction of the listed pairs per thread, sums to 1
     std::vector<ThreadTiming> timing;  // written by each thread for itself
 

@@ -29,7 +29,7 @@ struct Simulation {
     // Per thread: the owners of its pairs for the forces now held, which are
     // also the particles it kicks.
     std::vector<OwnerRange> ranges;
-    PhaseBalance balance;
+    LoadBalance balance;
 
     // Per-thread scratch (sized once by setThreads).
     std::vector<KickSummary> kickSummary;

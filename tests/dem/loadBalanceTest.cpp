@@ -8,7 +8,7 @@
 
 using namespace dem;
 
-TEST(LoadBalance, RangesTileAllParticlesForAnyShares)
+TEST(LoadBalance, RangesTileAllOwnersForAnyShares)
 {
     NeighbourList list;
     const std::size_t n = 1000;
@@ -32,7 +32,7 @@ TEST(LoadBalance, RangesTileAllParticlesForAnyShares)
 
 TEST(LoadBalance, SharesMoveTowardsMeasuredSpeeds)
 {
-    PhaseBalance b;
+    LoadBalance b;
     b.reset(2);
     // Thread 1 does the same work in 1.5 times the time: its speed share is 0.4.
     for (int step = 0; step < 60; ++step) {
@@ -52,7 +52,7 @@ TEST(LoadBalance, SharesMoveTowardsMeasuredSpeeds)
 
 TEST(LoadBalance, AStalledThreadKeepsAMinimumShare)
 {
-    PhaseBalance b;
+    LoadBalance b;
     b.reset(2);
     for (int step = 0; step < 100; ++step) {
         b.timing[0] = {1e-6, 1000 * b.share[0]};

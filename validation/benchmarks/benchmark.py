@@ -20,7 +20,7 @@ machine when nothing crosses between the cores.
 
 The two vCPUs of a virtual machine may sit on cores of one die or of two,
 and the host moves them: every line of particle data the two threads share
-then costs about 60-100 ns or 200-300 ns (measured here). demCoreLatency
+then costs about 55-110 ns or 200-400 ns (measured here). demCoreLatency
 (cache-line ping-pong) measures it before and after each two-thread run, and
 the two-thread speed-up is reported per placement as well as over all runs.
 
@@ -79,8 +79,8 @@ def two_copies(args, n, steps):
     return json.loads(out)["ratio"]
 
 
-# Core-to-core latencies seen here cluster at 55-100 ns (one die) and
-# 200-300 ns (two); the threshold only separates the two groups.
+# Core-to-core latencies seen here cluster at 55-110 ns (one die) and
+# 200-400 ns (two); the threshold only separates the two groups.
 FAR_NS = 150.0
 
 
