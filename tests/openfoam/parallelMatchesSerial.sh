@@ -16,9 +16,13 @@ for mode in serial parallel; do
         # Tight tolerances: the ranks' preconditioners differ from the serial
         # one, so loose tolerances alone would separate the runs.
         sed -E -i 's/(tolerance[[:space:]]+)[^;]+;/\11e-14;/g; s/(relTol[[:space:]]+)[^;]+;/\10;/g' system/fvSolution
-        restore0Dir > /dev/null
-        [ -x setMeshCounts ] && ./setMeshCounts
-        runApplication blockMesh
+        if [ -x Allrun.pre ]; then
+            ./Allrun.pre > /dev/null  # the tutorial's own mesh and fields (the silo's baffles)
+        else
+            restore0Dir > /dev/null
+            [ -x setMeshCounts ] && ./setMeshCounts
+            runApplication blockMesh
+        fi
         [ -f system/setFieldsDict ] && runApplication setFields
         if [ "$mode" = serial ]; then
             runApplication "$(getApplication)"
