@@ -34,8 +34,11 @@ double inertialNumber(double shearRate, double pressure, const Material& materia
     requireNonNegative("shear rate", shearRate);
     requireNonNegative("pressure", pressure);
     if (shearRate == 0.0) return 0.0;
-    if (pressure == 0.0) return std::numeric_limits<double>::infinity();
-    return shearRate * material.diameter / std::sqrt(pressure / material.solidDensity);
+    // p = 0, or so small that p/rhoS underflows to 0 (no division by zero:
+    // OpenFOAM traps it).
+    const double pressureVelocity = std::sqrt(pressure / material.solidDensity);
+    if (pressureVelocity == 0.0) return std::numeric_limits<double>::infinity();
+    return shearRate * material.diameter / pressureVelocity;
 }
 
 double shearRateFromInertialNumber(double I, double pressure, const Material& material)

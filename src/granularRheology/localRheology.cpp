@@ -36,8 +36,9 @@ double kinematicViscosity(double shearRate, double pressure, double bulkDensity,
 {
     const double gammaDot = std::max(shearRate, r.gammaDotMin);
     const double p = std::max(pressure, 0.0);
-    if (p == 0.0) return r.nuMin;
-    const double eta = std::max(stressRatio(inertialNumber(gammaDot, p, material), dimensionlessShearRate(gammaDot, material),
+    const double I = inertialNumber(gammaDot, p, material);
+    if (!std::isfinite(I)) return r.nuMin;  // no pressure to carry a stress (p = 0 or below the smallest double / rhoS)
+    const double eta = std::max(stressRatio(I, dimensionlessShearRate(gammaDot, material),
                                             dimensionlessPressure(p, material), c, wellPosed),
                                 0.0);
     // Compare before dividing so that a huge p over a tiny gammaDot cannot overflow.

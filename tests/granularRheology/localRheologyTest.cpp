@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cfenv>
 #include <cmath>
 #include <random>
 
@@ -115,6 +116,30 @@ TEST(LocalRheology, WellPosedViscosityUsesTheWellPosedStressRatio)
             EXPECT_TRUE(std::isfinite(nu));
             EXPECT_GE(nu, regularisation.nuMin);
             EXPECT_LE(nu, regularisation.nuMax);
+        }
+    }
+}
+
+TEST(LocalRheology, NoFloatingPointTrapAtVanishingPressure)
+{
+    // OpenFOAM runs with FOAM_SIGFPE: a division by zero, an invalid
+    // operation or an overflow kills the solver. A pressure so small that
+    // p/rhoS underflows (a relaxed pressure decaying in the air above the
+    // grains) once divided by sqrt(p/rhoS) = 0 inside the inertial number.
+    const WellPosedForm form = wellPosedForm(mu05);
+    for (const WellPosedForm* wellPosed : {static_cast<const WellPosedForm*>(nullptr), &form})
+    {
+        for (double p : {4.9e-324, 1e-310, 1e-300, 1e-200, 1e-100, 1e-30})
+        {
+            for (double gammaDot : {0.0, 1e-6, 1.0, 1e4})
+            {
+                std::feclearexcept(FE_ALL_EXCEPT);
+                const double nu = kinematicViscosity(gammaDot, p, 1500.0, glassBeads, mu05, regularisation, wellPosed);
+                const int raised = std::fetestexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW);
+                EXPECT_EQ(raised, 0) << "p = " << p << ", gammaDot = " << gammaDot
+                                     << (wellPosed ? ", wellPosed" : ", paper");
+                EXPECT_TRUE(nu >= regularisation.nuMin && nu <= regularisation.nuMax) << p << " " << gammaDot;
+            }
         }
     }
 }

@@ -16,6 +16,7 @@ set(caseTests
     nonNewtonianIcoFoamCouette # transient single-phase solver, uniform p: tau = eta(I) p
     shearCellSoftGrains # soft grains: inferred phi straddles phiC, rate-weakening census
     plugChannel         # body-force channel with a central plug, predictor on (hard case)
+    diffusionNumberLimit # the time-step limit by diffusion number: named errors, the limit worked out by hand
     fittedCoefficients  # DEM -> sweep -> fit -> dictionary -> OpenFOAM case (quick)
 )
 foreach(name ${caseTests})
@@ -32,7 +33,7 @@ endforeach()
 # The hard cases of the stability suite (issue 11; see hardCase.sh): each
 # with the momentum predictor on unless said otherwise, judged by a check.
 # (The chute tutorial itself is the chute from rest with nuMax = 10.)
-foreach(hardCase shearCellInterFoam chuteFromRestSoft pileAtRest columnCollapse)
+foreach(hardCase shearCellInterFoam chuteFromRestSoft pileAtRest columnCollapse siloPredictorOn)
     add_case_test(hard.${hardCase} hardCase.sh ${hardCase})
 endforeach()
 

@@ -13,6 +13,10 @@
 #                       bounded, volume kept
 #   columnCollapse      a column of aspect ratio 2 released until it stops:
 #                       runout and height within the published scaling band
+#   siloPredictorOn     the silo tutorial with the predictor on, nuMax = 1 and
+#                       the time step limited by diffusionNumberLimit: rate
+#                       steady within 5 % over 0.35-0.5 s and within 5 % of
+#                       the same silo with the predictor off
 . "$(dirname "$0")/caseTestFunctions.sh"
 work=$1
 name=$2
@@ -49,6 +53,33 @@ columnCollapse)
     cd "$work"
     ./Allrun
     steps log.interFoam
+    ;;
+siloPredictorOn)
+    # nuMax = 1: the limited step scales as dx^2/nuMax, and W moves by 0.24 %
+    # between nuMax = 10 and 1 (tutorials/silo/beverloo.md).
+    for mode in off on; do
+        copyCase "$project/tutorials/silo" "$work/$mode"
+        (
+            cd "$work/$mode"
+            foamDictionary -entry nuMax -set 1 constant/caseParameters > /dev/null
+            if [ $mode = on ]; then
+                foamDictionary -entry PIMPLE/momentumPredictor -set yes system/fvSolution > /dev/null
+                foamDictionary -entry functions/diffusionLimit -set \
+                    '{ type diffusionNumberLimit; libs ("libgranularRheologyFoam.so"); nu nu1; maxDiffusionNumber 4; }' \
+                    system/controlDict > /dev/null
+            fi
+            ./Allrun --window 0.35 0.5 --table ../rates.txt
+            steps log.interFoam
+        )
+    done
+    /usr/bin/python3 - "$work/rates.txt" <<'PY'
+import sys
+(_, _, W_off, _), (_, _, W_on, _) = [map(float, l.split()) for l in open(sys.argv[1])]
+change = (W_on - W_off) / W_off
+print(f"siloPredictorOn: W = {W_on:.4g} (predictor on) against {W_off:.4g} kg/(m s) (off): {100 * change:+.2f} %: "
+      f"{'PASS' if abs(change) <= 0.05 else 'FAIL'} (within 5 %)")
+sys.exit(0 if abs(change) <= 0.05 else 1)
+PY
     ;;
 *)
     fail "unknown hard case '$name'"

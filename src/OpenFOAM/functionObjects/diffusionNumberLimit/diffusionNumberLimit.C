@@ -103,7 +103,7 @@ bool Foam::functionObjects::diffusionNumberLimit::adjustTimeStep()
 {
     if (!mesh_.foundObject<volScalarField>(nuName_))
     {
-        return true;  // before the solver has built its transport models
+        return true;  // before the solver has built its transport models (checked in execute)
     }
     const scalar rate = maxDiffusionRate();
     if (rate > 0)
@@ -121,6 +121,7 @@ bool Foam::functionObjects::diffusionNumberLimit::adjustTimeStep()
 
 bool Foam::functionObjects::diffusionNumberLimit::execute()
 {
+    maxDiffusionRate();  // after the first step the field must exist: a wrong name stops here
     return true;
 }
 
