@@ -9,6 +9,7 @@
 #include "markdownReport.hpp"
 #include "resultsCsv.hpp"
 #include "rheologyFit.hpp"
+#include "validation.hpp"
 #include "wellPosedness.hpp"
 
 #include "invalidParameter.hpp"
@@ -68,6 +69,36 @@ std::string formatMu(double mu)
     return os.str();
 }
 
+// Errors in a file given to an option name the option.
+DataSet readForOption(const std::string& option, const std::string& path)
+{
+    if (!std::filesystem::is_regular_file(path)) throw FitDataError(option + ": " + path + " is not a file");
+    try
+    {
+        return readResultsFile(path);
+    }
+    catch (const std::exception& e)
+    {
+        throw FitDataError(option + ": " + e.what());
+    }
+}
+
+ModelConstants readCoeffs(const std::string& path)
+{
+    if (!std::filesystem::is_regular_file(path)) throw FitDataError("--coeffs: " + path + " is not a file");
+    try
+    {
+        std::ifstream in(path);
+        const ModelConstants c = constantsFromDictionary(parseCoeffsDictionary(in, path), path);
+        validate(c);
+        return c;
+    }
+    catch (const std::exception& e)
+    {
+        throw FitDataError(std::string("--coeffs: ") + e.what());
+    }
+}
+
 void writeText(const std::filesystem::path& path, const std::string& text)
 {
     std::ofstream out(path);
@@ -84,6 +115,9 @@ int main(int argc, char** argv)
     double reportMu = std::nan("");
     double reportPressure = 1e-4;
     bool twoStep = false, noPlots = false, fixSoftness = false, fixHardShape = false;
+    std::string validateTable, coeffsPath;
+    int crossFolds = 0;
+    unsigned crossSeed = 1;
     RheologyFitSettings settings;
 
     CLI::App app{"granularFit: fits phiC(mu), the pressure law and the stress-ratio law of Chialvo, Sun & Sundaresan\n"
@@ -91,7 +125,8 @@ int main(int argc, char** argv)
                  "  granularRheologyCoeffs  OpenFOAM dictionary fragment for ChialvoSunSundaresanCoeffs { #include ... }\n"
                  "  report.md, *.png        tables vs the paper, well-posedness, plots (python3 + matplotlib)\n"
                  "  fit.json                the fit, states with residuals and the model curves"};
-    app.add_option("results", inputs, "results table(s), CSV")->required()->check(CLI::ExistingFile);
+    app.add_option("results", inputs, "results table(s), CSV (not needed with --validate and --coeffs)")
+        ->check(CLI::ExistingFile);
     app.add_option("--output-dir,-o", outputDir, "directory for the outputs (created)")->capture_default_str();
     app.add_option("--mu", reportMu, "friction coefficient the dictionary and the well-posedness are for "
                                      "(default: the only one in the table)");
@@ -116,6 +151,15 @@ int main(int argc, char** argv)
         ->capture_default_str();
     app.add_flag("--no-plots", noPlots, "do not run the plotting script");
     app.add_option("--python", python, "python3 with matplotlib for the plots")->capture_default_str();
+    app.add_option("--validate", validateTable,
+                   "predict the states of this results table (not fitted to) with the fitted constants, or with --coeffs; "
+                   "writes validation.md and validation.json, the paper's constants side by side");
+    app.add_option("--coeffs", coeffsPath, "with --validate: a granularRheologyCoeffs dictionary to validate instead of fitting "
+                                           "(its friction coefficient: --mu, or the only one of the table)");
+    app.add_option("--cross-validate", crossFolds, "K-fold cross-validation of the fit on the results table(s): fit on K-1 "
+                                                   "folds, predict the held-out one; writes crossValidation.md and .json");
+    app.add_option("--cross-validate-seed", crossSeed, "seed of the shuffle that deals the states into folds")
+        ->capture_default_str();
     CLI11_PARSE(app, argc, argv);
     settings.stressRatio.joint = !twoStep;
     settings.stressRatio.fitSoftness = !fixSoftness;
@@ -125,6 +169,28 @@ int main(int argc, char** argv)
     {
         requirePositive("--report-pressure", reportPressure);
         requirePositive("--max-overlap", settings.maxOverlap);
+        if (!coeffsPath.empty() && validateTable.empty()) throw FitDataError("--coeffs is only used with --validate");
+        if (!coeffsPath.empty() && !inputs.empty())
+            throw FitDataError("--coeffs: give either a dictionary to validate or results tables to fit, not both");
+        if (app.count("--cross-validate") && crossFolds < 2) throw FitDataError("--cross-validate: K must be 2 or more");
+        if (inputs.empty() && coeffsPath.empty())
+            throw FitDataError("no results table to fit (a positional argument), and no --validate with --coeffs");
+        const std::filesystem::path dir(outputDir);
+        DataSet heldOut;  // read before the fit: a bad table stops at once
+        if (!validateTable.empty()) heldOut = readForOption("--validate", validateTable);
+        if (!coeffsPath.empty())
+        {
+            const ModelConstants constants = readCoeffs(coeffsPath);
+            const double mu = chooseFriction(heldOut, reportMu);
+            const Validation v = validateConstants(heldOut, constants, mu, coeffsPath, {settings.maxOverlap});
+            std::filesystem::create_directories(dir);
+            std::ostringstream md;
+            writeValidationMarkdown(md, v);
+            writeText(dir / "validation.md", md.str());
+            writeText(dir / "validation.json", validationToJson(v).dump(1) + "\n");
+            std::cerr << "granularFit: wrote validation.md and validation.json in " << dir.string() << "\n";
+            return 0;
+        }
         const DataSet data = readAll(inputs);
         const double mu = chooseFriction(data, reportMu);
         std::cerr << "granularFit: " << data.rows.size() << " states from " << data.source << "\n";
@@ -135,7 +201,6 @@ int main(int argc, char** argv)
         const FrictionFit& reported = fit.friction(mu);
         const WellPosedness w = assessWellPosedness(reported.constants, reportPressure);
 
-        const std::filesystem::path dir(outputDir);
         std::filesystem::create_directories(dir);
         std::ostringstream dictionary;
         writeCoeffsDictionary(dictionary, reported.constants, reported.errors,
@@ -163,6 +228,24 @@ int main(int argc, char** argv)
         writeText(dir / "report.md", report.str());
         std::cerr << "granularFit: wrote " << (dir / "granularRheologyCoeffs").string() << ", report.md, fit.json and "
                   << plots.size() << " plots in " << dir.string() << "\n";
+        if (!validateTable.empty())
+        {
+            const Validation v = validateConstants(heldOut, reported.constants, mu, "the fit of " + data.source, {settings.maxOverlap});
+            std::ostringstream md;
+            writeValidationMarkdown(md, v);
+            writeText(dir / "validation.md", md.str());
+            writeText(dir / "validation.json", validationToJson(v).dump(1) + "\n");
+            std::cerr << "granularFit: wrote validation.md and validation.json in " << dir.string() << "\n";
+        }
+        if (crossFolds >= 2)
+        {
+            const Validation v = crossValidate(data, settings, crossFolds, crossSeed);
+            std::ostringstream md;
+            writeValidationMarkdown(md, v);
+            writeText(dir / "crossValidation.md", md.str());
+            writeText(dir / "crossValidation.json", validationToJson(v).dump(1) + "\n");
+            std::cerr << "granularFit: wrote crossValidation.md and crossValidation.json in " << dir.string() << "\n";
+        }
     }
     catch (const std::exception& e)
     {

@@ -13,6 +13,8 @@ add_library(granularFit STATIC
     rheologyFit.cpp
     fitJson.cpp
     markdownReport.cpp
+    prediction.cpp
+    validation.cpp
 )
 target_include_directories(granularFit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granularFit PUBLIC granularRheology Eigen3::Eigen nlohmann_json::nlohmann_json)

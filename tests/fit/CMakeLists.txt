@@ -7,6 +7,7 @@ add_executable(granularFitTests
     outputTest.cpp
     granularFitCliTest.cpp
     granularSweepTest.cpp
+    validationTest.cpp
 )
 target_link_libraries(granularFitTests PRIVATE granularFit granularSweepCore GTest::gtest_main)
 add_dependencies(granularFitTests granularFitApp granularSweep)
