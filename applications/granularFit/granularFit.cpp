@@ -40,6 +40,19 @@ std::string utcNow()
     return b;
 }
 
+// How outputs name an input file: relative to the current directory when it
+// lies below it (run from the project's root: relative to the project), so
+// that committed outputs do not carry the path of the machine they were made on.
+std::string displayPath(const std::string& path)
+{
+    std::error_code error;
+    const std::filesystem::path absolute = std::filesystem::weakly_canonical(std::filesystem::absolute(path), error);
+    if (error) return path;
+    const std::filesystem::path relative = absolute.lexically_relative(std::filesystem::current_path());
+    if (relative.empty() || *relative.begin() == "..") return path;
+    return relative.generic_string();
+}
+
 DataSet readAll(const std::vector<std::string>& paths)
 {
     DataSet all;
@@ -47,7 +60,7 @@ DataSet readAll(const std::vector<std::string>& paths)
     {
         const DataSet one = readResultsFile(path);
         all.rows.insert(all.rows.end(), one.rows.begin(), one.rows.end());
-        all.source += (all.source.empty() ? "" : ", ") + path;
+        all.source += (all.source.empty() ? "" : ", ") + displayPath(path);
     }
     return all;
 }
@@ -75,7 +88,9 @@ DataSet readForOption(const std::string& option, const std::string& path)
     if (!std::filesystem::is_regular_file(path)) throw FitDataError(option + ": " + path + " is not a file");
     try
     {
-        return readResultsFile(path);
+        DataSet data = readResultsFile(path);
+        data.source = displayPath(path);
+        return data;
     }
     catch (const std::exception& e)
     {
@@ -182,7 +197,7 @@ int main(int argc, char** argv)
         {
             const ModelConstants constants = readCoeffs(coeffsPath);
             const double mu = chooseFriction(heldOut, reportMu);
-            const Validation v = validateConstants(heldOut, constants, mu, coeffsPath, {settings.maxOverlap});
+            const Validation v = validateConstants(heldOut, constants, mu, displayPath(coeffsPath), {settings.maxOverlap});
             std::filesystem::create_directories(dir);
             std::ostringstream md;
             writeValidationMarkdown(md, v);

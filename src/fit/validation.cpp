@@ -62,7 +62,7 @@ Validation validateConstants(const DataSet& data, const ModelConstants& constant
     const ModelConstants paper = paperAt(mu);
     auto tested = [&](const StateRow&) { return constants; };
     auto ofPaper = [&](const StateRow&) { return paper; };
-    v.tested = predictTable(constantsSource, states, tested, tested);
+    v.tested = predictTable("tested", states, tested, tested);
     v.paper = predictTable("paper (Table II)", states, ofPaper, tested);
     return v;
 }
@@ -98,7 +98,7 @@ Validation crossValidate(const DataSet& data, const RheologyFitSettings& fitSett
     v.dataSource = data.source;
     v.statesRead = data.rows.size();
     v.leftOutByOverlap = aboveBound;
-    v.tested.label = "fitted on the other folds";
+    v.tested.label = "fit of the other folds";
     v.paper.label = "paper (Table II)";
     for (int f = 0; f < k; ++f)
     {

@@ -89,3 +89,18 @@ TEST(GranularFitCli, SeveralFrictionsWithoutMuIsAnErrorThatSaysSo)
     EXPECT_NE(readText(dir / "err").find("say with --mu"), std::string::npos);
     fs::remove_all(dir);
 }
+
+TEST(GranularFitCli, TheDictionaryNamesItsSourceRelativeToTheCurrentDirectory)
+{
+    // Issue 12: a committed dictionary must not carry the absolute path of the machine.
+    const fs::path dir = freshDirectory("granularFitCliRelative");
+    fs::create_directories(dir / "sweep");
+    writeSyntheticTable(dir / "sweep" / "results.csv");
+    ASSERT_EQ(run("cd " + dir.string() + " && " + GRANULAR_FIT_EXE + " " + (dir / "sweep" / "results.csv").string()
+                  + " --no-plots --mu 0.5 -o out"),
+              0);
+    const std::string dictionary = readText(dir / "out" / "granularRheologyCoeffs");
+    EXPECT_NE(dictionary.find("// from sweep/results.csv (240 states)"), std::string::npos) << dictionary;
+    EXPECT_EQ(dictionary.find(dir.string()), std::string::npos) << dictionary;
+    fs::remove_all(dir);
+}
