@@ -1,5 +1,5 @@
 add_subdirectory(granularRheology)
-foreach(part layerFlow dem fit)
+foreach(part layerFlow dem fit sweep)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
         add_subdirectory(${part})
     endif()
