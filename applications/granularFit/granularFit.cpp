@@ -151,6 +151,12 @@ int main(int argc, char** argv)
                    "states with gammaHat <= this fix the hard-particle law etaHard(I)")->capture_default_str();
     app.add_flag("--free-exponents", settings.pressure.freeExponents, "also fit the exponents 2/3, 1/2, 2 of the pressure law");
     app.add_flag("--free-phic", settings.pressure.freePhiC, "refit phiC with the pressure law (default: the separatrix value)");
+    app.add_flag("--weight-by-errors", settings.pressure.weightByErrors,
+                 "weight the pressure fit by the states' own errors: ln pHat residuals divided by pHatErr/pHat "
+                 "(in quadrature with --error-floor)");
+    app.add_option("--error-floor", settings.pressure.errorFloor,
+                   "with --weight-by-errors: relative error added in quadrature to every state's, >= 0")
+        ->capture_default_str();
     app.add_option("--max-overlap", settings.maxOverlap,
                    "leave out states whose mean overlap delta/d exceeds this (the paper keeps <= 0.07), > 0")
         ->capture_default_str();
@@ -184,6 +190,9 @@ int main(int argc, char** argv)
     {
         requirePositive("--report-pressure", reportPressure);
         requirePositive("--max-overlap", settings.maxOverlap);
+        if (!(settings.pressure.errorFloor >= 0.0)) throw FitDataError("--error-floor must be >= 0");
+        if (app.count("--error-floor") && !settings.pressure.weightByErrors)
+            throw FitDataError("--error-floor is only used with --weight-by-errors");
         if (!coeffsPath.empty() && validateTable.empty()) throw FitDataError("--coeffs is only used with --validate");
         if (!coeffsPath.empty() && !inputs.empty())
             throw FitDataError("--coeffs: give either a dictionary to validate or results tables to fit, not both");

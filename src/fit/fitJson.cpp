@@ -134,6 +134,8 @@ nlohmann::json fitToJson(const RheologyFit& fit, double reportMu, const WellPose
     j["leftOutByOverlap"] = fit.leftOutByOverlap;
     j["settings"] = {{"lowRateMax", number(fit.settings.lowRateMax)},
                      {"freeExponents", fit.settings.pressure.freeExponents},
+                     {"weightByErrors", fit.settings.pressure.weightByErrors},
+                     {"errorFloor", fit.settings.pressure.errorFloor},
                      {"freePhiC", fit.settings.pressure.freePhiC},
                      {"hardRateMax", fit.settings.stressRatio.hardRateMax},
                      {"jointStressRatio", fit.settings.stressRatio.joint},

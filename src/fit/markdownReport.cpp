@@ -120,7 +120,9 @@ void writeMarkdownReport(std::ostream& out, const RheologyFit& fit, double repor
     }
 
     out << "\n## Fit statistics\n\n| fit | points | parameters | residual s.d. | converged (iterations) |\n|---|---|---|---|---|\n"
-        << statistics("pressure law, ln pHat", fit.pressure.fit);
+        << statistics(fit.settings.pressure.weightByErrors ? "pressure law, ln pHat / its error (--weight-by-errors)"
+                                                           : "pressure law, ln pHat",
+                      fit.pressure.fit);
     if (fit.hasStressRatio)
     {
         out << statistics("etaHard, low-rate states", fit.stressRatio.hard);

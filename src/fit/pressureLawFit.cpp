@@ -18,7 +18,13 @@ PressureLawFit fitPressureLaw(const DataSet& data, const std::vector<double>& fr
         {
             throw FitDataError(row.source + ": the pressure fit needs pHat > 0 and gammaHat > 0 (fitted in ln pHat)");
         }
+        if (settings.weightByErrors && !(settings.errorFloor > 0.0) && !(row.pHatErr > 0.0))
+        {
+            throw FitDataError(row.source + ": --weight-by-errors needs a positive pHatErr at every state (or --error-floor > 0)");
+        }
     }
+    const bool weighted = settings.weightByErrors;
+    const double floor = settings.errorFloor;
     std::vector<FreeConstant> free = {
         {"alphaQS", &ModelConstants::alphaQS, true},
         {"alphaInt", &ModelConstants::alphaInt, false},
@@ -36,8 +42,11 @@ PressureLawFit fitPressureLaw(const DataSet& data, const std::vector<double>& fr
     result.data = data;
     result.fit = fitConstants(
         layout, data,
-        [](const StateRow& row, const ModelConstants& c) {
-            return std::log(row.pHat) - std::log(blendedPressure(row.phi, row.gammaHat, c));
+        [weighted, floor](const StateRow& row, const ModelConstants& c) {
+            const double r = std::log(row.pHat) - std::log(blendedPressure(row.phi, row.gammaHat, c));
+            if (!weighted) return r;
+            const double relative = row.pHatErr > 0.0 ? row.pHatErr / row.pHat : 0.0;
+            return r / std::sqrt(relative * relative + floor * floor);
         },
         constants, errors);
     return result;

@@ -15,6 +15,12 @@ struct PressureLawSettings
 {
     bool freeExponents = false;
     bool freePhiC = false;
+    // Weighted least squares: each residual divided by the state's relative
+    // standard error of pHat (pHatErr/pHat, the error of ln pHat), combined in
+    // quadrature with errorFloor (a relative error for what the block errors
+    // miss: finite size, protocol). Off: every state weighs the same.
+    bool weightByErrors = false;
+    double errorFloor = 0.0;
 };
 
 struct PressureLawFit

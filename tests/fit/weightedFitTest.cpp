@@ -1,0 +1,72 @@
+// --weight-by-errors (issue 13): the pressure law weighted by the states' own
+// standard errors. Data from known constants with a perturbed subset that
+// carries large errors: weighted, the fit follows the precise states.
+#include "fitDataError.hpp"
+#include "rheologyFit.hpp"
+#include "syntheticData.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace granular;
+using namespace granular::fit;
+
+namespace
+{
+// Noiseless states of the paper's law at mu = 0.5; pHat x1.5 with a 100 %
+// error below phiC - 0.01, a 0.1 % error elsewhere. The perturbation is the
+// same factor at every rate, so the isochore slopes (and phiC) are unchanged.
+DataSet perturbedWithErrors()
+{
+    test::SyntheticDesign design;
+    design.noise = 0.0;
+    DataSet data = test::syntheticStates(0.5, tableII(0.5), design);
+    for (StateRow& row : data.rows)
+    {
+        const bool perturbed = row.phi < tableII(0.5).phiC - 0.01;
+        if (perturbed) row.pHat *= 1.5;
+        row.pHatErr = (perturbed ? 1.0 : 1e-3) * row.pHat;
+    }
+    return data;
+}
+}  // namespace
+
+TEST(WeightedPressureFit, FollowsThePreciseStatesWhereTheUnweightedFitDoesNot)
+{
+    const DataSet data = perturbedWithErrors();
+    RheologyFitSettings settings;
+    const RheologyFit plain = fitRheology(data, settings);
+    settings.pressure.weightByErrors = true;
+    const RheologyFit weighted = fitRheology(data, settings);
+    const ModelConstants truth = tableII(0.5);
+    const ModelConstants& w = weighted.friction(0.5).constants;
+    const ModelConstants& u = plain.friction(0.5).constants;
+    EXPECT_NEAR(w.phiC, truth.phiC, 2e-4);
+    // Weighted: the perturbed states weigh 1e-6 of the others.
+    EXPECT_NEAR(w.alphaInert / truth.alphaInert, 1.0, 0.01);
+    EXPECT_NEAR(w.alphaInt / truth.alphaInt, 1.0, 0.01);
+    EXPECT_NEAR(w.alphaQS / truth.alphaQS, 1.0, 0.01);
+    // Unweighted: a third of the states are 1.5x high, and they are the inertial ones.
+    EXPECT_GT(u.alphaInert / truth.alphaInert, 1.1);
+}
+
+TEST(WeightedPressureFit, MissingErrorsNeedAFloor)
+{
+    test::SyntheticDesign design;
+    design.noise = 0.0;
+    const DataSet data = test::syntheticStates(0.5, tableII(0.5), design);  // no pHatErr
+    RheologyFitSettings settings;
+    settings.pressure.weightByErrors = true;
+    try
+    {
+        fitRheology(data, settings);
+        FAIL() << "states without pHatErr";
+    }
+    catch (const FitDataError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("--weight-by-errors"), std::string::npos) << e.what();
+    }
+    settings.pressure.errorFloor = 0.02;
+    EXPECT_NEAR(fitRheology(data, settings).friction(0.5).constants.alphaInert, tableII(0.5).alphaInert, 1e-6);
+}
