@@ -154,6 +154,8 @@ int main(int argc, char** argv)
     app.add_flag("--weight-by-errors", settings.pressure.weightByErrors,
                  "weight the pressure fit by the states' own errors: ln pHat residuals divided by pHatErr/pHat "
                  "(in quadrature with --error-floor)");
+    app.add_flag("--per-mu-rate-coefficients", settings.pressure.rateCoefficientsPerFriction,
+                 "fit alphaInt and alphaInert per friction coefficient instead of shared by all (the paper's form)");
     app.add_option("--error-floor", settings.pressure.errorFloor,
                    "with --weight-by-errors: relative error added in quadrature to every state's, >= 0")
         ->capture_default_str();

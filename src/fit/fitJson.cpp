@@ -136,6 +136,7 @@ nlohmann::json fitToJson(const RheologyFit& fit, double reportMu, const WellPose
                      {"freeExponents", fit.settings.pressure.freeExponents},
                      {"weightByErrors", fit.settings.pressure.weightByErrors},
                      {"errorFloor", fit.settings.pressure.errorFloor},
+                     {"rateCoefficientsPerFriction", fit.settings.pressure.rateCoefficientsPerFriction},
                      {"freePhiC", fit.settings.pressure.freePhiC},
                      {"hardRateMax", fit.settings.stressRatio.hardRateMax},
                      {"jointStressRatio", fit.settings.stressRatio.joint},

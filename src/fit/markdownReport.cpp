@@ -110,7 +110,16 @@ void writeMarkdownReport(std::ostream& out, const RheologyFit& fit, double repor
     }
     const ModelConstants paper = tableII(0.5);  // the mu-independent entries are the same for every mu
     const FrictionFit& first = fit.byFriction.front();
-    out << "\nmu-independent (shared by all frictions):\n\n| constant | fitted | paper |\n|---|---|---|\n";
+    if (fit.settings.pressure.rateCoefficientsPerFriction)
+    {
+        out << "\nalphaInt and alphaInert per friction (--per-mu-rate-coefficients):\n\n| mu | alphaInt | alphaInert |\n|---|---|---|\n";
+        for (const FrictionFit& f : fit.byFriction)
+            out << "| " << f.mu << " | " << withError(f.constants.alphaInt, f.errors.alphaInt) << " | "
+                << withError(f.constants.alphaInert, f.errors.alphaInert) << " |\n";
+    }
+    out << "\nmu-independent (shared by all frictions" << (fit.settings.pressure.rateCoefficientsPerFriction
+                                                           ? "; alphaInt and alphaInert: the first mu's, see above" : "")
+        << "):\n\n| constant | fitted | paper |\n|---|---|---|\n";
     for (const char* name : modelConstantNames)
     {
         const std::string entry = name;

@@ -27,8 +27,8 @@ PressureLawFit fitPressureLaw(const DataSet& data, const std::vector<double>& fr
     const double floor = settings.errorFloor;
     std::vector<FreeConstant> free = {
         {"alphaQS", &ModelConstants::alphaQS, true},
-        {"alphaInt", &ModelConstants::alphaInt, false},
-        {"alphaInert", &ModelConstants::alphaInert, false},
+        {"alphaInt", &ModelConstants::alphaInt, settings.rateCoefficientsPerFriction},
+        {"alphaInert", &ModelConstants::alphaInert, settings.rateCoefficientsPerFriction},
     };
     if (settings.freePhiC) free.push_back({"phiC", &ModelConstants::phiC, true});
     if (settings.freeExponents)

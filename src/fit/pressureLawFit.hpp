@@ -20,6 +20,10 @@ struct PressureLawSettings
     // quadrature with errorFloor (a relative error for what the block errors
     // miss: finite size, protocol). Off: every state weighs the same.
     bool weightByErrors = false;
+    // alphaInt and alphaInert per friction coefficient instead of shared (the
+    // paper finds them mu-independent; the law's form and the dictionary's
+    // entries are unchanged: each mu's dictionary carries its own values).
+    bool rateCoefficientsPerFriction = false;
     double errorFloor = 0.0;
 };
 

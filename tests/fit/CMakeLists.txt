@@ -8,7 +8,7 @@ add_executable(granularFitTests
     granularFitCliTest.cpp
     granularSweepTest.cpp
     validationTest.cpp
-    weightedFitTest.cpp
+    pressureFitOptionsTest.cpp
 )
 target_link_libraries(granularFitTests PRIVATE granularFit granularSweepCore GTest::gtest_main)
 add_dependencies(granularFitTests granularFitApp granularSweep)

@@ -1,6 +1,7 @@
-// --weight-by-errors (issue 13): the pressure law weighted by the states' own
-// standard errors. Data from known constants with a perturbed subset that
-// carries large errors: weighted, the fit follows the precise states.
+// Options of the pressure fit (issue 13). --weight-by-errors: the pressure law
+// weighted by the states' own standard errors (data from known constants with
+// a perturbed subset that carries large errors: weighted, the fit follows the
+// precise states). --per-mu-rate-coefficients: alphaInt, alphaInert per mu.
 #include "fitDataError.hpp"
 #include "rheologyFit.hpp"
 #include "syntheticData.hpp"
@@ -69,4 +70,33 @@ TEST(WeightedPressureFit, MissingErrorsNeedAFloor)
     }
     settings.pressure.errorFloor = 0.02;
     EXPECT_NEAR(fitRheology(data, settings).friction(0.5).constants.alphaInert, tableII(0.5).alphaInert, 1e-6);
+}
+
+TEST(PerFrictionRateCoefficients, RecoverDifferentValuesPerFrictionThatASharedFitCannot)
+{
+    test::SyntheticDesign design;
+    design.noise = 0.0;
+    ModelConstants a = tableII(0.1), b = tableII(0.5);
+    a.alphaInert = 0.03;
+    a.alphaInt = 0.11;
+    b.alphaInert = 0.015;
+    b.alphaInt = 0.08;
+    DataSet data = test::syntheticStates(0.1, a, design);
+    const DataSet other = test::syntheticStates(0.5, b, design);
+    data.rows.insert(data.rows.end(), other.rows.begin(), other.rows.end());
+    RheologyFitSettings settings;
+    const RheologyFit shared = fitRheology(data, settings);
+    settings.pressure.rateCoefficientsPerFriction = true;
+    const RheologyFit perMu = fitRheology(data, settings);
+    for (const ModelConstants* truth : {&a, &b})
+    {
+        const double mu = truth == &a ? 0.1 : 0.5;
+        const ModelConstants& c = perMu.friction(mu).constants;
+        EXPECT_NEAR(c.alphaInert / truth->alphaInert, 1.0, 0.01) << "mu = " << mu;
+        EXPECT_NEAR(c.alphaInt / truth->alphaInt, 1.0, 0.01) << "mu = " << mu;
+        EXPECT_TRUE(std::isfinite(perMu.friction(mu).errors.alphaInert));
+    }
+    // Shared: one alphaInert for both, between the two.
+    EXPECT_DOUBLE_EQ(shared.friction(0.1).constants.alphaInert, shared.friction(0.5).constants.alphaInert);
+    EXPECT_GT(std::fabs(shared.friction(0.5).constants.alphaInert / b.alphaInert - 1.0), 0.1);
 }
