@@ -60,6 +60,9 @@ Validation validateConstants(const DataSet& data, const ModelConstants& constant
         throw FitDataError(os.str());
     }
     const ModelConstants paper = paperAt(mu);
+    v.hasConstants = true;
+    v.constants = constants;
+    v.paperConstants = paper;
     auto tested = [&](const StateRow&) { return constants; };
     auto ofPaper = [&](const StateRow&) { return paper; };
     v.tested = predictTable("tested", states, tested, tested);
@@ -253,11 +256,18 @@ json tableJson(const PredictionTable& t)
     }
     return {{"label", t.label}, {"summary", groups}, {"states", states}};
 }
+
+json constantsJson(const ModelConstants& c)
+{
+    json j;
+    for (const char* name : modelConstantNames) j[name] = constantByName(c, name);
+    return j;
+}
 }  // namespace
 
 nlohmann::json validationToJson(const Validation& v)
 {
-    return {{"what", v.what},
+    json j = {{"what", v.what},
             {"data", v.dataSource},
             {"statesRead", v.statesRead},
             {"leftOutByFriction", v.leftOutByFriction},
@@ -265,6 +275,12 @@ nlohmann::json validationToJson(const Validation& v)
             {"notes", v.notes},
             {"tested", tableJson(v.tested)},
             {"paper", tableJson(v.paper)}};
+    if (v.hasConstants)
+    {
+        j["tested"]["constants"] = constantsJson(v.constants);
+        j["paper"]["constants"] = constantsJson(v.paperConstants);
+    }
+    return j;
 }
 
 }  // namespace granular::fit

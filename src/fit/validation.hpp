@@ -33,6 +33,9 @@ struct Validation
     PredictionTable tested;           // the constants under test (per fold for cross-validation)
     PredictionTable paper;            // Table II at each state's mu
     std::vector<std::string> notes;   // e.g. the folds
+    bool hasConstants = false;        // validation of one set (not cross-validation)
+    ModelConstants constants;         // that set
+    ModelConstants paperConstants;    // Table II at its mu
 };
 
 // The constants (for friction mu) on the states of `data` with that mu.

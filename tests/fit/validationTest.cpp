@@ -232,6 +232,8 @@ TEST(Validation, CommandLineValidatesADictionaryAndRejectsBadInputByOption)
     // The CSV carries 10 significant digits: the paper's constants (the truth) within 1e-8.
     EXPECT_NEAR(json["paper"]["summary"]["all"]["p"]["maxAbsError"].get<double>(), 0.0, 1e-8);
     EXPECT_NE(readText(dir / "out" / "validation.md").find("| quasi-static |"), std::string::npos);
+    EXPECT_NEAR(json["tested"]["constants"]["alphaInt"].get<double>(), 1.2 * tableII(0.5).alphaInt, 1e-8);
+    EXPECT_DOUBLE_EQ(json["paper"]["constants"]["phiC"].get<double>(), tableII(0.5).phiC);
 
     auto fails = [&](const std::string& arguments, const std::string& expected) {
         const std::string command = exe + " " + arguments + " -o " + (dir / "bad").string() + " 2>" + (dir / "err").string();
