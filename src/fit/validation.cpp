@@ -28,8 +28,8 @@ bool aboveOverlap(const StateRow& row, double maxOverlap)
     return std::isfinite(row.overlap) && row.overlap > maxOverlap;
 }
 
-// Table II at mu, or the constants' own phiC/etaS/alphaQS are meaningless:
-// the paper tabulates mu in [0, 1] (tableII throws outside).
+// The paper's constants at mu (Table II; tableII throws InvalidParameter for
+// mu outside the tabulated [0, 1]).
 ModelConstants paperAt(double mu)
 {
     return tableII(mu);
