@@ -155,7 +155,7 @@ int main(int argc, char** argv)
                  "weight the pressure fit by the states' own errors: ln pHat residuals divided by pHatErr/pHat "
                  "(in quadrature with --error-floor)");
     app.add_flag("--per-mu-rate-coefficients", settings.pressure.rateCoefficientsPerFriction,
-                 "fit alphaInt and alphaInert per friction coefficient instead of shared by all (the paper's form)");
+                 "fit alphaInt and alphaInert per friction coefficient (default: one value shared by all, the paper's form)");
     app.add_option("--error-floor", settings.pressure.errorFloor,
                    "with --weight-by-errors: relative error added in quadrature to every state's, >= 0")
         ->capture_default_str();
