@@ -7,6 +7,8 @@ add_executable(granularFitTests
     outputTest.cpp
     granularFitCliTest.cpp
     granularSweepTest.cpp
+    validationTest.cpp
+    pressureFitOptionsTest.cpp
 )
 target_link_libraries(granularFitTests PRIVATE granularFit granularSweepCore GTest::gtest_main)
 add_dependencies(granularFitTests granularFitApp granularSweep)

@@ -1,0 +1,102 @@
+// Options of the pressure fit (issue 13). --weight-by-errors: the pressure law
+// weighted by the states' own standard errors (data from known constants with
+// a perturbed subset that carries large errors: weighted, the fit follows the
+// precise states). --per-mu-rate-coefficients: alphaInt, alphaInert per mu.
+#include "fitDataError.hpp"
+#include "rheologyFit.hpp"
+#include "syntheticData.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace granular;
+using namespace granular::fit;
+
+namespace
+{
+// Noiseless states of the paper's law at mu = 0.5; pHat x1.5 with a 100 %
+// error below phiC - 0.01, a 0.1 % error elsewhere. The perturbation is the
+// same factor at every rate, so the isochore slopes (and phiC) are unchanged.
+DataSet perturbedWithErrors()
+{
+    test::SyntheticDesign design;
+    design.noise = 0.0;
+    DataSet data = test::syntheticStates(0.5, tableII(0.5), design);
+    for (StateRow& row : data.rows)
+    {
+        const bool perturbed = row.phi < tableII(0.5).phiC - 0.01;
+        if (perturbed) row.pHat *= 1.5;
+        row.pHatErr = (perturbed ? 1.0 : 1e-3) * row.pHat;
+    }
+    return data;
+}
+}  // namespace
+
+TEST(WeightedPressureFit, FollowsThePreciseStatesWhereTheUnweightedFitDoesNot)
+{
+    const DataSet data = perturbedWithErrors();
+    RheologyFitSettings settings;
+    const RheologyFit plain = fitRheology(data, settings);
+    settings.pressure.weightByErrors = true;
+    const RheologyFit weighted = fitRheology(data, settings);
+    const ModelConstants truth = tableII(0.5);
+    const ModelConstants& w = weighted.friction(0.5).constants;
+    const ModelConstants& u = plain.friction(0.5).constants;
+    EXPECT_NEAR(w.phiC, truth.phiC, 2e-4);
+    // Weighted: the perturbed states weigh 1e-6 of the others.
+    EXPECT_NEAR(w.alphaInert / truth.alphaInert, 1.0, 0.01);
+    EXPECT_NEAR(w.alphaInt / truth.alphaInt, 1.0, 0.01);
+    EXPECT_NEAR(w.alphaQS / truth.alphaQS, 1.0, 0.01);
+    // Unweighted: a third of the states are 1.5x high, and they are the inertial ones.
+    EXPECT_GT(u.alphaInert / truth.alphaInert, 1.1);
+}
+
+TEST(WeightedPressureFit, MissingErrorsNeedAFloor)
+{
+    test::SyntheticDesign design;
+    design.noise = 0.0;
+    const DataSet data = test::syntheticStates(0.5, tableII(0.5), design);  // no pHatErr
+    RheologyFitSettings settings;
+    settings.pressure.weightByErrors = true;
+    try
+    {
+        fitRheology(data, settings);
+        FAIL() << "states without pHatErr";
+    }
+    catch (const FitDataError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("--weight-by-errors"), std::string::npos) << e.what();
+    }
+    settings.pressure.errorFloor = 0.02;
+    EXPECT_NEAR(fitRheology(data, settings).friction(0.5).constants.alphaInert, tableII(0.5).alphaInert, 1e-6);
+}
+
+TEST(PerFrictionRateCoefficients, RecoverDifferentValuesPerFrictionThatASharedFitCannot)
+{
+    test::SyntheticDesign design;
+    design.noise = 0.0;
+    ModelConstants a = tableII(0.1), b = tableII(0.5);
+    a.alphaInert = 0.03;
+    a.alphaInt = 0.11;
+    b.alphaInert = 0.015;
+    b.alphaInt = 0.08;
+    DataSet data = test::syntheticStates(0.1, a, design);
+    const DataSet other = test::syntheticStates(0.5, b, design);
+    data.rows.insert(data.rows.end(), other.rows.begin(), other.rows.end());
+    RheologyFitSettings settings;
+    const RheologyFit shared = fitRheology(data, settings);
+    settings.pressure.rateCoefficientsPerFriction = true;
+    const RheologyFit perMu = fitRheology(data, settings);
+    for (const ModelConstants* truth : {&a, &b})
+    {
+        const double mu = truth == &a ? 0.1 : 0.5;
+        const ModelConstants& c = perMu.friction(mu).constants;
+        EXPECT_NEAR(c.alphaInert / truth->alphaInert, 1.0, 0.01) << "mu = " << mu;
+        EXPECT_NEAR(c.alphaInt / truth->alphaInt, 1.0, 0.01) << "mu = " << mu;
+        EXPECT_TRUE(std::isfinite(perMu.friction(mu).errors.alphaInert));
+    }
+    // Shared: one alphaInert for both, between the two.
+    EXPECT_DOUBLE_EQ(shared.friction(0.1).constants.alphaInert, shared.friction(0.5).constants.alphaInert);
+    EXPECT_GT(std::fabs(shared.friction(0.5).constants.alphaInert / b.alphaInert - 1.0), 0.1);
+}
