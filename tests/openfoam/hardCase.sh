@@ -15,7 +15,7 @@
 #                       runout and height within the published scaling band
 #   siloPredictorOn     the silo tutorial with the predictor on, nuMax = 1 and
 #                       the time step limited by diffusionNumberLimit: rate
-#                       steady within 5 % over 0.35-0.5 s and within 5 % of
+#                       steady within 5 % over 0.2-0.4 s and within 5 % of
 #                       the same silo with the predictor off
 . "$(dirname "$0")/caseTestFunctions.sh"
 work=$1
@@ -62,13 +62,14 @@ siloPredictorOn)
         (
             cd "$work/$mode"
             foamDictionary -entry nuMax -set 1 constant/caseParameters > /dev/null
+            foamDictionary -entry endTime -set 0.41 system/controlDict > /dev/null
             if [ $mode = on ]; then
                 foamDictionary -entry PIMPLE/momentumPredictor -set yes system/fvSolution > /dev/null
                 foamDictionary -entry functions/diffusionLimit -set \
                     '{ type diffusionNumberLimit; libs ("libgranularRheologyFoam.so"); nu nu1; maxDiffusionNumber 4; }' \
                     system/controlDict > /dev/null
             fi
-            ./Allrun --window 0.35 0.5 --table ../rates.txt
+            ./Allrun --window 0.2 0.4 --table ../rates.txt
             steps log.interFoam
         )
     done
