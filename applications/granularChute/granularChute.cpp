@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -87,7 +88,7 @@ std::string profilesCsv(const dem::ChuteSummary& sum)
 int main(int argc, char** argv)
 {
     dem::ChuteSettings s;
-    std::string contact = "hooke";
+    std::string contact = "hooke", baseName = "packing";
     std::string csvPath = "granularChute.csv", profilesPath = "granularChute-profiles.csv",
                 jsonPath = "granularChute.json", dataPath;
     bool quiet = false;
@@ -97,7 +98,8 @@ int main(int argc, char** argv)
         "base normal along z, box periodic in x and y, open top), contact law of granularShear.\n"
         "Units m = d = g = 1 (Silbert et al. 2001): lengths in d, times in sqrt(d/g), velocities\n"
         "in sqrt(g d), stresses in m g/d^2; the stiffness is k_n = K m g/d (m the particle mass).\n"
-        "Base: a random monolayer of frozen spheres at z = d/2. Profiles are binned in depth\n"
+        "Base (--base): a slice of a settled random packing (default) or a random monolayer of\n"
+        "frozen spheres at z = d/2. Profiles are binned in depth\n"
         "(sphere slices for mass and momentum, contacts split along the line of centres)."};
     app.add_option("--angle", s.angle, "inclination theta in degrees, [0, 90)")->capture_default_str();
     app.add_option("--height", s.height,
@@ -139,9 +141,21 @@ int main(int argc, char** argv)
     app.add_option("--write-data", dataPath,
                    "also write the initial configuration as a LAMMPS data file (engine units d = rho_s = 1; "
                    "atoms 1..base_particles are the frozen base)");
+    app.add_option("--base", baseName,
+                   "frozen base: packing (a layer poured at theta = 0 onto the monolayer, settled, cut "
+                   "at z = d/2 + --base-depth through the centres) or monolayer (random monolayer at z = d/2)")
+        ->capture_default_str();
+    app.add_option("--base-depth", s.baseDepth, "packing base: depth of the kept slice in d, [0.5, 10]")
+        ->capture_default_str();
     app.add_flag("--quiet,-q", quiet, "no progress line");
     CLI11_PARSE(app, argc, argv);
 
+    try {
+        s.base = dem::parseChuteBase(baseName);
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "error: " << e.what() << '\n';
+        return 2;
+    }
     if (const int status = checkSettings(s, contact, jsonPath)) return status;
 
     granularShear::stopOnSignals();
@@ -149,7 +163,10 @@ int main(int argc, char** argv)
     Progress progress(!quiet);
 
     try {
-        dem::Simulation sim = dem::prepareChute(s);
+        const std::vector<dem::Vec3> base = dem::chuteBase(s);
+        dem::Simulation sim = dem::chuteOnBase(s, base, dem::mobileParticles(s), s.angle);
+        double baseTop = 0.0;
+        for (const dem::Vec3& b : base) baseTop = std::max(baseTop, b.z);
         if (!dataPath.empty()) dem::writeLammpsData(dataPath, sim.particles, sim.box, 1.0);
         const dem::ChuteUnits units = dem::chuteUnits(s.stiffness, sim.particles.diameter, 1.0);
         const double prepareSeconds = secondsSince(wallStart);
@@ -201,7 +218,9 @@ int main(int argc, char** argv)
                       {"bin_width", s.binWidth},
                       {"steady_window", s.steadyWindow},
                       {"steady_tolerance", s.steadyTolerance},
-                      {"blocks", s.blocks}};
+                      {"blocks", s.blocks},
+                      {"base", dem::chuteBaseName(s.base)},
+                      {"base_depth", s.baseDepth}};
         j["units"] = "m = d = g = 1 (m the particle mass): lengths d, times sqrt(d/g), velocities sqrt(g d), "
                      "stresses m g/d^2, energies m g d; engine units d = rho_s = k_n = 1 give "
                      "g = 6/(pi K), so p d/k_n = p[m g/d^2] / K; sigma positive in compression, "
@@ -233,7 +252,11 @@ int main(int argc, char** argv)
                          {"g_engine", units.g},
                          {"box", {sim.box.length.x, sim.box.length.y, sim.box.length.z}},
                          {"base_particles", sim.particles.frozen},
-                         {"base_area_fraction", sim.particles.frozen * 3.14159265358979323846 / 4.0 / area},
+                         {"base_area_fraction", s.base == dem::ChuteBase::monolayer
+                                                    ? nlohmann::json(sim.particles.frozen * 3.14159265358979323846 / 4.0 / area)
+                                                    : nlohmann::json(nullptr)},
+                         {"base_top", baseTop},
+                         {"base_roughness", dem::baseRoughness(base, s.length, s.width, 1.0)},
                          {"mobile_particles", sim.particles.size() - sim.particles.frozen},
                          {"steps", sim.steps},
                          {"run_steps", run.steps},

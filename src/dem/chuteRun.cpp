@@ -18,6 +18,9 @@ constexpr double phiInitial = 0.3;      // random gas the layer starts from
 constexpr double holeGrid = 0.05;       // grid on which the base is checked for holes (diameters)
 constexpr double restingEnergy = 1e-4;  // m g d per particle (v ~ 0.014 sqrt(g d)): a layer at rest (steadyStart)
 constexpr double holeReach = 0.9;       // every grid point ends within this distance of a base centre (diameters)
+constexpr double settledEnergy = 1e-8;  // m g d per sphere: the packing base has come to rest
+constexpr double settleMaxTime = 200.0; // sqrt(d/g)
+constexpr double roughnessGrid = 0.05;  // grid of baseRoughness (diameters)
 
 double planarDistance2(Vec3 a, Vec3 b, double lx, double ly)
 {
@@ -39,6 +42,15 @@ double silbertRestitution()
     const double kn = 2e5, meff = 0.5, gammaN = 50.0;
     return std::exp(-gammaN * pi / std::sqrt(4.0 * kn / meff - gammaN * gammaN));
 }
+
+ChuteBase parseChuteBase(const std::string& name)
+{
+    if (name == "monolayer") return ChuteBase::monolayer;
+    if (name == "packing") return ChuteBase::packing;
+    throw std::invalid_argument("--base must be one of monolayer, packing (got '" + name + "')");
+}
+
+const char* chuteBaseName(ChuteBase base) { return base == ChuteBase::monolayer ? "monolayer" : "packing"; }
 
 void validate(const ChuteSettings& s)
 {
@@ -72,6 +84,7 @@ void validate(const ChuteSettings& s)
     require(s.steadyTolerance > 0.0 && s.steadyTolerance < 1.0, "steady-tolerance", "in (0, 1)",
             s.steadyTolerance);
     require(s.blocks >= 2, "blocks", ">= 2", s.blocks);
+    require(s.baseDepth >= 0.5 && s.baseDepth <= 10.0, "base-depth", "in [0.5, 10] diameters", s.baseDepth);
     if (s.length >= minSide && s.width >= minSide && s.height >= 1.0)
         require(mobileParticles(s) <= 50000000, "height", "such that the mobile spheres are <= 5e7",
                 s.height);
@@ -107,6 +120,75 @@ std::vector<Vec3> roughBase(double lx, double ly, double diameter, std::uint64_t
             if (farFromAll(base, r, lx, ly, reach2)) base.push_back(r);
         }
     return base;
+}
+
+std::vector<Vec3> packedBase(const ChuteSettings& s)
+{
+    const double d = 1.0;
+    const std::vector<Vec3> monolayer = roughBase(s.length, s.width, d, s.seed);
+    const std::size_t n =
+        static_cast<std::size_t>(std::llround(phiNominal * s.length * s.width * (s.baseDepth + 2.0) / (pi / 6.0)));
+    ChuteSettings pour = s;
+    pour.seed = s.seed ^ 0x7061636bULL; // its own gas, not the layer's
+    Simulation sim = chuteOnBase(pour, monolayer, n, 0.0);
+    const ChuteUnits units = chuteUnits(s.stiffness, d, 1.0);
+    const std::uint64_t chunk = static_cast<std::uint64_t>(std::ceil(units.time / sim.dt)); // 1 sqrt(d/g)
+    const Particles& p = sim.particles;
+    double energy = 0.0;
+    for (int t = 1; t <= static_cast<int>(settleMaxTime); ++t) {
+        advance(sim, chunk);
+        double sum = 0.0;
+        for (std::size_t i = 0; i < p.size(); ++i) sum += norm2(p.velocity[i]);
+        energy = 0.5 * p.mass * sum / static_cast<double>(n) / units.energy;
+        if (t >= 5 && energy < settledEnergy) {
+            std::vector<Vec3> base;
+            const double cut = 0.5 * d + s.baseDepth * d;
+            for (std::size_t i = 0; i < p.size(); ++i)
+                if (p.position[i].z < cut) base.push_back(p.position[i]);
+            return base;
+        }
+    }
+    std::ostringstream msg;
+    msg << "the packing base did not come to rest within " << settleMaxTime << " sqrt(d/g) (kinetic energy "
+        << energy << " m g d per sphere, limit " << settledEnergy << ")";
+    throw std::runtime_error(msg.str());
+}
+
+double baseRoughness(const std::vector<Vec3>& base, double lx, double ly, double diameter)
+{
+    // Upper envelope on a grid: each sphere raises the points under its disc.
+    const int nx = std::max(1, static_cast<int>(std::ceil(lx / (roughnessGrid * diameter))));
+    const int ny = std::max(1, static_cast<int>(std::ceil(ly / (roughnessGrid * diameter))));
+    const double hx = lx / nx, hy = ly / ny, r = 0.5 * diameter;
+    std::vector<double> top(static_cast<std::size_t>(nx) * ny, -1e300);
+    for (const Vec3& b : base) {
+        const int i0 = static_cast<int>(std::floor((b.x - r) / hx)), i1 = static_cast<int>(std::ceil((b.x + r) / hx));
+        const int j0 = static_cast<int>(std::floor((b.y - r) / hy)), j1 = static_cast<int>(std::ceil((b.y + r) / hy));
+        for (int i = i0; i <= i1; ++i)
+            for (int j = j0; j <= j1; ++j) {
+                const double dx = (i + 0.5) * hx - b.x, dy = (j + 0.5) * hy - b.y;
+                const double rho2 = dx * dx + dy * dy;
+                if (rho2 >= r * r) continue;
+                double& h = top[static_cast<std::size_t>((j % ny + ny) % ny) * nx + (i % nx + nx) % nx];
+                h = std::max(h, b.z + std::sqrt(r * r - rho2));
+            }
+    }
+    double sum = 0.0, sum2 = 0.0;
+    const double lowest = base.empty() ? 0.0 : std::min_element(base.begin(), base.end(), [](Vec3 a, Vec3 b) {
+                                                  return a.z < b.z;
+                                              })->z;
+    for (double& h : top) {
+        if (h < -1e299) h = lowest - r; // a hole: down to the bottom of the lowest sphere
+        sum += h;
+        sum2 += h * h;
+    }
+    const double m = sum / static_cast<double>(top.size());
+    return std::sqrt(std::max(0.0, sum2 / static_cast<double>(top.size()) - m * m)) / diameter;
+}
+
+std::vector<Vec3> chuteBase(const ChuteSettings& s)
+{
+    return s.base == ChuteBase::monolayer ? roughBase(s.length, s.width, 1.0, s.seed) : packedBase(s);
 }
 
 std::vector<Vec3> randomSlab(double lx, double ly, double z0, double z1, std::size_t n, double diameter,
@@ -161,6 +243,11 @@ std::vector<Vec3> randomSlab(double lx, double ly, double z0, double z1, std::si
 
 Simulation prepareChute(const ChuteSettings& s)
 {
+    return chuteOnBase(s, chuteBase(s), mobileParticles(s), s.angle);
+}
+
+Simulation chuteOnBase(const ChuteSettings& s, const std::vector<Vec3>& base, std::size_t mobile, double angle)
+{
     Simulation sim;
     sim.particles.setMaterial(1.0, 1.0);
     const double d = sim.particles.diameter;
@@ -170,11 +257,11 @@ Simulation prepareChute(const ChuteSettings& s)
     setSkin(sim.list, d, s.skin);
     keepContactForces(sim.list);
 
-    const std::vector<Vec3> base = roughBase(s.length, s.width, d, s.seed);
-    const std::size_t mobile = mobileParticles(s);
     // A random gas at phi = 0.3 in a slab from just clear of a sphere sitting
-    // on a base sphere: at rest, with no order to inherit.
-    const double z0 = 1.6 * d;
+    // on the highest base sphere: at rest, with no order to inherit.
+    double baseTop = 0.5 * d;
+    for (const Vec3& b : base) baseTop = std::max(baseTop, b.z);
+    const double z0 = baseTop + 1.1 * d;
     const double slab = static_cast<double>(mobile) * (pi * d * d * d / 6.0) / (s.length * s.width * phiInitial);
     const double top = z0 + slab + 0.5 * d;
     sim.box.length = {s.length, s.width, std::max(2.0 * top, top + 10.0 * d)};
@@ -186,7 +273,7 @@ Simulation prepareChute(const ChuteSettings& s)
     std::copy(base.begin(), base.end(), sim.particles.position.begin());
     const std::vector<Vec3> gas = randomSlab(s.length, s.width, z0, z0 + slab, mobile, d, s.seed);
     std::copy(gas.begin(), gas.end(), sim.particles.position.begin() + static_cast<std::ptrdiff_t>(base.size()));
-    const double theta = s.angle * pi / 180.0;
+    const double theta = angle * pi / 180.0;
     sim.gravity = {units.g * std::sin(theta), 0.0, -units.g * std::cos(theta)};
     setThreads(sim, s.threads);
     refreshForces(sim);

@@ -43,6 +43,12 @@ namespace dem {
 // k_n = 2e5 m g/d, m_eff = m/2: e = exp(-gamma_n pi / sqrt(4 k_n/m_eff - gamma_n^2)).
 double silbertRestitution();
 
+// The frozen base: a random monolayer (roughBase) or a slice of a settled
+// random packing on it (packedBase, the default, after Silbert et al.).
+enum class ChuteBase { monolayer, packing };
+ChuteBase parseChuteBase(const std::string& name); // throws std::invalid_argument
+const char* chuteBaseName(ChuteBase base);
+
 struct ChuteSettings {
     double angle = 24.0;            // degrees between gravity and the base normal
     double height = 10.0;           // nominal layer thickness h (diameters): 0.6 L W h / (pi/6) mobile spheres
@@ -65,6 +71,8 @@ struct ChuteSettings {
     double steadyWindow = 10.0;     // window of the steady-state test, sqrt(d/g)
     double steadyTolerance = 0.05;  // allowed relative deviation of a window's kinetic energy (steadyStart)
     int blocks = 10;
+    ChuteBase base = ChuteBase::packing;
+    double baseDepth = 2.0;         // packing base: centres below z = d/2 + this are kept (diameters)
 };
 
 // Throws std::invalid_argument naming the option (as spelled by
@@ -78,6 +86,26 @@ std::size_t mobileParticles(const ChuteSettings& s);
 // at z = d/2.
 std::vector<Vec3> roughBase(double lx, double ly, double diameter, std::uint64_t seed);
 
+// The packing base (after Silbert et al. 2001, whose base is a slice of a
+// random packing): 0.6 Lx Ly (depth + 2 d)/(pi d^3/6) spheres are poured
+// as a random gas onto the monolayer of roughBase at theta = 0 with the
+// settings' own contact law (same engine, same time step), run until the
+// kinetic energy per sphere is below 1e-8 m g d (at most 200 sqrt(d/g));
+// then every sphere whose centre lies below z = d/2 + depth is kept (with
+// the monolayer) and the rest removed. The surface is the random top of a
+// loose packing cut through the centres: bumps and pits of up to ~1 d.
+// Throws std::runtime_error if the pile does not come to rest.
+std::vector<Vec3> packedBase(const ChuteSettings& s);
+
+// Roughness of a base: the standard deviation of the height of its upper
+// envelope (the highest sphere surface above each point of a 0.05 d grid),
+// in units of the diameter. A square lattice of touching spheres gives
+// about 0.17 d; a cut packing more.
+double baseRoughness(const std::vector<Vec3>& base, double lx, double ly, double diameter);
+
+// The base of the settings (monolayer or packing).
+std::vector<Vec3> chuteBase(const ChuteSettings& s);
+
 // n non-overlapping spheres at random in the slab z0 <= z < z1 of a box
 // periodic in x and y (random sequential insertion; throws if it stalls).
 std::vector<Vec3> randomSlab(double lx, double ly, double z0, double z1, std::size_t n, double diameter,
@@ -87,6 +115,11 @@ std::vector<Vec3> randomSlab(double lx, double ly, double z0, double z1, std::si
 // in a slab above it (they fall onto the base within ~sqrt(4 h) sqrt(d/g)),
 // box height, gravity.
 Simulation prepareChute(const ChuteSettings& s);
+
+// The same on a given base (centres), with n mobile spheres starting as the
+// gas slab from 1.1 d above the highest base centre (1.6 d for a monolayer
+// at d/2), gravity at `angle` degrees.
+Simulation chuteOnBase(const ChuteSettings& s, const std::vector<Vec3>& base, std::size_t mobile, double angle);
 
 // Throws std::runtime_error when a mobile particle is within the cutoff of
 // the top face or below the bottom face (the open top, see above).

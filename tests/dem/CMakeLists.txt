@@ -46,6 +46,9 @@ if(TARGET granularChute)
     add_test(NAME dem.chute.cli.rejectsContact COMMAND granularChute --contact jkr --quiet)
     set_tests_properties(dem.chute.cli.rejectsContact PROPERTIES
         PASS_REGULAR_EXPRESSION "--contact must be one of hooke, hertz")
+    add_test(NAME dem.chute.cli.rejectsBase COMMAND granularChute --base rough --quiet)
+    set_tests_properties(dem.chute.cli.rejectsBase PROPERTIES
+        PASS_REGULAR_EXPRESSION "--base must be one of monolayer, packing \\(got 'rough'\\)")
     foreach(signal INT TERM)
         add_test(NAME dem.chute.cli.interrupted.${signal}
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interruptChute.sh $<TARGET_FILE:granularChute> ${signal})

@@ -28,6 +28,7 @@ ChuteSettings smallChute(double angle, double height, double time)
     s.sampleEvery = 100;
     s.steadyWindow = time / 8.0;
     s.blocks = 5;
+    s.base = ChuteBase::monolayer; // the tests below that do not name a base were written for it
     return s;
 }
 
@@ -71,9 +72,12 @@ TEST(Chute, BaseHasNoHoleASphereCanPass)
     EXPECT_LT(fraction, 0.75);
 }
 
-TEST(Chute, FrozenBaseParticleNeverMoves)
+class FrozenBase : public ::testing::TestWithParam<ChuteBase> {};
+
+TEST_P(FrozenBase, ParticleNeverMovesAndNoneFallsThrough)
 {
     ChuteSettings s = smallChute(25.0, 4.0, 3.0);
+    s.base = GetParam();
     Simulation sim = prepareChute(s);
     ASSERT_GT(sim.particles.frozen, 0u);
     std::map<std::uint32_t, Vec3> start;
@@ -103,6 +107,92 @@ TEST(Chute, FrozenBaseParticleNeverMoves)
             }
     }
     EXPECT_TRUE(baseLoaded) << "no mobile sphere touched the base: the test proves nothing";
+    // None has passed into the base: every mobile centre is above the
+    // lowest centre a sphere resting on the monolayer (z = 0.5 d) can have.
+    for (std::size_t i = 0; i < sim.particles.size(); ++i)
+        if (!sim.particles.isFrozen(i)) {
+            EXPECT_GT(sim.particles.position[i].z, 1.0) << "id " << sim.particles.id[i];
+        }
+}
+
+INSTANTIATE_TEST_SUITE_P(Chute, FrozenBase, ::testing::Values(ChuteBase::monolayer, ChuteBase::packing),
+                         [](const ::testing::TestParamInfo<ChuteBase>& i) { return std::string(chuteBaseName(i.param)); });
+
+TEST(Chute, PackingBaseIsASettledSliceRougherThanTheMonolayer)
+{
+    ChuteSettings s = smallChute(0.0, 4.0, 1.0);
+    s.base = ChuteBase::packing;
+    s.baseDepth = 2.5;
+    const std::vector<Vec3> base = packedBase(s);
+    const std::vector<Vec3> mono = roughBase(s.length, s.width, 1.0, s.seed);
+    // The monolayer is part of it, and every centre lies below the cut.
+    std::size_t onMonolayer = 0;
+    for (const Vec3& b : base) {
+        EXPECT_LT(b.z, 0.5 + s.baseDepth);
+        EXPECT_GE(b.z, 0.5);
+        if (b.z == 0.5) ++onMonolayer;
+    }
+    EXPECT_EQ(onMonolayer, mono.size());
+    // Settled: the poured spheres overlap each other and the base by little
+    // (the weight of ~3 d of spheres on K = 2000: ~1e-2 d at most).
+    double worst = 0.0;
+    for (std::size_t i = 0; i < base.size(); ++i)
+        for (std::size_t j = i + 1; j < base.size(); ++j) {
+            if (base[i].z == 0.5 && base[j].z == 0.5) continue; // the monolayer's fill overlaps
+            const double dx = wrapPeriodic(base[i].x - base[j].x, s.length);
+            const double dy = wrapPeriodic(base[i].y - base[j].y, s.width), dz = base[i].z - base[j].z;
+            worst = std::max(worst, 1.0 - std::sqrt(dx * dx + dy * dy + dz * dz));
+        }
+    EXPECT_LT(worst, 0.02);
+    // A random loose packing between the monolayer and the cut: the solid
+    // fraction of the slab z in [1, 0.5 + depth - 0.5] (away from both ends,
+    // centres counted whole) in that of random packings, 0.5-0.65.
+    double inside = 0.0;
+    const double z0 = 1.0, z1 = s.baseDepth;
+    for (const Vec3& b : base)
+        if (b.z >= z0 && b.z < z1) inside += pi / 6.0;
+    const double phi = inside / (s.length * s.width * (z1 - z0));
+    EXPECT_GT(phi, 0.5);
+    EXPECT_LT(phi, 0.65);
+    // Rougher than the monolayer by the envelope statistic.
+    EXPECT_GT(baseRoughness(base, s.length, s.width, 1.0), baseRoughness(mono, s.length, s.width, 1.0));
+}
+
+TEST(Chute, BaseRoughnessOfHandMadeSurfaces)
+{
+    // A flat carpet (spheres on a 0.05 d square grid, all at one height: the
+    // envelope is flat up to the grid) has roughness ~0; one sphere raised by
+    // 1 d in a square lattice of touching spheres raises the envelope over
+    // its disc, pi/4 of a 1 x 1 cell of the 4 x 4 lattice.
+    std::vector<Vec3> carpet;
+    for (int i = 0; i < 80; ++i)
+        for (int j = 0; j < 80; ++j) carpet.push_back({(i + 0.5) * 0.05, (j + 0.5) * 0.05, 0.5});
+    EXPECT_LT(baseRoughness(carpet, 4.0, 4.0, 1.0), 2e-3);
+    std::vector<Vec3> lattice, raised;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) lattice.push_back({i + 0.5, j + 0.5, 0.5});
+    raised = lattice;
+    raised[5].z += 1.0;
+    // Envelope heights h and h + 1 over the raised disc: the extra variance
+    // is f (1 - f) with f = pi/64, plus a cross term with the bumps; the
+    // roughness must grow to at least sqrt(f (1 - f)) - that of the lattice.
+    const double flat = baseRoughness(lattice, 4.0, 4.0, 1.0);
+    const double f = pi / 64.0;
+    EXPECT_GT(baseRoughness(raised, 4.0, 4.0, 1.0), std::sqrt(f * (1.0 - f)) - flat);
+    // The lattice itself: a sphere cap over each cell; its height
+    // sqrt(1/4 - rho^2) has a spread that a direct quadrature gives.
+    double s1 = 0.0, s2 = 0.0;
+    const int m = 400;
+    for (int i = 0; i < m; ++i)
+        for (int j = 0; j < m; ++j) {
+            const double x = (i + 0.5) / m - 0.5, y = (j + 0.5) / m - 0.5, rho2 = x * x + y * y;
+            const double h = rho2 < 0.25 ? std::sqrt(0.25 - rho2) : -0.5; // holes down to the bottom, z = 0
+            s1 += h;
+            s2 += h * h;
+        }
+    s1 /= m * m;
+    s2 /= m * m;
+    EXPECT_NEAR(flat, std::sqrt(s2 - s1 * s1), 0.01);
 }
 
 TEST(Chute, MomentumGrowsByTheGravityImpulseWithoutCollisions)
@@ -301,6 +391,15 @@ TEST(Chute, BadSettingsNameOptionAndRange)
     rejected([](ChuteSettings& s) { s.restitution = 0.0; }, "restitution", "(0, 1]");
     rejected([](ChuteSettings& s) { s.stiffness = 1.0; }, "stiffness", ">= 10");
     rejected([](ChuteSettings& s) { s.steadyWindow = s.time; }, "steady-window", "(0, time/3]");
+    rejected([](ChuteSettings& s) { s.baseDepth = 0.2; }, "base-depth", "[0.5, 10]");
+    EXPECT_EQ(parseChuteBase("packing"), ChuteBase::packing);
+    EXPECT_EQ(parseChuteBase("monolayer"), ChuteBase::monolayer);
+    try {
+        parseChuteBase("rough");
+        ADD_FAILURE() << "accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("--base must be one of monolayer, packing"), std::string::npos);
+    }
 }
 
 TEST(Chute, ParticleNearTheTopFaceStopsTheRun)
