@@ -225,12 +225,13 @@ int main(int argc, char** argv)
                      "stresses m g/d^2, energies m g d; engine units d = rho_s = k_n = 1 give "
                      "g = 6/(pi K), so p d/k_n = p[m g/d^2] / K; sigma positive in compression, "
                      "tau = -sigma_xz, I = shear_rate d / sqrt(p/rho_s)";
-        j["coarse_graining"] = "bins of bin_width from z = 0 (base centres at z = 0.5 d); mass and momentum "
+        j["coarse_graining"] = "bins of bin_width from z = 0 (monolayer centres at z = 0.5 d, highest base centre: base_top); mass and momentum "
                                "by sphere slices, contact stress split along the line of centres, kinetic "
                                "stress relative to the bin's time-averaged (Favre) mean velocity";
         j["steady_criterion"] = "windows of steady_window aligned to the end of the run; steady from the earliest "
                                 "window boundary after which every window's mean kinetic energy is within "
-                                "steady_tolerance of their overall mean (at least two windows); if none: the "
+                                "steady_tolerance of their overall mean (plus 1e-4 m g d), the least-squares trend of those "
+                                "window means changes by no more over the part, and there are at least three windows; if none: the "
                                 "second half is averaged and steady = false";
         j["results"] = {{"steady", sum.steady},
                         {"steady_from", sum.steadyFrom},

@@ -11,8 +11,9 @@
 // the cutoff (d + skin) of the top face or falls below the bottom one (the
 // open top).
 //
-// Base: a random monolayer of frozen spheres of the same diameter with
-// centres at z = d/2: random sequential adsorption (planar distance >= d,
+// Base: a slice of a settled random packing on the monolayer below
+// (packedBase, the default) or the monolayer alone, a random monolayer of
+// frozen spheres of the same diameter with centres at z = d/2: random sequential adsorption (planar distance >= d,
 // 50 attempts per d^2), then every point of a 0.05 d grid still >= 0.9 d
 // from all base centres gets a sphere (overlapping its neighbours by up to
 // 0.1 d), so every point of the plane is within 0.94 d of a base centre and
