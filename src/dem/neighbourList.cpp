@@ -154,8 +154,12 @@ void buildWithCells(const NeighbourList& list, NeighbourList::Rows& rows, const 
             const std::uint32_t c = stencil.cell[s];
             const Vec3 shift = stencil.shift[s];
             const std::uint32_t first = stencil.zImage[s] > 0 ? list.cellStart[c] : std::max(list.cellStart[c], i + 1);
+            // Two frozen particles (a chute's base) never move: their pair
+            // is not listed (no particle is frozen in simple shear).
+            const bool frozenI = particles.isFrozen(i);
             for (std::uint32_t j = first; j < list.cellStart[c + 1]; ++j)
-                if (norm2(ri - particles.position[j] - shift) < cut2) addPair(list, rows, i, j, stencil.code[s]);
+                if (norm2(ri - particles.position[j] - shift) < cut2 && !(frozenI && particles.isFrozen(j)))
+                    addPair(list, rows, i, j, stencil.code[s]);
         }
     }
 }
@@ -172,7 +176,7 @@ void buildAllPairs(const NeighbourList& list, NeighbourList::Rows& rows, const P
             const Vec3 rj = particles.position[j];
             int iz;
             const Vec3 r = separation(box, ri, rj, iz);
-            if (norm2(r) >= cut2) continue;
+            if (norm2(r) >= cut2 || (particles.isFrozen(i) && particles.isFrozen(j))) continue;
             // Recover the x and y image numbers of the minimum image found.
             const int ix = static_cast<int>(std::floor((ri.x - rj.x - iz * box.offset - r.x) / box.length.x + 0.5));
             const int iy = static_cast<int>(std::floor((ri.y - rj.y - r.y) / box.length.y + 0.5));

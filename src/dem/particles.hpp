@@ -24,7 +24,8 @@ struct Particles {
     double inertia = 0.0;         // solid sphere: m d^2 / 10
     // Particles with id < frozen (a rough base) are never moved by the
     // integrator: they keep zero velocity and spin, and the forces on them
-    // are still computed (they count in the stress).
+    // from mobile particles are still computed (they count in the stress);
+    // pairs of two frozen particles are not in the neighbour list.
     std::uint32_t frozen = 0;
 
     bool isFrozen(std::size_t i) const { return id[i] < frozen; }

@@ -83,6 +83,10 @@ TEST_P(FrozenBase, ParticleNeverMovesAndNoneFallsThrough)
     std::map<std::uint32_t, Vec3> start;
     for (std::size_t i = 0; i < sim.particles.size(); ++i)
         if (sim.particles.isFrozen(i)) start[sim.particles.id[i]] = sim.particles.position[i];
+    // Pairs of two base spheres are not listed (they never move).
+    for (std::size_t i = 0; i + 1 < sim.list.start.size(); ++i)
+        for (std::uint32_t p = sim.list.start[i]; p < sim.list.start[i + 1]; ++p)
+            ASSERT_FALSE(sim.particles.isFrozen(i) && sim.particles.isFrozen(sim.list.partner[p]));
     ContactSums sums;
     bool baseLoaded = false;
     for (int k = 0; k < 30; ++k) {
