@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Table of granularChute runs (one JSON + profiles CSV per run, named
-h<h>a<angle>.json / h<h>a<angle>-p.csv in DIR, as `run` writes them):
+h<h>a<angle>[t<time>].json / ...-p.csv in DIR, as `run` writes them):
 theta, h, steady (the code's criterion) and from when, kinetic energy,
 surface velocity, bulk phi, flux, tau/sigma_zz in the bulk against
 tan theta, CPU time (user, /usr/bin/time) and loop wall time, and a Bagnold fit of u(z) in the flowing layer.
@@ -37,7 +37,7 @@ def main():
     d = sys.argv[1]
     rows = []
     for js in glob.glob(os.path.join(d, "h*a*.json")):
-        m = re.match(r"h([\d.]+)a([\d.]+)\.json", os.path.basename(js))
+        m = re.match(r"h([\d.]+)a([\d.]+)(t[\d.]+)?\.json", os.path.basename(js))
         if not m:
             continue
         j = json.load(open(js))
