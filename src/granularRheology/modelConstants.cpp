@@ -34,13 +34,13 @@ ModelConstants tableII(double mu)
 
 const char* const modelConstantNames[modelConstantCount] = {
     "phiC", "etaS", "alphaQS", "alphaInert", "alphaInt", "I0", "alpha1",
-    "beta1", "gammaHat0", "alpha2", "beta2", "exponentQS", "exponentInt", "exponentInert"};
+    "beta1", "gammaHat0", "alpha2", "beta2", "exponentQS", "exponentInt", "exponentInert", "blendExponent"};
 
 double* constantByName(ModelConstants& c, const char* name)
 {
     double* const members[modelConstantCount] = {
         &c.phiC, &c.etaS, &c.alphaQS, &c.alphaInert, &c.alphaInt, &c.I0, &c.alpha1,
-        &c.beta1, &c.gammaHat0, &c.alpha2, &c.beta2, &c.exponentQS, &c.exponentInt, &c.exponentInert};
+        &c.beta1, &c.gammaHat0, &c.alpha2, &c.beta2, &c.exponentQS, &c.exponentInt, &c.exponentInert, &c.blendExponent};
     for (int i = 0; i < modelConstantCount; ++i)
     {
         if (std::strcmp(name, modelConstantNames[i]) == 0) return members[i];
@@ -74,6 +74,7 @@ void validate(const ModelConstants& c)
     requirePositive("exponentQS", c.exponentQS);
     requirePositive("exponentInt", c.exponentInt);
     requirePositive("exponentInert", c.exponentInert);
+    requirePositive("blendExponent", c.blendExponent);
 }
 
 }  // namespace granular

@@ -31,6 +31,14 @@ struct ModelConstants
     double exponentQS = 2.0 / 3.0;
     double exponentInt = 0.5;
     double exponentInert = 2.0;
+
+    // Extension (issue 13, not in the paper): exponent n of the blend above
+    // phiC, pHat = (pQS^n + pInt^n)^(1/n). n = 1 is the paper's additive blend
+    // (the default; results bit-identical to it); n > 1 lets the larger term
+    // dominate (n -> infinity: max(pQS, pInt)), so the quasi-static branch
+    // carries the low rates above phiC. At phiC pQS = 0 and pHat = pInt for
+    // every n, so the law stays continuous; below phiC it is unchanged.
+    double blendExponent = 1.0;
 };
 
 // Interparticle friction coefficients at which the paper tabulates phiC, etaS
@@ -50,7 +58,7 @@ ModelConstants tableII(double mu);
 // The entry names of the constants, in declaration order, and access by name
 // (for dictionaries and command lines). constantByName returns nullptr for an
 // unknown name.
-constexpr int modelConstantCount = 14;
+constexpr int modelConstantCount = 15;
 extern const char* const modelConstantNames[modelConstantCount];
 double* constantByName(ModelConstants& constants, const char* name);
 double constantByName(const ModelConstants& constants, const char* name);  // throws for an unknown name

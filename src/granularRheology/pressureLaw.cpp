@@ -2,6 +2,7 @@
 
 #include "invalidParameter.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace granular
@@ -27,6 +28,19 @@ DiluteBlend diluteBlend(double phi, double gammaHat, const ModelConstants& c)
 {
     return {std::pow(c.phiC - phi, c.exponentInert), c.alphaInert * gammaHat * gammaHat};
 }
+
+// The dense blend (pQS^n + pInt^n)^(1/n) for n = blendExponent. n = 1 is the
+// paper's sum, computed as the sum (bit-identical). Otherwise scaled by the
+// larger term, so neither a large n nor small contributions overflow or
+// underflow to 0/0: larger (1 + (smaller/larger)^n)^(1/n).
+double denseBlend(double quasiStatic, double intermediate, double n)
+{
+    if (n == 1.0) return quasiStatic + intermediate;
+    const double larger = std::max(quasiStatic, intermediate);
+    if (larger == 0.0) return 0.0;
+    const double ratio = std::pow(std::min(quasiStatic, intermediate) / larger, n);
+    return larger * std::pow(1.0 + ratio, 1.0 / n);
+}
 }  // namespace
 
 const char* regimeName(Regime regime)
@@ -47,7 +61,7 @@ PressureContributions pressureContributions(double phi, double gammaHat, const M
     if (phi >= c.phiC)
     {
         p.quasiStatic = c.alphaQS * std::pow(phi - c.phiC, c.exponentQS);
-        p.blended = p.quasiStatic + p.intermediate;
+        p.blended = denseBlend(p.quasiStatic, p.intermediate, c.blendExponent);
         return p;
     }
     const DiluteBlend b = diluteBlend(phi, gammaHat, c);
@@ -70,7 +84,15 @@ double volumeFraction(double pHat, double gammaHat, const ModelConstants& c)
     const double intermediate = c.alphaInt * std::pow(gammaHat, c.exponentInt);
     if (pHat >= intermediate)
     {
-        return c.phiC + std::pow((pHat - intermediate) / c.alphaQS, 1.0 / c.exponentQS);
+        if (c.blendExponent == 1.0)
+        {
+            return c.phiC + std::pow((pHat - intermediate) / c.alphaQS, 1.0 / c.exponentQS);
+        }
+        if (pHat == 0.0) return c.phiC;
+        // pQS = (pHat^n - pInt^n)^(1/n), scaled by pHat (pInt/pHat <= 1).
+        const double n = c.blendExponent;
+        const double quasiStatic = pHat * std::pow(1.0 - std::pow(intermediate / pHat, n), 1.0 / n);
+        return c.phiC + std::pow(quasiStatic / c.alphaQS, 1.0 / c.exponentQS);
     }
     if (pHat == 0.0) return 0.0;
     // pInert = pHat pInt / (pInt - pHat), and |phi - phiC| = (alphaInert gammaHat^2 / pInert)^(1/exponentInert).
@@ -86,7 +108,14 @@ RegimeWeights regimeWeights(double phi, double gammaHat, const ModelConstants& c
     {
         // At phiC with gammaHat = 0 both vanish: the paper's limit there is intermediate.
         if (p.blended == 0.0) return {0.0, 1.0, 0.0};
-        const double quasiStatic = p.quasiStatic / p.blended;
+        if (c.blendExponent == 1.0)
+        {
+            const double quasiStatic = p.quasiStatic / p.blended;
+            return {quasiStatic, 1.0 - quasiStatic, 0.0};
+        }
+        // (pQS/pHat)^n and (pInt/pHat)^n: they sum to 1, and the rate exponent
+        // d ln pHat / d ln gammaHat of the power blend is exponentInt times the second.
+        const double quasiStatic = std::pow(p.quasiStatic / p.blended, c.blendExponent);
         return {quasiStatic, 1.0 - quasiStatic, 0.0};
     }
     // Harmonic weight of the inertial part: pHat/pInert = pInt |dphi|^2 / (alphaInert gammaHat^2 + pInt |dphi|^2),

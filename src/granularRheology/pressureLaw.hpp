@@ -10,6 +10,8 @@ namespace granular
 // paper, in the paper's units: pHat = p d/k as a function of the volume
 // fraction phi and gammaHat = gammaDot d/sqrt(k/(rho_s d)).
 //   phi >= phiC: pHat = pQS + pInt             (additive blend)
+//                pHat = (pQS^n + pInt^n)^(1/n) with n = blendExponent != 1
+//                (extension, not the paper's; n = 1 is the paper's law)
 //   phi <  phiC: pHat = (1/pInert + 1/pInt)^-1  (harmonic blend)
 // Both blends give pInt at phiC, so the law is continuous there.
 
@@ -38,7 +40,8 @@ double blendedPressure(double phi, double gammaHat, const ModelConstants& consta
 double volumeFraction(double pHat, double gammaHat, const ModelConstants& constants);
 
 // Share of each regime in the blend (they sum to 1): for phi >= phiC the
-// additive weights pQS/pHat and pInt/pHat, below phiC the harmonic weights
+// additive weights pQS/pHat and pInt/pHat ((pQS/pHat)^n and (pInt/pHat)^n
+// for blendExponent n), below phiC the harmonic weights
 // pHat/pInert and pHat/pInt. The local exponent d ln pHat / d ln gammaHat is
 // the weighted mean of the regimes' exponents (0, 1/2, 2).
 struct RegimeWeights

@@ -1,6 +1,7 @@
 include(GoogleTest)
 add_executable(granularRheologyTests
     pressureLawTest.cpp
+    powerBlendTest.cpp
     stressRatioLawTest.cpp
     constantsAndGroupsTest.cpp
     stressTensorTest.cpp
