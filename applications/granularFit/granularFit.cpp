@@ -134,6 +134,7 @@ int main(int argc, char** argv)
     int crossFolds = 0;
     unsigned crossSeed = 1;
     RheologyFitSettings settings;
+    std::string pressureLaw = "paper";
 
     CLI::App app{"granularFit: fits phiC(mu), the pressure law and the stress-ratio law of Chialvo, Sun & Sundaresan\n"
                  "(2012) to steady simple-shear results (CSV from granularSweep) by Levenberg-Marquardt, and writes\n"
@@ -156,6 +157,11 @@ int main(int argc, char** argv)
                  "(in quadrature with --error-floor)");
     app.add_flag("--per-mu-rate-coefficients", settings.pressure.rateCoefficientsPerFriction,
                  "fit alphaInt and alphaInert per friction coefficient (default: one value shared by all, the paper's form)");
+    app.add_option("--pressure-law", pressureLaw,
+                   "form of the pressure law above phiC: 'paper' (pQS + pInt, the default) or 'power-blend' "
+                   "((pQS^n + pInt^n)^(1/n), blendExponent n fitted, shared by all mu; an extension, not the paper's)")
+        ->check(CLI::IsMember({"paper", "power-blend"}))
+        ->capture_default_str();
     app.add_option("--error-floor", settings.pressure.errorFloor,
                    "with --weight-by-errors: relative error added in quadrature to every state's, >= 0")
         ->capture_default_str();
@@ -185,6 +191,7 @@ int main(int argc, char** argv)
         ->capture_default_str();
     CLI11_PARSE(app, argc, argv);
     settings.stressRatio.joint = !twoStep;
+    settings.pressure.freeBlendExponent = pressureLaw == "power-blend";
     settings.stressRatio.fitSoftness = !fixSoftness;
     settings.stressRatio.fitHardShape = !fixHardShape;
 
@@ -195,6 +202,8 @@ int main(int argc, char** argv)
         if (!(settings.pressure.errorFloor >= 0.0)) throw FitDataError("--error-floor must be >= 0");
         if (app.count("--error-floor") && !settings.pressure.weightByErrors)
             throw FitDataError("--error-floor is only used with --weight-by-errors");
+        if (!coeffsPath.empty() && app.count("--pressure-law"))
+            throw FitDataError("--pressure-law selects a fit; with --coeffs the dictionary's blendExponent gives the form");
         if (!coeffsPath.empty() && validateTable.empty()) throw FitDataError("--coeffs is only used with --validate");
         if (!coeffsPath.empty() && !inputs.empty())
             throw FitDataError("--coeffs: give either a dictionary to validate or results tables to fit, not both");

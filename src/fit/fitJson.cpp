@@ -138,6 +138,7 @@ nlohmann::json fitToJson(const RheologyFit& fit, double reportMu, const WellPose
                      {"errorFloor", fit.settings.pressure.errorFloor},
                      {"rateCoefficientsPerFriction", fit.settings.pressure.rateCoefficientsPerFriction},
                      {"freePhiC", fit.settings.pressure.freePhiC},
+                     {"freeBlendExponent", fit.settings.pressure.freeBlendExponent},
                      {"hardRateMax", fit.settings.stressRatio.hardRateMax},
                      {"jointStressRatio", fit.settings.stressRatio.joint},
                      {"fitSoftness", fit.settings.stressRatio.fitSoftness},

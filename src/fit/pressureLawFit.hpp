@@ -25,6 +25,10 @@ struct PressureLawSettings
     // entries are unchanged: each mu's dictionary carries its own values).
     bool rateCoefficientsPerFriction = false;
     double errorFloor = 0.0;
+    // Extension of the law (not the paper's): also fit blendExponent n of the
+    // dense blend pHat = (pQS^n + pInt^n)^(1/n), shared by all frictions,
+    // starting from the paper's n = 1 (granularFit --pressure-law power-blend).
+    bool freeBlendExponent = false;
 };
 
 struct PressureLawFit

@@ -104,3 +104,27 @@ TEST(GranularFitCli, TheDictionaryNamesItsSourceRelativeToTheCurrentDirectory)
     EXPECT_EQ(dictionary.find(dir.string()), std::string::npos) << dictionary;
     fs::remove_all(dir);
 }
+
+TEST(GranularFitCli, PressureLawPowerBlendFitsAndWritesTheBlendExponent)
+{
+    const fs::path dir = freshDirectory("granularFitCliBlend");
+    {
+        std::ofstream csv(dir / "results.csv");
+        csv << resultsHeader();
+        ModelConstants truth = tableII(0.5);
+        truth.blendExponent = 2.0;
+        for (const StateRow& row : test::syntheticStates(0.5, truth).rows) csv << formatResultsRow(row);
+    }
+    const std::string base = std::string(GRANULAR_FIT_EXE) + " " + (dir / "results.csv").string() + " --no-plots -o ";
+    ASSERT_EQ(run(base + (dir / "paper").string()), 0);
+    ASSERT_EQ(run(base + (dir / "blend").string() + " --pressure-law power-blend"), 0);
+    EXPECT_NE(run(base + (dir / "bad").string() + " --pressure-law nonsense"), 0);
+    auto read = [&](const char* sub) {
+        std::ifstream in(dir / sub / "granularRheologyCoeffs");
+        return constantsFromDictionary(parseCoeffsDictionary(in, "granularRheologyCoeffs"), sub);
+    };
+    EXPECT_EQ(read("paper").blendExponent, 1.0);
+    EXPECT_NEAR(read("blend").blendExponent, 2.0, 0.15);  // 2 % noise
+    EXPECT_NE(readText(dir / "paper" / "granularRheologyCoeffs").find("blendExponent  1; // fixed"), std::string::npos);
+    fs::remove_all(dir);
+}

@@ -100,3 +100,39 @@ TEST(PerFrictionRateCoefficients, RecoverDifferentValuesPerFrictionThatASharedFi
     EXPECT_DOUBLE_EQ(shared.friction(0.1).constants.alphaInert, shared.friction(0.5).constants.alphaInert);
     EXPECT_GT(std::fabs(shared.friction(0.5).constants.alphaInert / b.alphaInert - 1.0), 0.1);
 }
+
+// --pressure-law power-blend: blendExponent n of pHat = (pQS^n + pInt^n)^(1/n) above phiC.
+TEST(PowerBlendPressureFit, RecoversTheBlendExponentAndTheOtherConstants)
+{
+    test::SyntheticDesign design;
+    design.noise = 0.0;
+    ModelConstants truth = tableII(0.5);
+    truth.blendExponent = 2.5;
+    truth.alphaQS = 0.17;
+    const DataSet data = test::syntheticStates(0.5, truth, design);
+    RheologyFitSettings settings;
+    const RheologyFit paperForm = fitRheology(data, settings);
+    settings.pressure.freeBlendExponent = true;
+    const RheologyFit extended = fitRheology(data, settings);
+    const FrictionFit& f = extended.friction(0.5);
+    EXPECT_NEAR(f.constants.blendExponent / 2.5, 1.0, 0.01);
+    EXPECT_TRUE(std::isfinite(f.errors.blendExponent));
+    EXPECT_NEAR(f.constants.alphaQS / truth.alphaQS, 1.0, 0.01);
+    EXPECT_NEAR(f.constants.alphaInt / truth.alphaInt, 1.0, 0.01);
+    EXPECT_NEAR(f.constants.alphaInert / truth.alphaInert, 1.0, 0.01);
+    EXPECT_NEAR(f.constants.phiC, truth.phiC, 5e-4);
+    // The paper's form keeps n = 1 (not fitted) and cannot pass through these states.
+    EXPECT_EQ(paperForm.friction(0.5).constants.blendExponent, 1.0);
+    EXPECT_FALSE(std::isfinite(paperForm.friction(0.5).errors.blendExponent));
+    EXPECT_GT(paperForm.pressure.fit.residualVariance, 100.0 * extended.pressure.fit.residualVariance);
+}
+
+TEST(PowerBlendPressureFit, DataOfThePaperLawGiveTheNeutralExponent)
+{
+    test::SyntheticDesign design;
+    design.noise = 0.0;
+    const DataSet data = test::syntheticStates(0.5, tableII(0.5), design);
+    RheologyFitSettings settings;
+    settings.pressure.freeBlendExponent = true;
+    EXPECT_NEAR(fitRheology(data, settings).friction(0.5).constants.blendExponent, 1.0, 1e-3);
+}
