@@ -18,6 +18,7 @@ set(caseTests
     plugChannel         # body-force channel with a central plug, predictor on (hard case)
     diffusionNumberLimit # the time-step limit by diffusion number: named errors, the limit worked out by hand
     fittedCoefficients  # DEM -> sweep -> fit -> dictionary -> OpenFOAM case (quick)
+    powerBlend          # blendExponent 3 in the dictionary: reported, solidFraction the n = 3 inverse
 )
 foreach(name ${caseTests})
     add_case_test(${name} ${name}.sh)

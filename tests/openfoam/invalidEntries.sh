@@ -42,6 +42,9 @@ expectError "neither mu nor constants" "Missing entry 'phiC'" "friction coeffici
 foamDictionary -entry ChialvoSunSundaresanCoeffs/I0 -set 0 "$coeffs" > /dev/null
 expectError "zero I0" "Entry 'I0' = 0" "(0, inf)"
 
+foamDictionary -entry ChialvoSunSundaresanCoeffs/blendExponent -add 0 "$coeffs" > /dev/null
+expectError "blend exponent of 0" "Entry 'blendExponent' = 0" "(0, inf)"
+
 foamDictionary -entry ChialvoSunSundaresanCoeffs/regularisation -set wellposed "$coeffs" > /dev/null
 expectError "unknown form of the law" "Entry 'regularisation' = wellposed" "wellPosed (the default) and paper"
 

@@ -272,6 +272,15 @@ void Foam::viscosityModels::ChialvoSunSundaresan::reportLaw() const
         << c.beta1 << ", gammaHat0 " << c.gammaHat0 << ", alpha2 "
         << c.alpha2 << (c.alpha2 == 0 ? " (softness off)" : "")
         << ", beta2 " << c.beta2 << nl;
+    if (c.blendExponent == 1)
+    {
+        Info<< "    pressure law above phiC: pQS + pInt (the paper's)" << nl;
+    }
+    else
+    {
+        Info<< "    pressure law above phiC: (pQS^n + pInt^n)^(1/n), blendExponent "
+            << c.blendExponent << " (extension, not the paper's)" << nl;
+    }
 
     const granular::Interval wellPosed = granular::wellPosedRange(c);
     Info<< "    hard-particle law of the paper well posed (Barker et al. 2015)"
