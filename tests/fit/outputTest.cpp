@@ -22,6 +22,7 @@ ModelConstants unusualConstants()
     c.phiC = 0.59612345;
     c.alphaInert = 0.0234567;
     c.exponentInt = 0.51234;
+    c.blendExponent = 1.7654321;
     return c;
 }
 
@@ -54,7 +55,8 @@ TEST(CoeffsDictionary, RoundTripGivesTheNumbersBack)
 
     std::istringstream in(text);
     const auto entries = parseCoeffsDictionary(in, "granularRheologyCoeffs");
-    EXPECT_EQ(entries.size(), 14u);
+    EXPECT_EQ(entries.size(), 15u);
+    EXPECT_NE(text.find("blendExponent  1.7654321; // fixed"), std::string::npos) << text;
     const ModelConstants back = constantsFromDictionary(entries, "granularRheologyCoeffs");
     for (const char* name : modelConstantNames)
     {
@@ -71,6 +73,7 @@ TEST(CoeffsDictionary, ParsesInsideAnOpenFoamStyleCoeffsBlock)
     const ModelConstants c = constantsFromDictionary(parseCoeffsDictionary(in, "d"), "d");
     EXPECT_EQ(c.phiC, 0.587);
     EXPECT_EQ(c.alphaQS, 0.2);
+    EXPECT_EQ(c.blendExponent, 1.0);  // a dictionary written before the entry existed: the paper's blend
 }
 
 TEST(CoeffsDictionary, MissingAndUnknownEntriesAreNamed)
