@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace granular
 {
@@ -96,9 +97,21 @@ double volumeFraction(double pHat, double gammaHat, const ModelConstants& c)
     }
     if (pHat == 0.0) return 0.0;
     // pInert = pHat pInt / (pInt - pHat), and |phi - phiC| = (alphaInert gammaHat^2 / pInert)^(1/exponentInert).
-    const double delta = std::pow(c.alphaInert * gammaHat * gammaHat * (intermediate - pHat) / (pHat * intermediate),
-                                  1.0 / c.exponentInert);
-    return delta < c.phiC ? c.phiC - delta : 0.0;
+    const double numerator = c.alphaInert * gammaHat * gammaHat * (intermediate - pHat);
+    const double product = pHat * intermediate;
+    const double smallest = std::numeric_limits<double>::min();
+    if (numerator >= smallest && product >= smallest && numerator / 1e300 <= product)
+    {
+        const double delta = std::pow(numerator / product, 1.0 / c.exponentInert);
+        return delta < c.phiC ? c.phiC - delta : 0.0;
+    }
+    // Tiny pHat or gammaHat (a decaying pressure in the air above the grains):
+    // the product or the numerator underflows, and their quotient would be 0/0
+    // or x/0 (a floating-point trap in OpenFOAM). The same in logarithms, all
+    // of positive numbers here (pHat > 0, gammaHat > 0, pInt > pHat).
+    const double logDelta = (std::log(c.alphaInert) + 2.0 * std::log(gammaHat) + std::log(intermediate - pHat)
+                             - std::log(pHat) - std::log(intermediate)) / c.exponentInert;
+    return logDelta < std::log(c.phiC) ? c.phiC - std::exp(logDelta) : 0.0;
 }
 
 RegimeWeights regimeWeights(double phi, double gammaHat, const ModelConstants& c)

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cfenv>
 #include <cmath>
 
 using namespace granular;
@@ -133,4 +134,26 @@ TEST(PressureLaw, RejectsInvalidStates)
         EXPECT_EQ(e.name(), "pHat");
         EXPECT_NE(std::string(e.what()).find("[0, inf)"), std::string::npos) << e.what();
     }
+}
+
+TEST(PressureLaw, InverseHasNoFloatingPointTrapForTinyPressuresAndRates)
+{
+    // pHat pInt underflowed to 0 for pHat ~ 1e-320 (a relaxed pressure decaying in
+    // the air, p ~ 1e-310 Pa), and alphaInert gammaHat^2 for gammaHat ~ 1e-160:
+    // 0/0 or x/0 inside the inverse, an FPE under FOAM_SIGFPE.
+    const ModelConstants& c = mu05;
+    for (double pHat : {4.9e-324, 1e-320, 1e-310, 1e-300, 1e-200})
+        for (double gammaHat : {1e-300, 1e-160, 1e-13, 1e-6})
+        {
+            std::feclearexcept(FE_ALL_EXCEPT);
+            const double phi = volumeFraction(pHat, gammaHat, c);
+            EXPECT_EQ(std::fetestexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW), 0) << pHat << " " << gammaHat;
+            EXPECT_TRUE(phi >= 0.0 && phi <= c.phiC) << pHat << " " << gammaHat << " " << phi;
+        }
+    // Where the result is representable it is the closed form, worked out in logarithms by hand:
+    // pHat = 1e-320, gammaHat = 1e-13: pInt = 0.099e-6.5, |phi - phiC| = sqrt(0.021e-26 (pInt - pHat)/(pHat pInt))
+    // = sqrt(0.021e-26/1e-320) = sqrt(2.1e292) = 1.449e146 > phiC: no packing, 0.
+    EXPECT_EQ(volumeFraction(1e-320, 1e-13, c), 0.0);
+    // pHat = 1e-310 and gammaHat = 1e-160: |phi - phiC| = sqrt(0.021e-320 / 1e-310) = sqrt(2.1e-12) = 1.4491e-6.
+    EXPECT_NEAR(volumeFraction(1e-310, 1e-160, c), 0.587 - std::sqrt(2.1e-12), 1e-15);
 }
