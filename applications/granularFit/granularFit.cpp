@@ -162,6 +162,8 @@ int main(int argc, char** argv)
                    "((pQS^n + pInt^n)^(1/n), blendExponent n fitted, shared by all mu; an extension, not the paper's)")
         ->check(CLI::IsMember({"paper", "power-blend"}))
         ->capture_default_str();
+    app.add_flag("--per-mu-blend-exponent", settings.pressure.blendExponentPerFriction,
+                 "with --pressure-law power-blend: one blendExponent per friction coefficient (default: shared)");
     app.add_option("--error-floor", settings.pressure.errorFloor,
                    "with --weight-by-errors: relative error added in quadrature to every state's, >= 0")
         ->capture_default_str();
@@ -202,6 +204,8 @@ int main(int argc, char** argv)
         if (!(settings.pressure.errorFloor >= 0.0)) throw FitDataError("--error-floor must be >= 0");
         if (app.count("--error-floor") && !settings.pressure.weightByErrors)
             throw FitDataError("--error-floor is only used with --weight-by-errors");
+        if (settings.pressure.blendExponentPerFriction && !settings.pressure.freeBlendExponent)
+            throw FitDataError("--per-mu-blend-exponent is only used with --pressure-law power-blend");
         if (!coeffsPath.empty() && app.count("--pressure-law"))
             throw FitDataError("--pressure-law selects a fit; with --coeffs the dictionary's blendExponent gives the form");
         if (!coeffsPath.empty() && validateTable.empty()) throw FitDataError("--coeffs is only used with --validate");

@@ -139,6 +139,7 @@ nlohmann::json fitToJson(const RheologyFit& fit, double reportMu, const WellPose
                      {"rateCoefficientsPerFriction", fit.settings.pressure.rateCoefficientsPerFriction},
                      {"freePhiC", fit.settings.pressure.freePhiC},
                      {"freeBlendExponent", fit.settings.pressure.freeBlendExponent},
+                     {"blendExponentPerFriction", fit.settings.pressure.blendExponentPerFriction},
                      {"hardRateMax", fit.settings.stressRatio.hardRateMax},
                      {"jointStressRatio", fit.settings.stressRatio.joint},
                      {"fitSoftness", fit.settings.stressRatio.fitSoftness},

@@ -117,8 +117,15 @@ void writeMarkdownReport(std::ostream& out, const RheologyFit& fit, double repor
             out << "| " << f.mu << " | " << withError(f.constants.alphaInt, f.errors.alphaInt) << " | "
                 << withError(f.constants.alphaInert, f.errors.alphaInert) << " |\n";
     }
+    if (fit.settings.pressure.blendExponentPerFriction)
+    {
+        out << "\nblendExponent per friction (--per-mu-blend-exponent):\n\n| mu | blendExponent |\n|---|---|\n";
+        for (const FrictionFit& f : fit.byFriction)
+            out << "| " << f.mu << " | " << withError(f.constants.blendExponent, f.errors.blendExponent) << " |\n";
+    }
     out << "\nmu-independent (shared by all frictions" << (fit.settings.pressure.rateCoefficientsPerFriction
                                                            ? "; alphaInt and alphaInert: the first mu's, see above" : "")
+        << (fit.settings.pressure.blendExponentPerFriction ? "; blendExponent: the first mu's, see above" : "")
         << "):\n\n| constant | fitted | paper |\n|---|---|---|\n";
     for (const char* name : modelConstantNames)
     {

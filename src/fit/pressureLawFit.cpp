@@ -37,7 +37,7 @@ PressureLawFit fitPressureLaw(const DataSet& data, const std::vector<double>& fr
         free.push_back({"exponentInt", &ModelConstants::exponentInt, false});
         free.push_back({"exponentInert", &ModelConstants::exponentInert, false});
     }
-    if (settings.freeBlendExponent) free.push_back({"blendExponent", &ModelConstants::blendExponent, false});
+    if (settings.freeBlendExponent) free.push_back({"blendExponent", &ModelConstants::blendExponent, settings.blendExponentPerFriction});
     const ConstantsLayout layout(free, frictions);
     PressureLawFit result;
     result.data = data;

@@ -29,6 +29,9 @@ struct PressureLawSettings
     // dense blend pHat = (pQS^n + pInt^n)^(1/n), shared by all frictions,
     // starting from the paper's n = 1 (granularFit --pressure-law power-blend).
     bool freeBlendExponent = false;
+    // With freeBlendExponent: one blendExponent per friction coefficient
+    // instead of shared (--per-mu-blend-exponent).
+    bool blendExponentPerFriction = false;
 };
 
 struct PressureLawFit

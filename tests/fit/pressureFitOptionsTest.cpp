@@ -136,3 +136,24 @@ TEST(PowerBlendPressureFit, DataOfThePaperLawGiveTheNeutralExponent)
     settings.pressure.freeBlendExponent = true;
     EXPECT_NEAR(fitRheology(data, settings).friction(0.5).constants.blendExponent, 1.0, 1e-3);
 }
+
+TEST(PowerBlendPressureFit, PerFrictionBlendExponentsRecoverDifferentValues)
+{
+    test::SyntheticDesign design;
+    design.noise = 0.0;
+    ModelConstants a = tableII(0.1), b = tableII(0.5);
+    a.blendExponent = 1.0;
+    b.blendExponent = 3.0;
+    DataSet data = test::syntheticStates(0.1, a, design);
+    const DataSet other = test::syntheticStates(0.5, b, design);
+    data.rows.insert(data.rows.end(), other.rows.begin(), other.rows.end());
+    RheologyFitSettings settings;
+    settings.pressure.freeBlendExponent = true;
+    const RheologyFit shared = fitRheology(data, settings);
+    settings.pressure.blendExponentPerFriction = true;
+    const RheologyFit perMu = fitRheology(data, settings);
+    EXPECT_NEAR(perMu.friction(0.1).constants.blendExponent, 1.0, 0.02);
+    EXPECT_NEAR(perMu.friction(0.5).constants.blendExponent, 3.0, 0.06);
+    EXPECT_DOUBLE_EQ(shared.friction(0.1).constants.blendExponent, shared.friction(0.5).constants.blendExponent);
+    EXPECT_GT(std::fabs(shared.friction(0.5).constants.blendExponent - 3.0), 0.3);
+}
