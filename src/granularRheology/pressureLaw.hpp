@@ -37,6 +37,8 @@ double blendedPressure(double phi, double gammaHat, const ModelConstants& consta
 // The inverse (dilatancy law): the phi at which the model gives pHat at
 // gammaHat. Closed form on both sides of phiC, so it is exact up to rounding
 // near phiC; clamped at 0 where pHat is too small for any positive phi.
+// Below phiC it switches to logarithms where pHat pInt or alphaInert
+// gammaHat^2 would underflow (no 0/0 for pHat ~ 1e-320).
 double volumeFraction(double pHat, double gammaHat, const ModelConstants& constants);
 
 // Share of each regime in the blend (they sum to 1): for phi >= phiC the
