@@ -10,6 +10,8 @@ namespace granular
 // paper, in the paper's units: pHat = p d/k as a function of the volume
 // fraction phi and gammaHat = gammaDot d/sqrt(k/(rho_s d)).
 //   phi >= phiC: pHat = pQS + pInt             (additive blend)
+//                pHat = (pQS^n + pInt^n)^(1/n) with n = blendExponent != 1
+//                (extension, not the paper's; n = 1 is the paper's law)
 //   phi <  phiC: pHat = (1/pInert + 1/pInt)^-1  (harmonic blend)
 // Both blends give pInt at phiC, so the law is continuous there.
 
@@ -35,10 +37,13 @@ double blendedPressure(double phi, double gammaHat, const ModelConstants& consta
 // The inverse (dilatancy law): the phi at which the model gives pHat at
 // gammaHat. Closed form on both sides of phiC, so it is exact up to rounding
 // near phiC; clamped at 0 where pHat is too small for any positive phi.
+// Below phiC it switches to logarithms where pHat pInt or alphaInert
+// gammaHat^2 would underflow (no 0/0 for pHat ~ 1e-320).
 double volumeFraction(double pHat, double gammaHat, const ModelConstants& constants);
 
 // Share of each regime in the blend (they sum to 1): for phi >= phiC the
-// additive weights pQS/pHat and pInt/pHat, below phiC the harmonic weights
+// additive weights pQS/pHat and pInt/pHat ((pQS/pHat)^n and (pInt/pHat)^n
+// for blendExponent n), below phiC the harmonic weights
 // pHat/pInert and pHat/pInt. The local exponent d ln pHat / d ln gammaHat is
 // the weighted mean of the regimes' exponents (0, 1/2, 2).
 struct RegimeWeights
