@@ -17,7 +17,7 @@ namespace functionObjects
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::scalar Foam::functionObjects::diffusionNumberLimit::maxDiffusionRate() const
+const Foam::volScalarField& Foam::functionObjects::diffusionNumberLimit::viscosity() const
 {
     const volScalarField* nuPtr = mesh_.findObject<volScalarField>(nuName_);
     if (!nuPtr)
@@ -27,7 +27,14 @@ Foam::scalar Foam::functionObjects::diffusionNumberLimit::maxDiffusionRate() con
             << nuName_ << "' (entry 'nu'); registered volScalarFields: "
             << mesh_.sortedNames<volScalarField>() << exit(FatalError);
     }
-    const scalarField& nu = nuPtr->primitiveField();
+    return *nuPtr;
+}
+
+
+Foam::scalar Foam::functionObjects::diffusionNumberLimit::maxDiffusionRate() const
+{
+    const volScalarField& nuField = viscosity();
+    const scalarField& nu = nuField.primitiveField();
     const labelUList& owner = mesh_.owner();
     const labelUList& neighbour = mesh_.neighbour();
     const scalarField& deltaCoeffs = mesh_.deltaCoeffs().primitiveField();
@@ -39,7 +46,7 @@ Foam::scalar Foam::functionObjects::diffusionNumberLimit::maxDiffusionRate() con
         rate = max(rate, nuFace*sqr(deltaCoeffs[facei]));
     }
     // Faces between processors count once from each side: as internal faces.
-    const volScalarField::Boundary& nuBf = nuPtr->boundaryField();
+    const volScalarField::Boundary& nuBf = nuField.boundaryField();
     forAll(nuBf, patchi)
     {
         if (nuBf[patchi].coupled())
@@ -121,7 +128,7 @@ bool Foam::functionObjects::diffusionNumberLimit::adjustTimeStep()
 
 bool Foam::functionObjects::diffusionNumberLimit::execute()
 {
-    maxDiffusionRate();  // after the first step the field must exist: a wrong name stops here
+    viscosity();  // after the first step the field must exist: a wrong name stops here
     return true;
 }
 

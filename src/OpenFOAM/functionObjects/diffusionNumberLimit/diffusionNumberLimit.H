@@ -47,6 +47,7 @@ SourceFiles
 #define functionObjects_diffusionNumberLimit_H
 
 #include "fvMeshFunctionObject.H"
+#include "volFieldsFwd.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -72,6 +73,9 @@ class diffusionNumberLimit
 
 
     // Private Member Functions
+
+        //- The viscosity field; a fatal error naming the entry if absent
+        const volScalarField& viscosity() const;
 
         //- Largest nu_f*deltaCoeff_f^2 over the internal faces [1/s]
         scalar maxDiffusionRate() const;
