@@ -4,7 +4,10 @@
 // against.
 #include "layerFlow.hpp"
 
+#include "dimensionlessGroups.hpp"
 #include "invalidParameter.hpp"
+#include "pressureLaw.hpp"
+#include "stressRatioLaw.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -12,6 +15,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <vector>
 
 using namespace granular;
 
@@ -60,6 +64,16 @@ int main(int argc, char** argv)
     duct->add_option("--acceleration", acceleration, "body force per unit mass along the walls [m/s2]")
         ->capture_default_str();
 
+    CLI::App* pointwise = app.add_subcommand(
+        "law", "the local law at given states (no layer): for each pair of --p [Pa] and --gamma-dot [1/s] "
+               "writes p, gammaDot, pHat, gammaHat, I, phi (the inverse pressure law), eta(I, gammaHat); "
+               "a comment line gives eta(I -> 0) = etaS and eta(I -> inf) = etaS + alpha1");
+    std::vector<double> pointPressures, pointRates;
+    pointwise->add_option("--p", pointPressures, "pressures [Pa], > 0 (comma separated)")->delimiter(',')->required();
+    pointwise->add_option("--gamma-dot", pointRates, "shear rates [1/s], >= 0 (comma separated)")
+        ->delimiter(',')
+        ->required();
+
     CLI11_PARSE(app, argc, argv);
 
     try
@@ -80,6 +94,27 @@ int main(int argc, char** argv)
         {
             wellPosedLaw = wellPosedForm(constants);
             wellPosed = &wellPosedLaw;
+        }
+
+        if (*pointwise)
+        {
+            if (pointPressures.size() != pointRates.size())
+                throw InvalidParameter("--gamma-dot (number of values)", double(pointRates.size()),
+                                       "as many values as --p");
+            std::printf("# etaS = %.12g, etaS + alpha1 = %.12g\n", constants.etaS, constants.etaS + constants.alpha1);
+            std::printf("p,gammaDot,pHat,gammaHat,I,phi,eta\n");
+            for (std::size_t i = 0; i < pointPressures.size(); ++i)
+            {
+                if (!(pointPressures[i] > 0.0)) throw InvalidParameter("--p", pointPressures[i], "> 0");
+                if (!(pointRates[i] >= 0.0)) throw InvalidParameter("--gamma-dot", pointRates[i], ">= 0");
+                const double pHat = dimensionlessPressure(pointPressures[i], material);
+                const double gammaHat = dimensionlessShearRate(pointRates[i], material);
+                const double I = inertialNumber(pointRates[i], pointPressures[i], material);
+                std::printf("%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g\n", pointPressures[i], pointRates[i], pHat,
+                            gammaHat, I, volumeFraction(pHat, gammaHat, constants),
+                            stressRatio(I, gammaHat, constants));
+            }
+            return 0;
         }
 
         layerFlow::Profile profile;
