@@ -48,13 +48,16 @@ GAMMAHAT_PER_RATE = math.sqrt(6 / (math.pi * K))
 
 MODES = {
     "full": dict(
-        phis="0.55,0.56,0.57,0.58,0.59,0.60", rates="1e-4,3e-4,1e-3,3e-3", particles=1000, strain=4,
+        # gammaHat 3e-4..3e-3 covers the chute's bulk (2e-4..1.3e-3); 1e-4 only around phiC, for the
+        # low-rate isochores that fix phiC (and one state below).
+        phis="0.55,0.56,0.57,0.58,0.59,0.60", rates="3e-4,1e-3,3e-3",
+        extraStates=[(0.55, 1e-4), (0.58, 1e-4), (0.59, 1e-4), (0.60, 1e-4)], particles=1000, strain=4,
         transient=1, fit=["--hard-rate-max", "3e-4", "--fix-softness"],
         # (h, theta, run length): the steady DEM chutes of validation/chuteScan (committed in dem/).
         chutes=[(10, 24, 200), (10, 26, 200), (20, 22, 150), (20, 24, 400)], chuteArgs=[],
         shearParticles=1000, shearStrain=4, openfoam=True),
     "quick": dict(
-        phis="0.56,0.57,0.58,0.59,0.60", rates="1e-3,3e-3", particles=500, strain=2, transient=0.5,
+        phis="0.56,0.57,0.58,0.59,0.60", rates="1e-3,3e-3", extraStates=[], particles=500, strain=2, transient=0.5,
         fit=["--hard-rate-max", "1e-3", "--fix-hard-shape", "--fix-softness"],
         chutes=[(10, 26, 60)], chuteArgs=["--steady-window", "10"],
         shearParticles=500, shearStrain=2, openfoam=False),
@@ -128,7 +131,7 @@ def layer_flow(binDir, constants, *arguments):
     """Rows of layerFlowProfile (dicts of floats) and its CPU time; constants: None = paper's."""
     command = [os.path.join(binDir, "layerFlowProfile"), "--d", D, "--rhoS", RHO_S, "--k", K_SI, "--mu", MU]
     if constants:
-        command += ["--set", ",".join(f"{k}={v:.10g}" for k, v in constants.items())]
+        command += ["--set", ",".join(f"{k},{v:.10g}" for k, v in constants.items())]  # name,value pairs
     command += list(arguments)
     before = children_cpu()
     out = subprocess.run([str(c) for c in command], check=True, capture_output=True, text=True).stdout
@@ -186,6 +189,12 @@ def openfoam_chute(work, name, height, theta, gravity, rhoBulk, coeffsFile, endT
         text, n = re.subn(r"^(\s*)mu\s+\$mu;", r'\1#include "granularRheologyCoeffs"', text, flags=re.M)
         assert n == 1
         open(tp, "w").write(text)
+    # The tutorial's pressure reference point is fixed at z = 12 mm (in its air); put it in this case's air.
+    fs = os.path.join(case, "system", "fvSolution")
+    text = open(fs).read()
+    text, n = re.subn(r"pRefPoint\s+\([^)]*\);", f"pRefPoint       (0.0005 0.0005 {height * 1.2:.10g});", text)
+    assert n == 1
+    open(fs, "w").write(text)
     cd = os.path.join(case, "system", "controlDict")
     text = open(cd).read()
     text = re.sub(r"^endTime\s+[^;]*;", f"endTime         {endTime:g};", text, flags=re.M)
@@ -253,7 +262,12 @@ def main():
     progress.begin(steps[0][0])
     sweepCsv = os.path.join(out, "sweep", "results.csv")
     os.makedirs(os.path.dirname(sweepCsv), exist_ok=True)
-    sweepCommand = [os.path.join(b, "granularSweep"), "--mu", MU, "--phi", cfg["phis"], "--shear-rate", cfg["rates"],
+    states = [(float(p), float(r)) for p in cfg["phis"].split(",") for r in cfg["rates"].split(",")]
+    states += cfg["extraStates"]
+    statesCsv = os.path.join(out, "sweep", "states.csv")
+    with open(statesCsv, "w") as f:
+        f.write("mu,phi,gammaHat\n" + "".join(f"{MU:g},{p:g},{r:g}\n" for p, r in states))
+    sweepCommand = [os.path.join(b, "granularSweep"), "--states", statesCsv,
                     "-e", RESTITUTION, "-N", cfg["particles"], "--strain", cfg["strain"],
                     f"--engine-args=--transient,{cfg['transient']}", "--jobs", 1,
                     "--engine", os.path.join(b, "granularShear"), "-o", sweepCsv]
@@ -400,13 +414,13 @@ def main():
 
     results = dict(mode=mode, fitted=fitted, limits=limits, sweepStates=len(sweepRows), sweepWall=sweepWall,
                    chutes=[])
-    import report
-    report.write(report_dir=report, out=out, dem=dem, results=results, cfg=cfg, useOpenFOAM=useOpenFOAM,
+    import report as reportModule
+    reportModule.write(report_dir=report, out=out, dem=dem, results=results, cfg=cfg, useOpenFOAM=useOpenFOAM,
                  units=dict(D=D, RHO_S=RHO_S, G=G, K_SI=K_SI, STRESS_UNIT=STRESS_UNIT, RATE_UNIT=RATE_UNIT,
                             VELOCITY_UNIT=VELOCITY_UNIT, GAMMAHAT_PER_RATE=GAMMAHAT_PER_RATE, K=K))
     print(f"chain: done in {time.time() - progress.start:.0f} s; {report}/results.md", file=sys.stderr)
     if args.tolerance is not None:
-        return report.check(dem, args.tolerance)
+        return reportModule.check(dem, args.tolerance)
     return 0
 
 

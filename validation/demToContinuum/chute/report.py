@@ -68,7 +68,7 @@ def write(report_dir, out, dem, results, cfg, useOpenFOAM, units):
 
     w("## Fitted constants\n")
     w(f"Simple-shear sweep (granularSweep, mu = 0.5, e = 0.88313, Hooke, k_t = 2/7 k_n: the chute's contact "
-      f"law): phi = {cfg['phis']}, gammaHat = {cfg['rates']}, N = {cfg['particles']}, strain {cfg['strain']} "
+      f"law): phi = {cfg['phis']} x gammaHat = {cfg['rates']} and (phi, gammaHat) = {cfg['extraStates']}, N = {cfg['particles']}, strain {cfg['strain']} "
       f"(transient {cfg['transient']}); {results['sweepStates']} states, {results['sweepWall']:.0f} s of engine "
       f"wall time (one at a time). granularFit options: `{' '.join(cfg['fit'])}`.\n")
     w("| constant | fitted |")
