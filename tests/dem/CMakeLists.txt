@@ -59,12 +59,13 @@ endif()
 # The reduced DEM-to-continuum chain (issue 12, part 2): a tiny simple-shear sweep at the
 # chute's contact law, granularFit, one short DEM chute (h = 10, 26 deg, t = 60) and
 # layerFlowProfile with the fitted constants; fails unless the profile is finite, positive and
-# increasing and its surface velocity is within the stated tolerance of the DEM chute's.
+# increasing and its surface velocity is within 25 % of the DEM chute's (measured: -4.4 %;
+# a units or mapping error shifts it by far more).
 if(TARGET granularChute AND TARGET granularSweep AND TARGET granularShear AND TARGET granularFitApp
    AND TARGET layerFlowProfile)
     add_test(NAME demToContinuum.chute.quick
         COMMAND ${PROJECT_SOURCE_DIR}/validation/demToContinuum/chute/run --quick
                 --bin ${GRANULAR_PLATFORMS}/bin --output ${CMAKE_CURRENT_BINARY_DIR}/demToContinuumQuick
-                --tolerance 0.5)
+                --tolerance 0.25)
     set_tests_properties(demToContinuum.chute.quick PROPERTIES TIMEOUT 900)
 endif()
