@@ -35,7 +35,7 @@ int main(int argc, char** argv)
     app.add_option("--rhoS", material.solidDensity, "solid density [kg/m3]")->capture_default_str();
     app.add_option("--k", material.stiffness, "contact stiffness [N/m]")->capture_default_str();
     app.add_option("--mu", mu, "friction coefficient: constants of Tables I, II, in [0, 1]")->capture_default_str();
-    app.add_option("--set", overrides, "override a model constant, e.g. --set phiC=0.58 (entry names of ModelConstants)")
+    app.add_option("--set", overrides, "override a model constant, e.g. --set phiC,0.58 or --set phiC,0.58,etaS,0.38 (entry names of ModelConstants)")
         ->delimiter(',');
     app.add_option("--softness", softness, "include eta_soft (false: hard-particle law)")->capture_default_str();
     std::string form = "wellPosed";

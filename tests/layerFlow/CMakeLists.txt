@@ -2,3 +2,16 @@ include(GoogleTest)
 add_executable(layerFlowTests channelTest.cpp)
 target_link_libraries(layerFlowTests PRIVATE layerFlow GTest::gtest_main)
 gtest_discover_tests(layerFlowTests)
+
+# layerFlowProfile law: the dimensionless groups at p = 100 Pa, gammaDot = 10 1/s (defaults
+# d = 1 mm, rhoS = 2500, k = 7e7), by hand: pHat = p d/k = 1.42857142857e-9,
+# gammaHat = gammaDot d/sqrt(k/(rhoS d)) = 0.01/5291.50262 = 1.88982236505e-6,
+# I = gammaDot d/sqrt(p/rhoS) = 0.01/0.2 = 0.05; the paper's etaS and etaS + alpha1 at mu = 0.5
+# (Table II: 0.382, 0.382 + 0.37).
+if(TARGET layerFlowProfile)
+    add_test(NAME layerFlow.cli.law COMMAND layerFlowProfile law --p 100 --gamma-dot 10)
+    set_tests_properties(layerFlow.cli.law PROPERTIES PASS_REGULAR_EXPRESSION
+        "# etaS = 0.382, etaS \\+ alpha1 = 0.752\n.*\n100,10,1.42857142857e-09,1.88982236505e-06,0.05,")
+    add_test(NAME layerFlow.cli.lawCount COMMAND layerFlowProfile law --p 100,200 --gamma-dot 10)
+    set_tests_properties(layerFlow.cli.lawCount PROPERTIES WILL_FAIL TRUE)
+endif()
