@@ -57,6 +57,15 @@ def write(report_dir, out, dem, results, cfg, useOpenFOAM, units):
     lines = []
     w = lines.append
     w("# DEM to continuum: the chute (issue 12, part 2)\n")
+    import time
+    cpu = "unknown CPU"
+    try:
+        cpu = next(l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    w(f"Report written {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())} on {cpu}, {os.cpu_count()} vCPUs "
+      f"(shared with other jobs; every run one thread, nice 5). CPU times: DEM from the runs' own records, "
+      f"continuum per solver call (OpenFOAM: blockMesh + setFields + interFoam + postProcess).\n")
     w(f"Written by `validation/demToContinuum/chute/run` ({results['mode']} mode). "
       f"Continuum in SI with d = {D:g} m, rhoS = {units['RHO_S']:g} kg/m3, g = {units['G']:g} m/s2, "
       f"k = K m g/d = {units['K_SI']:.4g} N/m (K = {units['K']:g}), rho = rhoS x the DEM's bulk phi, "
