@@ -54,7 +54,8 @@ MODES = {
         extraStates=[(0.55, 1e-4), (0.58, 1e-4), (0.59, 1e-4), (0.60, 1e-4)], particles=1000, strain=4,
         transient=1, fit=["--hard-rate-max", "3e-4", "--fix-softness"],
         # (h, theta, run length): the steady DEM chutes of validation/chuteScan (committed in dem/).
-        chutes=[(10, 24, 200), (10, 26, 200), (20, 22, 150), (20, 24, 400)], chuteArgs=[],
+        # plus two run by this chain (h = 10 at 25 deg, h = 20 at 23 deg; written to OUTPUT/dem, copied to dem/).
+        chutes=[(10, 24, 200), (10, 25, 200), (10, 26, 200), (20, 22, 150), (20, 23, 300), (20, 24, 400)], chuteArgs=[],
         shearParticles=1000, shearStrain=4, openfoam=True),
     "quick": dict(
         phis="0.56,0.57,0.58,0.59,0.60", rates="1e-3,3e-3", extraStates=[], particles=500, strain=2, transient=0.5,
