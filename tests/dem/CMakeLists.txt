@@ -66,6 +66,6 @@ if(TARGET granularChute AND TARGET granularSweep AND TARGET granularShear AND TA
     add_test(NAME demToContinuum.chute.quick
         COMMAND ${PROJECT_SOURCE_DIR}/validation/demToContinuum/chute/run --quick
                 --bin ${GRANULAR_PLATFORMS}/bin --output ${CMAKE_CURRENT_BINARY_DIR}/demToContinuumQuick
-                --tolerance 0.25)
+                --tolerance 0.25 --fresh)
     set_tests_properties(demToContinuum.chute.quick PROPERTIES TIMEOUT 900)
 endif()

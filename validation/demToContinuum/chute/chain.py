@@ -235,6 +235,7 @@ def main():
     parser.add_argument("--output", help="work and result folder (default: output-full or output-quick here)")
     parser.add_argument("--bin", default=os.path.join(root, "platforms", "bin"))
     parser.add_argument("--no-openfoam", action="store_true")
+    parser.add_argument("--fresh", action="store_true", help="delete OUTPUT first (no resume; what ctest does)")
     parser.add_argument("--report-dir", help="where results.md and the PNGs go (default: OUTPUT)")
     parser.add_argument("--tolerance", type=float, default=None,
                         help="quick check: |u_s(fit)/u_s(DEM) - 1| must not exceed this")
@@ -243,6 +244,8 @@ def main():
     cfg = MODES[mode]
     out = os.path.abspath(args.output or os.path.join(here, "output-" + mode))
     report = os.path.abspath(args.report_dir or out)
+    if args.fresh and os.path.isdir(out):
+        shutil.rmtree(out)
     os.makedirs(out, exist_ok=True)
     os.makedirs(report, exist_ok=True)
     useOpenFOAM = cfg["openfoam"] and not args.no_openfoam
@@ -305,7 +308,8 @@ def main():
             if not os.path.exists(base + ".json"):
                 before = children_cpu()
                 run([os.path.join(b, "granularChute"), "--angle", a, "--height", h, "--time", t, "--threads", 1,
-                     "--quiet", "--json", base + ".json", "--profiles", base + "-p.csv"] + cfg["chuteArgs"],
+                     "--quiet", "--json", base + ".json", "--csv", base + ".csv", "--profiles", base + "-p.csv"]
+                    + cfg["chuteArgs"],
                     base + ".log")
                 with open(base + ".time", "w") as f:
                     f.write(f"{children_cpu() - before:.2f} nan\n")
