@@ -142,22 +142,6 @@ def layer_flow(binDir, constants, *arguments):
     return [{k: float(v) for k, v in r.items()} for r in rows], comments, cpu
 
 
-def interpolate(xs, ys, x):
-    if x <= xs[0]:
-        return ys[0]
-    if x >= xs[-1]:
-        return ys[-1]
-    lo, hi = 0, len(xs) - 1
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if xs[mid] <= x:
-            lo = mid
-        else:
-            hi = mid
-    w = (x - xs[lo]) / (xs[hi] - xs[lo])
-    return (1 - w) * ys[lo] + w * ys[hi]
-
-
 def mapped_chute(theta, ratio):
     """Angle and gravity that make layerFlowProfile/OpenFOAM solve eta = tau/p with
     p = sigma_zz/ratio: tan(theta') = ratio tan(theta), g' = g cos(theta)/(ratio cos(theta')).

@@ -19,20 +19,20 @@ def metrics(c, entry, units):
     if "error" in entry:
         return None
     ys = [(row["z"] - c["z0"]) * D for row in c["bulk"]]
-    uc = [_interp(entry["z"], entry["u"], y) / V for y in ys]
+    uc = [interpolate(entry["z"], entry["u"], y) / V for y in ys]
     diff = [a - row["u"] for a, row in zip(uc, c["bulk"])]
     m = dict(surface=entry["surface"] / V, surfaceError=entry["surface"] / V / us - 1,
              L2=math.sqrt(sum(x * x for x in diff) / len(diff)) / us, Linf=max(abs(x) for x in diff) / us,
              cpu=entry.get("cpu", float("nan")))
     if "I" in entry:
-        Ic = [_interp(entry["z"], entry["I"], y) for y in ys]
+        Ic = [interpolate(entry["z"], entry["I"], y) for y in ys]
         m["Ierror"] = statistics.median(a / row["I"] - 1 for a, row in zip(Ic, c["bulk"]))
     if "change" in entry:
         m["change"] = entry["change"]
     return m
 
 
-def _interp(xs, ys, x):
+def interpolate(xs, ys, x):
     if x <= xs[0]:
         return ys[0]
     if x >= xs[-1]:
