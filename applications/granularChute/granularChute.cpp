@@ -272,15 +272,7 @@ int main(int argc, char** argv)
         if (!run.failure.empty()) j["metadata"]["failure"] = run.failure;
         granularShear::writeFileAtomically(jsonPath, j.dump(2) + "\n");
 
-        if (!run.failure.empty()) {
-            std::cerr << "error: " << run.failure << "; " << run.samples.size()
-                      << " samples kept, summary marked incomplete\n";
-            return 1;
-        }
-        if (!run.complete) {
-            std::cerr << "interrupted after " << run.steps << " steps; summary marked incomplete\n";
-            return 130;
-        }
+        if (const int status = granularShear::endedRunStatus(run, "steps")) return status;
         if (!quiet)
             std::cerr << (sum.steady ? "steady from t = " + std::to_string(sum.steadyFrom)
                                      : std::string("no steady state (averaged over the second half)"))

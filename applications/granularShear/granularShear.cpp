@@ -173,15 +173,7 @@ int main(int argc, char** argv)
         if (sum.overlapMean.mean > 0.07)
             std::cerr << "warning: mean overlap delta/d = " << sum.overlapMean.mean
                       << " exceeds the paper's bound 0.07\n";
-        if (!run.failure.empty()) {
-            std::cerr << "error: " << run.failure << "; " << run.samples.size()
-                      << " samples kept, summary marked incomplete\n";
-            return 1;
-        }
-        if (!run.complete) {
-            std::cerr << "interrupted after " << run.steps << " shear steps; summary marked incomplete\n";
-            return 130;
-        }
+        if (const int status = granularShear::endedRunStatus(run, "shear steps")) return status;
         if (!quiet)
             std::cerr << "p = " << sum.pressure.mean << " +- " << sum.pressure.stdError
                       << ", tau = " << sum.shearStress.mean << " +- " << sum.shearStress.stdError

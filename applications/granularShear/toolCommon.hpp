@@ -32,6 +32,24 @@ inline nlohmann::json statistic(const dem::Statistic& s)
     return {{"mean", s.mean}, {"stderr", s.stdError}, {"stddev", s.stdDev}};
 }
 
+// How an ended run leaves the tool: a failure (exit 1) or an interruption
+// (exit 130) said on stderr, with what was kept; 0 when it completed.
+// stepsName names what was counted ("steps", "shear steps").
+template <class Run>
+int endedRunStatus(const Run& run, const char* stepsName)
+{
+    if (!run.failure.empty()) {
+        std::cerr << "error: " << run.failure << "; " << run.samples.size()
+                  << " samples kept, summary marked incomplete\n";
+        return 1;
+    }
+    if (!run.complete) {
+        std::cerr << "interrupted after " << run.steps << " " << stepsName << "; summary marked incomplete\n";
+        return 130;
+    }
+    return 0;
+}
+
 // The contact model's name, the settings' ranges (dem::validate names the
 // option and its range) and the summary path. Prints the error and returns
 // the exit status 2, or 0 when all is well.
