@@ -1,0 +1,77 @@
+"""Helpers shared by the DEM-to-continuum chains (chute/chain.py, silo/silo.py):
+progress with an ETA, commands run at nice 5 with their CPU time, atomic JSON
+writes, and the constants of a granularRheologyCoeffs dictionary."""
+
+import json
+import os
+import re
+import resource
+import subprocess
+import sys
+import time
+
+
+class Progress:
+    """Steps with a rough cost estimate each; ETA = remaining estimate scaled by the
+    measured/estimated ratio of the steps done so far."""
+
+    def __init__(self, steps):
+        self.steps = steps  # list of (name, estimate s)
+        self.start = time.time()
+        self.doneEstimate = 0.0
+        self.doneActual = 0.0
+        self.index = 0
+
+    def begin(self, name):
+        self.t0 = time.time()
+        remaining = sum(e for _, e in self.steps[self.index:])
+        scale = self.doneActual / self.doneEstimate if self.doneEstimate > 1 else 1.0
+        print(f"[{self.index + 1}/{len(self.steps)}] {name}  (elapsed {time.time() - self.start:.0f} s, "
+              f"ETA {remaining * scale:.0f} s)", file=sys.stderr, flush=True)
+
+    def end(self, skipped=False):
+        estimate = self.steps[self.index][1]
+        if not skipped:
+            self.doneEstimate += estimate
+            self.doneActual += time.time() - self.t0
+        self.index += 1
+
+
+def children_cpu():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def run(command, log=None, cwd=None, env=None):
+    """Run a command (nice 5), return its CPU seconds; raise with its log on failure."""
+    before = children_cpu()
+    with open(log or os.devnull, "w") as out:
+        status = subprocess.run(["nice", "-n", "5"] + [str(c) for c in command], stdout=out,
+                                stderr=subprocess.STDOUT, cwd=cwd, env=env).returncode
+    if status != 0:
+        raise RuntimeError(f"{' '.join(map(str, command))} failed with status {status} (log: {log})")
+    return children_cpu() - before
+
+
+def write_json(path, data):
+    with open(path + ".tmp", "w") as f:
+        json.dump(data, f, indent=1)
+    os.replace(path + ".tmp", path)
+
+
+def read_coefficients(path):
+    values = {}
+    with open(path) as f:
+        for line in f:
+            m = re.match(r"^(\w+)\s+([-+0-9.eE]+);", line)
+            if m:
+                values[m.group(1)] = float(m.group(2))
+    return values
+
+
+def openfoam_environment(root):
+    """os.environ plus what the project's etc/bashrc sets (OpenFOAM, GRANULAR_PROJECT_DIR = root)."""
+    env = dict(os.environ, GRANULAR_PROJECT_DIR=root)
+    shell = subprocess.run(["bash", "-c", f". {root}/etc/bashrc >/dev/null 2>&1 && env -0"], env=env,
+                           capture_output=True, check=True).stdout
+    return dict(item.split("=", 1) for item in shell.decode().split("\0") if "=" in item)
