@@ -17,6 +17,7 @@ set(caseTests
     shearCellSoftGrains # soft grains: inferred phi straddles phiC, rate-weakening census
     plugChannel         # body-force channel with a central plug, predictor on (hard case)
     diffusionNumberLimit # the time-step limit by diffusion number: named errors, the limit worked out by hand
+    diffusionCorrectors # corrector count from the diffusion number: named errors, the count worked out by hand and used
     fittedCoefficients  # DEM -> sweep -> fit -> dictionary -> OpenFOAM case (quick)
     powerBlend          # blendExponent 3 in the dictionary: reported, solidFraction the n = 3 inverse
 )

@@ -13,10 +13,10 @@
 #                       bounded, volume kept
 #   columnCollapse      a column of aspect ratio 2 released until it stops:
 #                       runout and height within the published scaling band
-#   siloPredictorOn     the silo tutorial with the predictor on, nuMax = 1 and
-#                       the time step limited by diffusionNumberLimit: rate
-#                       steady within 5 % over 0.2-0.4 s and within 5 % of
-#                       the same silo with the predictor off
+#   siloPredictorOn     the silo tutorial (nuMax = 10) with the predictor on
+#                       and the pressure correctors set by diffusionCorrectors
+#                       (defaults): rate steady within 5 % over 0.2-0.4 s and
+#                       within 5 % of the same silo with the predictor off
 . "$(dirname "$0")/caseTestFunctions.sh"
 work=$1
 name=$2
@@ -55,18 +55,17 @@ columnCollapse)
     steps log.interFoam
     ;;
 siloPredictorOn)
-    # nuMax = 1: the limited step scales as dx^2/nuMax, and W moves by 0.24 %
-    # between nuMax = 10 and 1 (tutorials/silo/beverloo.md).
+    # With 3 correctors the predictor blows up here (diffusion numbers up to
+    # ~1600 in the static grains); diffusionCorrectors sets 3 to ~70.
     for mode in off on; do
         copyCase "$project/tutorials/silo" "$work/$mode"
         (
             cd "$work/$mode"
-            foamDictionary -entry nuMax -set 1 constant/caseParameters > /dev/null
             foamDictionary -entry endTime -set 0.41 system/controlDict > /dev/null
             if [ $mode = on ]; then
                 foamDictionary -entry PIMPLE/momentumPredictor -set yes system/fvSolution > /dev/null
-                foamDictionary -entry functions/diffusionLimit -set \
-                    '{ type diffusionNumberLimit; libs ("libgranularRheologyFoam.so"); nu nu1; maxDiffusionNumber 4; }' \
+                foamDictionary -entry functions/correctors -set \
+                    '{ type diffusionCorrectors; libs ("libgranularRheologyFoam.so"); nu nu1; }' \
                     system/controlDict > /dev/null
             fi
             ./Allrun --window 0.2 0.4 --table ../rates.txt

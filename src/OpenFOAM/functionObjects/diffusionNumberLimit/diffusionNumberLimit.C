@@ -1,4 +1,5 @@
 #include "diffusionNumberLimit.H"
+#include "diffusionNumber.H"
 #include "volFields.H"
 #include "surfaceFields.H"
 #include "addToRunTimeSelectionTable.H"
@@ -12,55 +13,6 @@ namespace functionObjects
     defineTypeNameAndDebug(diffusionNumberLimit, 0);
     addToRunTimeSelectionTable(functionObject, diffusionNumberLimit, dictionary);
 }
-}
-
-
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-const Foam::volScalarField& Foam::functionObjects::diffusionNumberLimit::viscosity() const
-{
-    const volScalarField* nuPtr = mesh_.findObject<volScalarField>(nuName_);
-    if (!nuPtr)
-    {
-        FatalErrorInFunction
-            << "diffusionNumberLimit " << name() << ": no viscosity field '"
-            << nuName_ << "' (entry 'nu'); registered volScalarFields: "
-            << mesh_.sortedNames<volScalarField>() << exit(FatalError);
-    }
-    return *nuPtr;
-}
-
-
-Foam::scalar Foam::functionObjects::diffusionNumberLimit::maxDiffusionRate() const
-{
-    const volScalarField& nuField = viscosity();
-    const scalarField& nu = nuField.primitiveField();
-    const labelUList& owner = mesh_.owner();
-    const labelUList& neighbour = mesh_.neighbour();
-    const scalarField& deltaCoeffs = mesh_.deltaCoeffs().primitiveField();
-
-    scalar rate = 0;
-    forAll(owner, facei)
-    {
-        const scalar nuFace = max(nu[owner[facei]], nu[neighbour[facei]]);
-        rate = max(rate, nuFace*sqr(deltaCoeffs[facei]));
-    }
-    // Faces between processors count once from each side: as internal faces.
-    const volScalarField::Boundary& nuBf = nuField.boundaryField();
-    forAll(nuBf, patchi)
-    {
-        if (nuBf[patchi].coupled())
-        {
-            const scalarField nuNbr(nuBf[patchi].patchNeighbourField());
-            const scalarField nuOwn(nuBf[patchi].patchInternalField());
-            const scalarField& dc = mesh_.deltaCoeffs().boundaryField()[patchi];
-            forAll(dc, i)
-            {
-                rate = max(rate, max(nuOwn[i], nuNbr[i])*sqr(dc[i]));
-            }
-        }
-    }
-    return returnReduce(rate, maxOp<scalar>());
 }
 
 
@@ -83,6 +35,13 @@ Foam::functionObjects::diffusionNumberLimit::diffusionNumberLimit
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::volScalarField&
+Foam::functionObjects::diffusionNumberLimit::viscosity() const
+{
+    return diffusionNumber::viscosity(mesh_, nuName_, typeName, name());
+}
+
 
 bool Foam::functionObjects::diffusionNumberLimit::read(const dictionary& dict)
 {
@@ -112,7 +71,7 @@ bool Foam::functionObjects::diffusionNumberLimit::adjustTimeStep()
     {
         return true;  // before the solver has built its transport models (checked in execute)
     }
-    const scalar rate = maxDiffusionRate();
+    const scalar rate = diffusionNumber::maxRate(mesh_, viscosity());
     if (rate > 0)
     {
         const scalar deltaTMax = maxDiffusionNumber_/rate;

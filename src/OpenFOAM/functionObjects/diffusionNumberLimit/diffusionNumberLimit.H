@@ -77,9 +77,6 @@ class diffusionNumberLimit
         //- The viscosity field; a fatal error naming the entry if absent
         const volScalarField& viscosity() const;
 
-        //- Largest nu_f*deltaCoeff_f^2 over the internal faces [1/s]
-        scalar maxDiffusionRate() const;
-
 
 public:
 
