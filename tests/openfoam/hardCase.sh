@@ -56,7 +56,7 @@ columnCollapse)
     ;;
 siloPredictorOn)
     # With 3 correctors the predictor blows up here (diffusion numbers up to
-    # ~1600 in the static grains); diffusionCorrectors sets 3 to ~70.
+    # ~1600 in the static grains); diffusionCorrectors sets 3 to 67.
     for mode in off on; do
         copyCase "$project/tutorials/silo" "$work/$mode"
         (
