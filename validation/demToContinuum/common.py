@@ -6,6 +6,7 @@ import json
 import os
 import re
 import resource
+import shutil
 import subprocess
 import sys
 import time
@@ -75,3 +76,14 @@ def openfoam_environment(root):
     shell = subprocess.run(["bash", "-c", f". {root}/etc/bashrc >/dev/null 2>&1 && env -0"], env=env,
                            capture_output=True, check=True).stdout
     return dict(item.split("=", 1) for item in shell.decode().split("\0") if "=" in item)
+
+
+def fresh_case(case, source, ignore=None):
+    """The summary.json of a finished case (resume), or None after copying `source` to `case` afresh."""
+    done = os.path.join(case, "summary.json")
+    if os.path.exists(done):
+        return json.load(open(done))
+    if os.path.exists(case):
+        shutil.rmtree(case)
+    shutil.copytree(source, case, ignore=ignore)
+    return None

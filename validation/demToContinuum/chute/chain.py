@@ -32,7 +32,7 @@ import time
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.abspath(os.path.join(here, "..", "..", ".."))
 sys.path.insert(0, os.path.dirname(here))
-from common import Progress, children_cpu, openfoam_environment, read_coefficients, run, write_json  # noqa: E402
+from common import Progress, children_cpu, fresh_case, openfoam_environment, read_coefficients, run, write_json  # noqa: E402
 
 # The chute's contact parameters (granularChute defaults = Silbert et al. 2001).
 K = 2e5
@@ -98,11 +98,9 @@ def openfoam_chute(work, name, height, theta, gravity, rhoBulk, coeffsFile, endT
     """The tutorial's case at these parameters; returns (z [m], u [m/s], surface u, change, CPU s)."""
     case = os.path.join(work, name)
     done = os.path.join(case, "summary.json")
-    if os.path.exists(done):
-        return json.load(open(done))
-    if os.path.exists(case):
-        shutil.rmtree(case)
-    shutil.copytree(os.path.join(root, "tutorials", "chute"), case)
+    summary = fresh_case(case, os.path.join(root, "tutorials", "chute"))
+    if summary:
+        return summary
     params = os.path.join(case, "constant", "caseParameters")
     text = open(params).read()
     for key, value in dict(d=D, rhoS=RHO_S, k=K_SI, mu=MU, rhoBulk=rhoBulk, angle=theta, height=height,

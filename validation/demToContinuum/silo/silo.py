@@ -37,7 +37,7 @@ import sys
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.abspath(os.path.join(here, "..", "..", ".."))
 sys.path.insert(0, os.path.dirname(here))
-from common import Progress, openfoam_environment, run, write_json  # noqa: E402
+from common import Progress, fresh_case, openfoam_environment, run, write_json  # noqa: E402
 
 sys.path.insert(0, os.path.join(root, "tutorials", "tools"))
 import foamCase  # noqa: E402
@@ -79,12 +79,10 @@ def continuum_silo(work, D, width, rhoBulk, coeffsFile, args, env):
     name = f"D{D:g}-{'fit' if coeffsFile else 'paper'}-dx{args.dx:g}"
     case = os.path.join(work, name)
     done = os.path.join(case, "summary.json")
-    if os.path.exists(done):
-        return json.load(open(done))
-    if os.path.exists(case):
-        shutil.rmtree(case)
-    shutil.copytree(os.path.join(root, "tutorials", "silo"), case,
-                    ignore=shutil.ignore_patterns("beverloo*", "convergence*", "*.png", "*.md"))
+    summary = fresh_case(case, os.path.join(root, "tutorials", "silo"),
+                         ignore=shutil.ignore_patterns("beverloo*", "convergence*", "*.png", "*.md"))
+    if summary:
+        return summary
     dx = args.dx * D_SI
     fill = args.fill_ratio * width * D_SI
     set_entries(os.path.join(case, "constant", "caseParameters"), dict(
