@@ -3,6 +3,7 @@
 // granularShear). A thin shell: options, progress, output files.
 #include "chuteRun.hpp"
 #include "gitVersion.hpp"
+#include "gravityTool.hpp"
 #include "lammpsData.hpp"
 #include "outputFiles.hpp"
 #include "progress.hpp"
@@ -28,37 +29,6 @@ using granularShear::secondsSince;
 using granularShear::checkSettings;
 using granularShear::statistic;
 using granularShear::stopRequested;
-
-// Time series, written as it runs (to <path>.tmp, renamed at the end).
-class SeriesCsv {
-public:
-    explicit SeriesCsv(const std::string& path) : path_(path)
-    {
-        if (path_.empty()) return;
-        out_.open(path_ + ".tmp");
-        if (!out_) throw std::runtime_error("cannot write " + path_ + ".tmp");
-        out_.precision(10);
-        out_ << "time,kinetic_energy,rotational_energy,flux,top,Z\n";
-    }
-    void write(const dem::ChuteSample& s)
-    {
-        if (path_.empty()) return;
-        out_ << s.time << ',' << s.kineticEnergy << ',' << s.rotationalEnergy << ',' << s.flux << ',' << s.top
-             << ',' << s.coordination << '\n';
-    }
-    void commit()
-    {
-        if (path_.empty()) return;
-        out_.close();
-        if (!out_) throw std::runtime_error("error writing " + path_ + ".tmp");
-        if (std::rename((path_ + ".tmp").c_str(), path_.c_str()) != 0)
-            throw std::runtime_error("cannot rename " + path_ + ".tmp to " + path_);
-    }
-
-private:
-    std::string path_;
-    std::ofstream out_;
-};
 
 std::string profilesCsv(const dem::ChuteSummary& sum)
 {
@@ -107,22 +77,7 @@ int main(int argc, char** argv)
         ->capture_default_str();
     app.add_option("--length", s.length, "box length along the flow in d, >= 4 (d + skin)")->capture_default_str();
     app.add_option("--width", s.width, "box width across the flow in d, >= 4 (d + skin)")->capture_default_str();
-    app.add_option("--mu", s.mu, "Coulomb friction coefficient, >= 0")->capture_default_str();
-    app.add_option("--restitution,-e", s.restitution,
-                   "normal restitution e (sets gamma_n); default: Silbert's gamma_n = 50 sqrt(g/d) at "
-                   "K = 2e5, (0, 1]")
-        ->capture_default_str();
-    app.add_option("--contact", contact, "contact law: hooke (linear spring-dashpot) or hertz")
-        ->capture_default_str();
-    app.add_option("--stiffness", s.stiffness, "K = k_n d/(m g), >= 10")->capture_default_str();
-    app.add_option("--kt-ratio", s.ktRatio, "k_t / k_n, > 0")->capture_default_str();
-    app.add_option("--gammat-ratio", s.gammaTRatio, "gamma_t / gamma_n, >= 0")->capture_default_str();
-    app.add_option("--dt-fraction", s.dtFraction, "time step dt = t_c / this, >= 5")->capture_default_str();
-    app.add_option("--dt", s.dt, "explicit time step in sqrt(d/g) (overrides --dt-fraction), 0 = off")
-        ->capture_default_str();
-    app.add_option("--skin", s.skin, "Verlet skin in diameters, (0, 1]")->capture_default_str();
-    app.add_option("--threads,-t", s.threads, "worker threads (OpenMP), [1, 256]")->capture_default_str();
-    app.add_option("--seed", s.seed, "random seed of the base and the initial layer")->capture_default_str();
+    granularShear::addGravityContactOptions(app, s, contact);
     app.add_option("--time", s.time, "run length in sqrt(d/g), > 0")->capture_default_str();
     app.add_option("--sample-every", s.sampleEvery, "steps between samples, >= 1")->capture_default_str();
     app.add_option("--bin-width", s.binWidth, "depth bins in d, [0.1, height]")->capture_default_str();
@@ -171,14 +126,16 @@ int main(int argc, char** argv)
         const dem::ChuteUnits units = dem::chuteUnits(s.stiffness, sim.particles.diameter, 1.0);
         const double prepareSeconds = secondsSince(wallStart);
 
-        SeriesCsv csv(csvPath);
+        granularShear::StreamingCsv csv(csvPath, "time,kinetic_energy,rotational_energy,flux,top,Z");
         dem::ChuteObserver observer;
         observer.stop = &stopRequested;
         const auto runStart = Clock::now();
         const std::uint64_t steps0 = sim.steps;
         double lastEnergy = 0.0;
         observer.onSample = [&](const dem::ChuteSample& sample) {
-            csv.write(sample);
+            if (csv.enabled())
+                csv.row() << sample.time << ',' << sample.kineticEnergy << ',' << sample.rotationalEnergy << ','
+                          << sample.flux << ',' << sample.top << ',' << sample.coordination << '\n';
             lastEnergy = sample.kineticEnergy;
         };
         observer.onProgress = [&](double t) {
@@ -197,30 +154,21 @@ int main(int argc, char** argv)
         const dem::ChuteSummary sum = dem::summarizeChute(run, s, sim);
         if (!profilesPath.empty()) granularShear::writeFileAtomically(profilesPath, profilesCsv(sum));
 
-        const double tc = dem::collisionTime(sim.contact.kn, sim.contact.gammaN, sim.contact.meff);
         const double area = sim.box.length.x * sim.box.length.y;
         nlohmann::json j;
-        j["input"] = {{"angle", s.angle},
-                      {"height", s.height},
-                      {"length", s.length},
-                      {"width", s.width},
-                      {"mu", s.mu},
-                      {"restitution", s.restitution},
-                      {"contact", dem::contactModelName(s.model)},
-                      {"stiffness", s.stiffness},
-                      {"kt_ratio", s.ktRatio},
-                      {"gammat_ratio", s.gammaTRatio},
-                      {"dt_fraction", s.dtFraction},
-                      {"skin", s.skin},
-                      {"threads", sim.threads},
-                      {"time", s.time},
-                      {"sample_every", s.sampleEvery},
-                      {"bin_width", s.binWidth},
-                      {"steady_window", s.steadyWindow},
-                      {"steady_tolerance", s.steadyTolerance},
-                      {"blocks", s.blocks},
-                      {"base", dem::chuteBaseName(s.base)},
-                      {"base_depth", s.baseDepth}};
+        j["input"] = granularShear::gravityContactInput(s, sim.threads);
+        j["input"].update({{"angle", s.angle},
+                           {"height", s.height},
+                           {"length", s.length},
+                           {"width", s.width},
+                           {"time", s.time},
+                           {"sample_every", s.sampleEvery},
+                           {"bin_width", s.binWidth},
+                           {"steady_window", s.steadyWindow},
+                           {"steady_tolerance", s.steadyTolerance},
+                           {"blocks", s.blocks},
+                           {"base", dem::chuteBaseName(s.base)},
+                           {"base_depth", s.baseDepth}});
         j["units"] = "m = d = g = 1 (m the particle mass): lengths d, times sqrt(d/g), velocities sqrt(g d), "
                      "stresses m g/d^2, energies m g d; engine units d = rho_s = k_n = 1 give "
                      "g = 6/(pi K), so p d/k_n = p[m g/d^2] / K; sigma positive in compression, "
@@ -244,14 +192,8 @@ int main(int argc, char** argv)
                         {"surface_z", sum.surface},
                         {"surface_velocity", sum.surfaceVelocity},
                         {"tan_theta", std::tan(s.angle * 3.14159265358979323846 / 180.0)}};
-        j["metadata"] = {{"seed", s.seed},
-                         {"dt", sim.dt / units.time},
-                         {"dt_engine", sim.dt},
-                         {"collision_time", tc / units.time},
-                         {"gamma_n", sim.contact.gammaN * units.time},
-                         {"gamma_n_engine", sim.contact.gammaN},
-                         {"g_engine", units.g},
-                         {"box", {sim.box.length.x, sim.box.length.y, sim.box.length.z}},
+        j["metadata"] = granularShear::gravityMetadata(sim, units, s.seed);
+        j["metadata"].update({
                          {"base_particles", sim.particles.frozen},
                          {"base_area_fraction", s.base == dem::ChuteBase::monolayer
                                                     ? nlohmann::json(sim.particles.frozen * 3.14159265358979323846 / 4.0 / area)
@@ -268,7 +210,7 @@ int main(int argc, char** argv)
                          {"particle_steps_per_s",
                           runSeconds > 0 ? run.steps * static_cast<double>(sim.particles.size()) / runSeconds : 0.0},
                          {"version", std::string(DEM_VERSION) + "+" + DEM_GIT_HASH},
-                         {"complete", run.complete}};
+                         {"complete", run.complete}});
         if (!run.failure.empty()) j["metadata"]["failure"] = run.failure;
         granularShear::writeFileAtomically(jsonPath, j.dump(2) + "\n");
 

@@ -12,6 +12,7 @@ add_library(dem STATIC
     shearRun.cpp
     depthProfiles.cpp
     chuteRun.cpp
+    siloRun.cpp
     lammpsData.cpp
 )
 target_include_directories(dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

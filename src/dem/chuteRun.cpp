@@ -52,16 +52,9 @@ ChuteBase parseChuteBase(const std::string& name)
 
 const char* chuteBaseName(ChuteBase base) { return base == ChuteBase::monolayer ? "monolayer" : "packing"; }
 
-void validate(const ChuteSettings& s)
+void validateContact(const GravityContact& s)
 {
     const auto require = requireSetting;
-    require(s.angle >= 0.0 && s.angle < 90.0, "angle", "in [0, 90) degrees", s.angle);
-    require(s.height >= 1.0 && s.height <= 1000.0, "height", "in [1, 1000] diameters", s.height);
-    const double minSide = 4.0 * (1.0 + s.skin);
-    require(s.length >= minSide && s.length <= 1e4, "length",
-            "in [4 (d + skin), 1e4] = [" + std::to_string(minSide) + ", 1e4] diameters", s.length);
-    require(s.width >= minSide && s.width <= 1e4, "width",
-            "in [4 (d + skin), 1e4] = [" + std::to_string(minSide) + ", 1e4] diameters", s.width);
     require(s.mu >= 0.0 && std::isfinite(s.mu), "mu", ">= 0", s.mu);
     require(s.restitution > 0.0 && s.restitution <= 1.0, "restitution", "in (0, 1]", s.restitution);
     require(s.stiffness >= 10.0 && std::isfinite(s.stiffness), "stiffness", ">= 10 (m g/d)", s.stiffness);
@@ -76,6 +69,34 @@ void validate(const ChuteSettings& s)
     }
     require(s.skin > 0.0 && s.skin <= 1.0, "skin", "in (0, 1]", s.skin);
     require(s.threads >= 1 && s.threads <= 256, "threads", "in [1, 256]", s.threads);
+}
+
+Simulation gravitySimulation(const GravityContact& s)
+{
+    Simulation sim;
+    sim.particles.setMaterial(1.0, 1.0);
+    const double d = sim.particles.diameter;
+    sim.contact = contactParameters(s.model, s.mu, s.restitution, s.ktRatio, s.gammaTRatio);
+    const ChuteUnits units = chuteUnits(s.stiffness, d, 1.0);
+    sim.dt = s.dt > 0.0 ? s.dt * units.time : collisionTime(sim.contact.kn, sim.contact.gammaN, sim.contact.meff) / s.dtFraction;
+    setSkin(sim.list, d, s.skin);
+    keepContactForces(sim.list);
+    sim.box.shearRate = 0.0;
+    sim.box.offset = 0.0;
+    return sim;
+}
+
+void validate(const ChuteSettings& s)
+{
+    const auto require = requireSetting;
+    require(s.angle >= 0.0 && s.angle < 90.0, "angle", "in [0, 90) degrees", s.angle);
+    require(s.height >= 1.0 && s.height <= 1000.0, "height", "in [1, 1000] diameters", s.height);
+    const double minSide = 4.0 * (1.0 + s.skin);
+    require(s.length >= minSide && s.length <= 1e4, "length",
+            "in [4 (d + skin), 1e4] = [" + std::to_string(minSide) + ", 1e4] diameters", s.length);
+    require(s.width >= minSide && s.width <= 1e4, "width",
+            "in [4 (d + skin), 1e4] = [" + std::to_string(minSide) + ", 1e4] diameters", s.width);
+    validateContact(s);
     require(s.time > 0.0 && std::isfinite(s.time), "time", "> 0 (sqrt(d/g))", s.time);
     require(s.sampleEvery >= 1, "sample-every", ">= 1", s.sampleEvery);
     require(s.binWidth >= 0.1 && s.binWidth <= s.height, "bin-width", "in [0.1, height] diameters", s.binWidth);
@@ -95,16 +116,17 @@ std::size_t mobileParticles(const ChuteSettings& s)
     return static_cast<std::size_t>(std::llround(phiNominal * s.length * s.width * s.height / (pi / 6.0)));
 }
 
-std::vector<Vec3> roughBase(double lx, double ly, double diameter, std::uint64_t seed)
+std::vector<Vec3> randomMonolayer(double lx, double ly, double diameter, Random& rng,
+                                  const std::function<bool(double, double)>& allowed,
+                                  const std::vector<Vec3>& fixed)
 {
-    std::vector<Vec3> base;
-    Random rng(seed ^ 0x6261736531ULL); // not the stream of the mobile spheres
-    const double d2 = diameter * diameter, z = 0.5 * diameter;
+    std::vector<Vec3> all = fixed; // centres placed so far
+    const double d2 = diameter * diameter;
     // Random sequential adsorption until attempts stop succeeding...
     const std::size_t attempts = static_cast<std::size_t>(50.0 * lx * ly / d2) + 1000;
     for (std::size_t a = 0; a < attempts; ++a) {
-        const Vec3 r{rng.uniform() * lx, rng.uniform() * ly, z};
-        if (farFromAll(base, r, lx, ly, d2)) base.push_back(r);
+        const Vec3 r{rng.uniform() * lx, rng.uniform() * ly, 0.0};
+        if (allowed(r.x, r.y) && farFromAll(all, r, lx, ly, d2)) all.push_back(r);
     }
     // ... then every grid point still >= 0.9 d from all centres gets a sphere
     // (which may overlap its neighbours by up to 0.1 d). Afterwards every
@@ -116,9 +138,17 @@ std::vector<Vec3> roughBase(double lx, double ly, double diameter, std::uint64_t
     const int ny = static_cast<int>(std::ceil(ly / (holeGrid * diameter)));
     for (int i = 0; i < nx; ++i)
         for (int j = 0; j < ny; ++j) {
-            const Vec3 r{(i + 0.5) * lx / nx, (j + 0.5) * ly / ny, z};
-            if (farFromAll(base, r, lx, ly, reach2)) base.push_back(r);
+            const Vec3 r{(i + 0.5) * lx / nx, (j + 0.5) * ly / ny, 0.0};
+            if (allowed(r.x, r.y) && farFromAll(all, r, lx, ly, reach2)) all.push_back(r);
         }
+    return std::vector<Vec3>(all.begin() + static_cast<std::ptrdiff_t>(fixed.size()), all.end());
+}
+
+std::vector<Vec3> roughBase(double lx, double ly, double diameter, std::uint64_t seed)
+{
+    Random rng(seed ^ 0x6261736531ULL); // not the stream of the mobile spheres
+    std::vector<Vec3> base = randomMonolayer(lx, ly, diameter, rng, [](double, double) { return true; });
+    for (Vec3& b : base) b.z = 0.5 * diameter;
     return base;
 }
 
@@ -248,14 +278,9 @@ Simulation prepareChute(const ChuteSettings& s)
 
 Simulation chuteOnBase(const ChuteSettings& s, const std::vector<Vec3>& base, std::size_t mobile, double angle)
 {
-    Simulation sim;
-    sim.particles.setMaterial(1.0, 1.0);
+    Simulation sim = gravitySimulation(s);
     const double d = sim.particles.diameter;
-    sim.contact = contactParameters(s.model, s.mu, s.restitution, s.ktRatio, s.gammaTRatio);
     const ChuteUnits units = chuteUnits(s.stiffness, d, 1.0);
-    sim.dt = s.dt > 0.0 ? s.dt * units.time : collisionTime(sim.contact.kn, sim.contact.gammaN, sim.contact.meff) / s.dtFraction;
-    setSkin(sim.list, d, s.skin);
-    keepContactForces(sim.list);
 
     // A random gas at phi = 0.3 in a slab from just clear of a sphere sitting
     // on the highest base sphere: at rest, with no order to inherit.
@@ -265,8 +290,6 @@ Simulation chuteOnBase(const ChuteSettings& s, const std::vector<Vec3>& base, st
     const double slab = static_cast<double>(mobile) * (pi * d * d * d / 6.0) / (s.length * s.width * phiInitial);
     const double top = z0 + slab + 0.5 * d;
     sim.box.length = {s.length, s.width, std::max(2.0 * top, top + 10.0 * d)};
-    sim.box.shearRate = 0.0;
-    sim.box.offset = 0.0;
 
     sim.particles.resize(base.size() + mobile);
     sim.particles.frozen = static_cast<std::uint32_t>(base.size());
@@ -280,23 +303,28 @@ Simulation chuteOnBase(const ChuteSettings& s, const std::vector<Vec3>& base, st
     return sim;
 }
 
-void checkOpenTop(const Simulation& sim)
+void checkClearOfZFaces(const Simulation& sim, double bottom, const std::string& below, const std::string& advice)
 {
     const Particles& p = sim.particles;
     const double limit = sim.box.length.z - sim.list.cutoff;
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (p.isFrozen(i)) continue;
         const double z = p.position[i].z;
-        if (z > limit || z < 0.0) {
+        if (z > limit || z < bottom) {
             std::ostringstream msg;
             msg << "mobile particle " << p.id[i] << " at z = " << z << " d is "
-                << (z < 0.0 ? "below the base (z < 0)" : "within the cutoff of the top face")
-                << " of the box (Lz = " << sim.box.length.z << " d, cutoff " << sim.list.cutoff
-                << " d): it would interact with the base across the periodic z face; the open top needs "
-                   "Lz >= max(2 h, h + 10 d) above the layer (particles ejected or the run has blown up)";
+                << (z < bottom ? "below " + below : std::string("within the cutoff of the top face"))
+                << " of the box (Lz = " << sim.box.length.z << " d, cutoff " << sim.list.cutoff << " d): " << advice;
             throw std::runtime_error(msg.str());
         }
     }
+}
+
+void checkOpenTop(const Simulation& sim)
+{
+    checkClearOfZFaces(sim, 0.0, "the base (z < 0)",
+                       "it would interact with the base across the periodic z face; the open top needs "
+                       "Lz >= max(2 h, h + 10 d) above the layer (particles ejected or the run has blown up)");
 }
 
 ChuteSample makeChuteSample(const Simulation& sim, const ContactSums& sums, const ChuteUnits& units,

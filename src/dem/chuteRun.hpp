@@ -30,6 +30,7 @@
 #include "contactLaw.hpp"
 #include "depthProfiles.hpp"
 #include "measurements.hpp"
+#include "packing.hpp"
 #include "simulation.hpp"
 
 #include <atomic>
@@ -50,11 +51,9 @@ enum class ChuteBase { monolayer, packing };
 ChuteBase parseChuteBase(const std::string& name); // throws std::invalid_argument
 const char* chuteBaseName(ChuteBase base);
 
-struct ChuteSettings {
-    double angle = 24.0;            // degrees between gravity and the base normal
-    double height = 10.0;           // nominal layer thickness h (diameters): 0.6 L W h / (pi/6) mobile spheres
-    double length = 10.0;           // box along the flow, Lx (diameters)
-    double width = 10.0;            // box across the flow, Ly (diameters)
+// The contact law and numerics of the gravity-driven modes (chute, silo),
+// in chute units: Silbert et al.'s defaults.
+struct GravityContact {
     double mu = 0.5;
     double restitution = silbertRestitution();
     ContactModel model = ContactModel::hooke;
@@ -66,6 +65,23 @@ struct ChuteSettings {
     double skin = 0.3;
     int threads = 1;
     std::uint64_t seed = 1;
+};
+
+// Throws std::invalid_argument naming the option and its range (the
+// contact, time step, skin and threads options of granularChute and
+// granularSilo).
+void validateContact(const GravityContact& s);
+
+// An empty state with the contact's material (d = rho_s = 1), contact
+// parameters, time step and neighbour-list skin (contact forces kept for
+// the profiles).
+Simulation gravitySimulation(const GravityContact& s);
+
+struct ChuteSettings : GravityContact {
+    double angle = 24.0;            // degrees between gravity and the base normal
+    double height = 10.0;           // nominal layer thickness h (diameters): 0.6 L W h / (pi/6) mobile spheres
+    double length = 10.0;           // box along the flow, Lx (diameters)
+    double width = 10.0;            // box across the flow, Ly (diameters)
     double time = 100.0;            // run length, sqrt(d/g)
     int sampleEvery = 200;          // steps between samples
     double binWidth = 1.0;          // depth bins (diameters)
@@ -86,6 +102,15 @@ std::size_t mobileParticles(const ChuteSettings& s);
 // The frozen base (random monolayer, see above) of a box Lx x Ly: centres
 // at z = d/2.
 std::vector<Vec3> roughBase(double lx, double ly, double diameter, std::uint64_t seed);
+
+// The algorithm of roughBase on the part of the periodic plane [0, lx) x
+// [0, ly) where allowed(x, y) holds (centres at z = 0, planar coordinates
+// in x and y): random sequential adsorption among the `fixed` centres
+// already placed (which are not returned), then every point of the 0.05 d
+// grid in the allowed part still >= 0.9 d from all centres gets one.
+std::vector<Vec3> randomMonolayer(double lx, double ly, double diameter, Random& rng,
+                                  const std::function<bool(double, double)>& allowed,
+                                  const std::vector<Vec3>& fixed = {});
 
 // The packing base (after Silbert et al. 2001, whose base is a slice of a
 // random packing): 0.6 Lx Ly (depth + 2 d)/(pi d^3/6) spheres are poured
@@ -125,6 +150,11 @@ Simulation chuteOnBase(const ChuteSettings& s, const std::vector<Vec3>& base, st
 // Throws std::runtime_error when a mobile particle is within the cutoff of
 // the top face or below the bottom face (the open top, see above).
 void checkOpenTop(const Simulation& sim);
+
+// The same test with the bottom limit at `bottom` (engine z): the message
+// names the sphere, its z and the face ("below <below>" or "within the
+// cutoff of the top face"); `advice` ends it.
+void checkClearOfZFaces(const Simulation& sim, double bottom, const std::string& below, const std::string& advice);
 
 // One time-series sample (chute units).
 struct ChuteSample {

@@ -9,7 +9,17 @@
 
 namespace dem {
 
+// How the file lays the state out. By default the box is [0, L) and every
+// atom has type 1 (granularShear, granularChute). `origin` shifts positions
+// and box bounds (a silo writes its floor top at z = 0); with
+// `frozenType2` the frozen particles (Particles::frozen) get atom type 2 and
+// the file declares two types.
+struct LammpsDataLayout {
+    Vec3 origin{0, 0, 0};
+    bool frozenType2 = false;
+};
+
 void writeLammpsData(const std::string& path, const Particles& particles, const LeesEdwardsBox& box,
-                     double density);
+                     double density, const LammpsDataLayout& layout = {});
 
 } // namespace dem

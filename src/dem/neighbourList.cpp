@@ -207,7 +207,12 @@ void beginRebuild(Particles& particles, NeighbourList& list, LeesEdwardsBox& box
     for (std::size_t i = 0; i < n; ++i) wrapIntoBox(box, particles.position[i], particles.velocity[i]);
     const CellGrid g = makeGrid(box, list.cutoff);
     list.grid = g;
-    list.usedCells = g.n[0] >= 4 && g.n[1] >= 4 && g.n[2] >= 4;
+    // Three cells across x and y are enough: the stencil's cells are then
+    // distinct (across a z face, where four x cells are scanned, two may be
+    // one cell seen through images a box length apart, of which at most one
+    // is within the cutoff since L >= 3 cells >= 3 cutoffs). z keeps four
+    // (the partner bands of threads reach two layers up).
+    list.usedCells = g.n[0] >= 3 && g.n[1] >= 3 && g.n[2] >= 4;
 
     // Sort by cell with a stable counting sort (deterministic order).
     list.order.resize(n);

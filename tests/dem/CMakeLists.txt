@@ -8,6 +8,7 @@ add_executable(demTests
     measurementsTest.cpp
     shearRunTest.cpp
     chuteTest.cpp
+    siloTest.cpp
 )
 target_link_libraries(demTests PRIVATE dem GTest::gtest_main)
 include(GoogleTest)

@@ -80,6 +80,42 @@ TEST(NeighbourList, CellSearchFindsExactlyThePairsWithinCutoff)
     }
 }
 
+TEST(NeighbourList, ThreeCellsAcrossXOrYFindExactlyThePairsWithinCutoff)
+{
+    // A thin slab (a silo of depth 4 d: three cells across y) and a box
+    // three cells across x with a Lees-Edwards offset (four x cells are
+    // scanned across the z face, one of them twice through two images).
+    struct Case {
+        Vec3 length;
+        double offset;
+    };
+    for (const Case c : {Case{{12.0, 4.0, 9.0}, 0.0}, Case{{4.2, 9.0, 9.0}, 1.7}, Case{{4.2, 4.0, 9.0}, 3.9}}) {
+        Particles p;
+        p.setMaterial(1.0, 1.0);
+        p.resize(static_cast<std::size_t>(c.length.x * c.length.y * c.length.z * 0.8));
+        Random rng(17);
+        for (Vec3& r : p.position)
+            r = {rng.uniform() * c.length.x, rng.uniform() * c.length.y, rng.uniform() * c.length.z};
+        LeesEdwardsBox box;
+        box.length = c.length;
+        box.shearRate = 0.01;
+        box.offset = c.offset;
+        NeighbourList list;
+        setSkin(list, 1.0, 0.3);
+        rebuildNeighbourList(p, list, box);
+        ASSERT_TRUE(list.usedCells);
+        std::set<IdPair> expected;
+        for (std::size_t i = 0; i < p.size(); ++i)
+            for (std::size_t j = i + 1; j < p.size(); ++j) {
+                int image;
+                if (norm2(separation(box, p.position[i], p.position[j], image)) < 1.3 * 1.3)
+                    expected.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
+            }
+        EXPECT_EQ(listedPairs(p, list), expected) << c.length.x << " x " << c.length.y;
+        EXPECT_EQ(list.partner.size(), expected.size()) << "no duplicates";
+    }
+}
+
 TEST(NeighbourList, PartnerBandsHoldEveryPartnerOutsideTheRange)
 {
     // A thread adds forces on the partners of its owners and another thread
