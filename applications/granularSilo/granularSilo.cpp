@@ -175,7 +175,8 @@ int main(int argc, char** argv)
             "beverloo = W / (rho_b sqrt(g) D^1.5), rho_b = m phi_bulk / (pi d^3/6), phi_bulk = solid volume of the "
             "mobile centres in the window |x| <= W/4, z in [H/3, 2H/3] over its volume, averaged over the same "
             "intervals. Profiles: 1 d bins in x across the inner width, slab |z| < 1 d (sphere slices in z, "
-            "centres binned in x), phi and mass-weighted v_z";
+            "centres binned in x), phi and mass-weighted v_z; W_orifice_profile = -rho_s sum_k phi_k v_z,k (1 d bins), "
+            "the mass flux through the slab averaged over it (a check on W)";
         j["steady_criterion"] = "the mean rates of the first and second halves of the averaged part (blocks/2 "
                                 "blocks each) differ by at most max(steady_tolerance W, 3 sqrt(se1^2 + se2^2)), "
                                 "with at least `blocks` intervals in each half";
@@ -191,6 +192,7 @@ int main(int argc, char** argv)
                         {"phi_bulk", sum.phiBulk},
                         {"rho_bulk", sum.rhoBulk},
                         {"beverloo", {{"mean", sum.beverloo}, {"stderr", sum.beverlooError}}},
+                        {"W_orifice_profile", {{"mean", sum.orificeFlux.mean}, {"stderr", sum.orificeFlux.stdError}}},
                         {"mobile_conserved", run.samples.empty() || run.samples.back().mobile == mobile}};
         const double tc = dem::collisionTime(sim.contact.kn, sim.contact.gammaN, sim.contact.meff);
         j["lammps"] = {

@@ -18,7 +18,7 @@ constexpr double phiInitial = 0.3;     // the gas the fill starts from
 constexpr double jitter = 0.1;         // normal jitter of the walls' inner layers and the floor's top (d)
 constexpr double lowerLayer = 1.4;     // depth of the floor's lower layer centres below its top (d)
 constexpr double belowDrain = 5.0;     // box bottom below the drain (d), at least
-constexpr double fallSpan = 3.0;       // re-insertion intervals the room below the drain allows for
+constexpr double fallSpan = 20.0;      // re-insertion intervals the room below the drain allows for
 constexpr double aboveTop = 6.0;       // box top above the insertion slab and the gas (d)
 constexpr double gasClearance = 0.6;   // gas centres from the walls' mean surfaces (d)
 constexpr double gasFloor = 0.7;       // gas starts this far above the floor top (d)
@@ -156,9 +156,11 @@ SiloGeometry siloGeometry(const SiloSettings& s)
     g.innerLeft = 1.5;
     g.innerRight = g.innerLeft + s.width;
     g.centre = 0.5 * (g.innerLeft + g.innerRight);
-    // Below the drain: at least 5 d, and room for the longest fall within
-    // three re-insertion intervals tau (a sphere whose re-insertion failed
-    // twice; from rest at the highest start, the top of
+    // Below the drain: at least 5 d, and room for the longest fall within 20
+    // re-insertion intervals tau (a sphere whose re-insertion failed 19
+    // times: where the insertion slab is crowded, phi ~ 0.3 at high rates,
+    // a try succeeds with probability ~1e-2 (Carnahan-Starling), 100 tries
+    // with ~0.6; from rest at the highest start, the top of
     // the insertion slab or of the initial gas, z_top: the speed at the drain
     // is <= sqrt(2 g (z_top + fall))), plus the cutoff.
     const ContactParameters c = contactParameters(s.model, s.mu, s.restitution, s.ktRatio, s.gammaTRatio);
@@ -519,7 +521,16 @@ SiloSummary summarizeSilo(const SiloResult& run, const SiloSettings& s, const Si
         double bulk = 0.0;
         profiles(sumsOfBlock, phiB[k], vzB[k], bulk);
     }
+    const double rhoS = sim.particles.mass / (pi / 6.0) / units.mass; // m / d^3
+    const auto flux = [&](const std::vector<double>& phi, const std::vector<double>& vz) {
+        double sum = 0.0;
+        for (std::size_t k = 0; k < b.count; ++k) sum -= rhoS * phi[k] * vz[k] * b.width;
+        return sum;
+    };
     std::vector<double> values(nBlocks);
+    for (std::size_t k = 0; k < nBlocks; ++k) values[k] = flux(phiB[k], vzB[k]);
+    out.orificeFlux.mean = flux(out.phi, out.vz);
+    out.orificeFlux.stdError = nBlocks >= 2 ? standardError(values) : 0.0;
     for (std::size_t c = 0; c < b.count; ++c) {
         for (std::size_t k = 0; k < nBlocks; ++k) values[k] = phiB[k][c];
         out.phiError[c] = standardError(values);

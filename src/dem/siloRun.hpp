@@ -32,11 +32,13 @@
 // - Plug: the same two layers in the strip (|x| < D/2 + d/2, around the
 //   edge rows): frozen while the fill settles, deleted at the opening.
 // - Box height: the floor top is at engine z = fall + b, b = max(5 d, the
-//   longest fall in three re-insertion intervals tau (a sphere whose
-//   re-insertion failed twice), v T + g T^2/2 with T = 3 tau and
+//   longest fall in 20 re-insertion intervals tau (a sphere whose
+//   re-insertion failed 19 times: at high rates the insertion slab holds
+//   phi ~ 0.3 of falling spheres, where a random point is 1 d clear of all
+//   of them with probability ~1e-2), v T + g T^2/2 with T = 20 tau and
 //   v = sqrt(2 g (z_top + fall)), z_top the highest start (the initial
-//   gas's top or the insertion slab's), plus d + skin + 1 d) (6.9 d at
-//   the defaults), the box top 6 d above z_top.
+//   gas's top or the insertion slab's), plus d + skin + 1 d) (34 d at the
+//   defaults), the box top 6 d above z_top.
 //
 // Preparation: N = round(0.6 W Ly H / (pi d^3/6)) mobile spheres (H =
 // --fill: the height of the fill at phi = 0.6) start as a random gas at
@@ -206,6 +208,9 @@ struct SiloSummary {
     double phiBulk = 0.0;         // solid fraction of the bulk window
     double rhoBulk = 0.0;         // m phi_bulk / (pi d^3 / 6)
     double beverloo = 0.0, beverlooError = 0.0; // W / (rho_b sqrt(g) D^3/2)
+    // The same mass rate from the orifice profiles: -rho_s sum_k phi_k v_z,k (bin width),
+    // the flux through the slab |z| < 1 d averaged over it, with block errors.
+    Statistic orificeFlux;
     std::vector<double> phi, phiError, vz, vzError; // orifice profiles (chute units)
 };
 

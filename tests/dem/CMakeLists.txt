@@ -52,9 +52,43 @@ if(TARGET granularChute)
         PASS_REGULAR_EXPRESSION "--base must be one of monolayer, packing \\(got 'rough'\\)")
     foreach(signal INT TERM)
         add_test(NAME dem.chute.cli.interrupted.${signal}
-            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interruptChute.sh $<TARGET_FILE:granularChute> ${signal})
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interruptGravityTool.sh $<TARGET_FILE:granularChute> ${signal} flow
+                    samples --height 4 --length 6 --width 6 --stiffness 2000 --time 100000 --steady-window 10)
         set_tests_properties(dem.chute.cli.interrupted.${signal} PROPERTIES TIMEOUT 120)
     endforeach()
+endif()
+
+# granularSilo: named range errors (message and exit status; "." stands for the brackets,
+# which CMake lists cannot hold), interrupted runs keep what they measured, and a reduced silo
+# (dem.silo.quick, ~1 min) discharges steadily.
+if(TARGET granularSilo)
+    foreach(case "orifice;2;--orifice must be > 2 d and < width - 4 d"
+                 "orifice;47;--orifice must be > 2 d and < width - 4 d = 46"
+                 "depth;3;--depth must be in .3 .d . skin., 1e3. = .3.9"
+                 "width;5;--width must be in .10, 1e4. diameters"
+                 "fill;2;--fill must be in .5, 1e4. diameters"
+                 "blocks;3;--blocks must be even and >= 2")
+        list(GET case 0 option)
+        list(GET case 1 value)
+        list(GET case 2 message)
+        add_test(NAME dem.silo.cli.rejects.${option}.${value} COMMAND granularSilo --${option} ${value} --quiet)
+        set_tests_properties(dem.silo.cli.rejects.${option}.${value} PROPERTIES PASS_REGULAR_EXPRESSION "${message}")
+        add_test(NAME dem.silo.cli.rejects.${option}.${value}.status COMMAND granularSilo --${option} ${value} --quiet)
+        set_tests_properties(dem.silo.cli.rejects.${option}.${value}.status PROPERTIES WILL_FAIL TRUE)
+    endforeach()
+    add_test(NAME dem.silo.cli.rejectsContact COMMAND granularSilo --contact jkr --quiet)
+    set_tests_properties(dem.silo.cli.rejectsContact PROPERTIES
+        PASS_REGULAR_EXPRESSION "--contact must be one of hooke, hertz")
+    foreach(signal INT TERM)
+        add_test(NAME dem.silo.cli.interrupted.${signal}
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interruptGravityTool.sh $<TARGET_FILE:granularSilo> ${signal} discharge
+                    intervals --width 12 --fill 8 --orifice 6 --stiffness 2000 --settle-time 1 --time 100000
+                    --transient 0 --reinsert-every 100)
+        set_tests_properties(dem.silo.cli.interrupted.${signal} PROPERTIES TIMEOUT 120)
+    endforeach()
+    add_test(NAME dem.silo.quick
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/siloQuick.sh $<TARGET_FILE:granularSilo> ${CMAKE_CURRENT_BINARY_DIR}/siloQuick)
+    set_tests_properties(dem.silo.quick PROPERTIES TIMEOUT 300)
 endif()
 
 # The reduced DEM-to-continuum chain (issue 12, part 2): a tiny simple-shear sweep at the
