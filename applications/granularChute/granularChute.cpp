@@ -139,8 +139,7 @@ int main(int argc, char** argv)
             lastEnergy = sample.kineticEnergy;
         };
         observer.onProgress = [&](double t) {
-            const double rate = static_cast<double>(sim.steps - steps0) *
-                                static_cast<double>(sim.particles.size()) / secondsSince(runStart);
+            const double rate = granularShear::particleStepRate(sim, sim.steps - steps0, secondsSince(runStart));
             char extra[128];
             std::snprintf(extra, sizeof extra, "t %.4g/%.4g  KE %.3g  %.3g particle-steps/s", t, s.time,
                           lastEnergy, rate);
@@ -200,17 +199,10 @@ int main(int argc, char** argv)
                                                     : nlohmann::json(nullptr)},
                          {"base_top", baseTop},
                          {"base_roughness", dem::baseRoughness(base, s.length, s.width, 1.0)},
-                         {"mobile_particles", sim.particles.size() - sim.particles.frozen},
-                         {"steps", sim.steps},
-                         {"run_steps", run.steps},
-                         {"neighbour_builds", sim.list.builds},
-                         {"wall_time_s", secondsSince(wallStart)},
-                         {"prepare_time_s", prepareSeconds},
-                         {"run_time_s", runSeconds},
-                         {"particle_steps_per_s",
-                          runSeconds > 0 ? run.steps * static_cast<double>(sim.particles.size()) / runSeconds : 0.0},
-                         {"version", std::string(DEM_VERSION) + "+" + DEM_GIT_HASH},
-                         {"complete", run.complete}});
+                         {"mobile_particles", sim.particles.size() - sim.particles.frozen}});
+        j["metadata"].update(granularShear::runMetadata(
+            sim, {run.steps, secondsSince(wallStart), prepareSeconds, runSeconds, run.complete,
+                  std::string(DEM_VERSION) + "+" + DEM_GIT_HASH}));
         if (!run.failure.empty()) j["metadata"]["failure"] = run.failure;
         granularShear::writeFileAtomically(jsonPath, j.dump(2) + "\n");
 

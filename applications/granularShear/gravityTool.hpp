@@ -67,6 +67,33 @@ inline nlohmann::json gravityMetadata(const dem::Simulation& sim, const dem::Chu
             {"box", {sim.box.length.x, sim.box.length.y, sim.box.length.z}}};
 }
 
+// Particle-steps per second of `steps` steps of all of sim's particles.
+inline double particleStepRate(const dem::Simulation& sim, std::uint64_t steps, double seconds)
+{
+    return seconds > 0.0 ? static_cast<double>(steps) * static_cast<double>(sim.particles.size()) / seconds : 0.0;
+}
+
+// Steps, times, speed, version and completion of a run (JSON "metadata").
+struct RunCost {
+    std::uint64_t runSteps = 0;
+    double wallSeconds = 0.0, prepareSeconds = 0.0, runSeconds = 0.0;
+    bool complete = false;
+    std::string version;
+};
+
+inline nlohmann::json runMetadata(const dem::Simulation& sim, const RunCost& c)
+{
+    return {{"steps", sim.steps},
+            {"run_steps", c.runSteps},
+            {"neighbour_builds", sim.list.builds},
+            {"wall_time_s", c.wallSeconds},
+            {"prepare_time_s", c.prepareSeconds},
+            {"run_time_s", c.runSeconds},
+            {"particle_steps_per_s", particleStepRate(sim, c.runSteps, c.runSeconds)},
+            {"version", c.version},
+            {"complete", c.complete}};
+}
+
 // A CSV written as the run goes, to <path>.tmp, renamed by commit() (an
 // empty path disables it).
 class StreamingCsv {

@@ -133,8 +133,7 @@ int main(int argc, char** argv)
             lastRemoved = x.removed;
         };
         observer.onProgress = [&](double t) {
-            const double rate = static_cast<double>(sim.steps - steps0) *
-                                static_cast<double>(sim.particles.size()) / secondsSince(runStart);
+            const double rate = granularShear::particleStepRate(sim, sim.steps - steps0, secondsSince(runStart));
             char extra[160];
             std::snprintf(extra, sizeof extra, "t %.4g/%.4g  removed %llu  W(0..t) %.4g  %.3g particle-steps/s", t,
                           s.time, static_cast<unsigned long long>(lastRemoved), lastRate, rate);
@@ -234,19 +233,11 @@ int main(int argc, char** argv)
                               {"settle_kinetic_energy", settle.kineticEnergy},
                               {"settled", settle.settled},
                               {"settle_steps", settle.steps},
-                              {"steps", sim.steps},
-                              {"run_steps", run.steps},
-                              {"neighbour_builds", sim.list.builds},
-                              {"wall_time_s", secondsSince(wallStart)},
                               {"cpu_time_s", cpuSeconds},
-                              {"prepare_time_s", prepareSeconds},
-                              {"settle_time_s", settleSeconds},
-                              {"run_time_s", runSeconds},
-                              {"particle_steps_per_s",
-                               runSeconds > 0 ? run.steps * static_cast<double>(sim.particles.size()) / runSeconds
-                                              : 0.0},
-                              {"version", std::string(DEM_VERSION) + "+" + DEM_GIT_HASH},
-                              {"complete", run.complete}});
+                              {"settle_time_s", settleSeconds}});
+        j["metadata"].update(granularShear::runMetadata(
+            sim, {run.steps, secondsSince(wallStart), prepareSeconds, runSeconds, run.complete,
+                  std::string(DEM_VERSION) + "+" + DEM_GIT_HASH}));
         if (!run.failure.empty()) j["metadata"]["failure"] = run.failure;
         granularShear::writeFileAtomically(jsonPath, j.dump(2) + "\n");
 
