@@ -129,8 +129,7 @@ int main(int argc, char** argv)
         granularShear::StreamingCsv csv(csvPath, "time,kinetic_energy,rotational_energy,flux,top,Z");
         dem::ChuteObserver observer;
         observer.stop = &stopRequested;
-        const auto runStart = Clock::now();
-        const std::uint64_t steps0 = sim.steps;
+        const granularShear::RunClock runClock(sim);
         double lastEnergy = 0.0;
         observer.onSample = [&](const dem::ChuteSample& sample) {
             if (csv.enabled())
@@ -139,7 +138,7 @@ int main(int argc, char** argv)
             lastEnergy = sample.kineticEnergy;
         };
         observer.onProgress = [&](double t) {
-            const double rate = granularShear::particleStepRate(sim, sim.steps - steps0, secondsSince(runStart));
+            const double rate = runClock.rate(sim);
             char extra[128];
             std::snprintf(extra, sizeof extra, "t %.4g/%.4g  KE %.3g  %.3g particle-steps/s", t, s.time,
                           lastEnergy, rate);
@@ -147,7 +146,7 @@ int main(int argc, char** argv)
         };
         const dem::ChuteResult run = dem::runChute(sim, s, observer);
         progress.done();
-        const double runSeconds = secondsSince(runStart);
+        const double runSeconds = runClock.seconds();
         csv.commit();
 
         const dem::ChuteSummary sum = dem::summarizeChute(run, s, sim);

@@ -4,6 +4,7 @@
 // step and contact constants in both unit systems, and a CSV written as the
 // run goes.
 #include "chuteRun.hpp"
+#include "progress.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -72,6 +73,15 @@ inline double particleStepRate(const dem::Simulation& sim, std::uint64_t steps, 
 {
     return seconds > 0.0 ? static_cast<double>(steps) * static_cast<double>(sim.particles.size()) / seconds : 0.0;
 }
+
+// Wall time and steps since the start of a run's measured phase.
+struct RunClock {
+    Clock::time_point start = Clock::now();
+    std::uint64_t steps0 = 0;
+    explicit RunClock(const dem::Simulation& sim) : steps0(sim.steps) {}
+    double seconds() const { return secondsSince(start); }
+    double rate(const dem::Simulation& sim) const { return particleStepRate(sim, sim.steps - steps0, seconds()); }
+};
 
 // Steps, times, speed, version and completion of a run (JSON "metadata").
 struct RunCost {

@@ -121,8 +121,7 @@ int main(int argc, char** argv)
         granularShear::StreamingCsv csv(csvPath, "time,removed,rate,kinetic_energy,mobile,above_floor,failed");
         dem::SiloObserver observer;
         observer.stop = &stopRequested;
-        const auto runStart = Clock::now();
-        const std::uint64_t steps0 = sim.steps;
+        const granularShear::RunClock runClock(sim);
         double lastRate = 0.0;
         std::uint64_t lastRemoved = 0;
         observer.onSample = [&](const dem::SiloSample& x) {
@@ -133,7 +132,7 @@ int main(int argc, char** argv)
             lastRemoved = x.removed;
         };
         observer.onProgress = [&](double t) {
-            const double rate = granularShear::particleStepRate(sim, sim.steps - steps0, secondsSince(runStart));
+            const double rate = runClock.rate(sim);
             char extra[160];
             std::snprintf(extra, sizeof extra, "t %.4g/%.4g  removed %llu  W(0..t) %.4g  %.3g particle-steps/s", t,
                           s.time, static_cast<unsigned long long>(lastRemoved), lastRate, rate);
@@ -143,7 +142,7 @@ int main(int argc, char** argv)
         const dem::SiloResult run =
             settle.stopped ? dem::SiloResult{} : dem::runSilo(sim, s, g, reinsertion, observer);
         progress.done();
-        const double runSeconds = secondsSince(runStart);
+        const double runSeconds = runClock.seconds();
         csv.commit();
 
         const dem::SiloSummary sum = dem::summarizeSilo(run, s, g, sim);

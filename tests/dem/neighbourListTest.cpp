@@ -25,6 +25,20 @@ std::set<IdPair> listedPairs(const Particles& p, const NeighbourList& list)
     return pairs;
 }
 
+// The list holds every pair within the cutoff (1.3, minimum image) once and no other.
+void expectExactlyThePairsWithinCutoff(const Particles& p, const NeighbourList& list, const LeesEdwardsBox& box)
+{
+    std::set<IdPair> expected;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        for (std::size_t j = i + 1; j < p.size(); ++j) {
+            int image;
+            if (norm2(separation(box, p.position[i], p.position[j], image)) < 1.3 * 1.3)
+                expected.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
+        }
+    EXPECT_EQ(listedPairs(p, list), expected);
+    EXPECT_EQ(list.partner.size(), expected.size()) << "no duplicates";
+}
+
 // An antisymmetric marker H(a, b) = -H(b, a), like the spring u_ij.
 Vec3 marker(std::uint32_t a, std::uint32_t b)
 {
@@ -68,15 +82,8 @@ TEST(NeighbourList, CellSearchFindsExactlyThePairsWithinCutoff)
     for (double offset : {0.0, 2.7, 8.95}) {
         auto [p, box, list] = listedRandomBox(700, 9.0, 11, offset, 0.01);
         ASSERT_TRUE(list.usedCells);
-        std::set<IdPair> expected;
-        for (std::size_t i = 0; i < p.size(); ++i)
-            for (std::size_t j = i + 1; j < p.size(); ++j) {
-                int image;
-                if (norm2(separation(box, p.position[i], p.position[j], image)) < 1.3 * 1.3)
-                    expected.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
-            }
-        EXPECT_EQ(listedPairs(p, list), expected) << "offset " << offset;
-        EXPECT_EQ(list.partner.size(), expected.size()) << "no duplicates";
+        SCOPED_TRACE("offset " + std::to_string(offset));
+        expectExactlyThePairsWithinCutoff(p, list, box);
     }
 }
 
@@ -104,15 +111,8 @@ TEST(NeighbourList, ThreeCellsAcrossXOrYFindExactlyThePairsWithinCutoff)
         setSkin(list, 1.0, 0.3);
         rebuildNeighbourList(p, list, box);
         ASSERT_TRUE(list.usedCells);
-        std::set<IdPair> expected;
-        for (std::size_t i = 0; i < p.size(); ++i)
-            for (std::size_t j = i + 1; j < p.size(); ++j) {
-                int image;
-                if (norm2(separation(box, p.position[i], p.position[j], image)) < 1.3 * 1.3)
-                    expected.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
-            }
-        EXPECT_EQ(listedPairs(p, list), expected) << c.length.x << " x " << c.length.y;
-        EXPECT_EQ(list.partner.size(), expected.size()) << "no duplicates";
+        SCOPED_TRACE(std::to_string(c.length.x) + " x " + std::to_string(c.length.y));
+        expectExactlyThePairsWithinCutoff(p, list, box);
     }
 }
 
