@@ -8,8 +8,11 @@ Beverloo law W = C rho_b sqrt(g) (D - k d)^(3/2) by weighted least squares
 (Gauss-Newton on W itself, weights 1/stderr^2 from the block errors, each run
 with its own measured rho_b; m = d = g = 1). Standard errors of C and k from
 the covariance (J^T W J)^-1, also scaled by sqrt(chi^2/dof) when that exceeds
-1. Writes DIR/fit.json, DIR/table.md and DIR/WofD.png.
+1. Writes DIR/fit.json, DIR/table.md, DIR/WofD.png and DIR/profiles.png (the
+orifice profiles).
 """
+import bisect
+import csv
 import glob
 import json
 import math
@@ -41,6 +44,9 @@ def load(folder):
             "version": m["version"], "complete": m["complete"],
             "wall_rough": m["wall_roughness"], "floor_rough": m["floor_roughness"],
         })
+        rows = list(csv.DictReader(open(path.replace(".json", ".csv"))))
+        runs[-1]["failed"] = sum(int(row["failed"]) for row in rows)
+        runs[-1]["failed_intervals"] = sum(int(row["failed"]) > 0 for row in rows)
     runs.sort(key=lambda x: x["D"])
     return runs
 
@@ -90,16 +96,17 @@ def main():
     json.dump({"runs": runs, "fit": fit}, open(os.path.join(folder, "fit.json"), "w"), indent=2)
 
     rows = ["| D (d) | N mobile | steady | averaged t | removed | W ± SE | W halves | W from orifice profiles "
-            "| φ_bulk | W/(ρ_b √g D^1.5) | fit W | residual/SE | CPU s | wall s | particle-steps/s |",
-            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+            "| φ_bulk | W/(ρ_b √g D^1.5) | fit W | residual/SE | failed re-insertions (intervals) | CPU s | wall s "
+            "| particle-steps/s |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for n, r in enumerate(runs):
         fw = "%.2f" % fit["model"][n] if fit else "–"
         fr = "%+.1f" % fit["residual_over_stderr"][n] if fit else "–"
         rows.append("| %g | %d | %s | %.0f–%.0f | %d | %.2f ± %.2f | %.2f / %.2f | %.2f ± %.2f | %.3f | %.3f ± %.3f "
-                    "| %s | %s | %.0f | %.0f | %.2g |"
+                    "| %s | %s | %d (%d) | %.0f | %.0f | %.2g |"
                     % (r["D"], r["mobile"], "yes" if r["steady"] else "no", r["from"], r["to"], r["removed"],
                        r["W"], r["se"], r["W1"], r["W2"], r["Wp"], r["Wp_se"], r["phi"], r["bev"], r["bev_se"],
-                       fw, fr, r["cpu"], r["wall"], r["rate"]))
+                       fw, fr, r["failed"], r["failed_intervals"], r["cpu"], r["wall"], r["rate"]))
     text = "\n".join(rows) + "\n"
     if fit:
         text += ("\nBeverloo fit W = C ρ_b √g (D − k d)^1.5 (weighted by 1/SE², %d runs): C = %.4f ± %.4f, "
@@ -108,6 +115,23 @@ def main():
                  % (len(runs), fit["C"], fit["C_stderr"], fit["k"], fit["k_stderr"],
                     math.sqrt(max(1.0, fit["chi2"] / fit["dof"])) if fit["dof"] > 0 else 1.0,
                     fit["C_stderr_scaled"], fit["k_stderr_scaled"], fit["correlation"], fit["chi2"], fit["dof"]))
+    # The rate in windows of 5 sqrt(d/g) from the time series (cumulative counts).
+    text += "\nW in windows of 5 sqrt(d/g) after the opening (from the cumulative count of the time series):\n\n"
+    edges = None
+    for r in runs:
+        t, n = [], []
+        for row in csv.DictReader(open(os.path.join(folder, r["file"].replace(".json", ".csv")))):
+            t.append(float(row["time"]))
+            n.append(int(row["removed"]))
+        windows = []
+        for a in np.arange(0.0, t[-1] - 1e-9, 5.0):
+            i, j = bisect.bisect_left(t, a), bisect.bisect_left(t, a + 5.0) - 1
+            windows.append((a, (n[j] - n[i]) / ((t[j] - t[i]) * r["depth"]) if j > i else float("nan")))
+        if edges is None:
+            edges = [a for a, _ in windows]
+            text += "| D | " + " | ".join("%g–%g" % (a, a + 5) for a in edges) + " |\n"
+            text += "|---|" + "---|" * len(edges) + "\n"
+        text += "| %g | " % r["D"] + " | ".join("%.1f" % w for _, w in windows) + " |\n"
     open(os.path.join(folder, "table.md"), "w").write(text)
     print(text)
 
@@ -143,6 +167,26 @@ def main():
                  (r0["width"], r0["depth"], r0["fill"]), fontsize=10)
     fig.tight_layout()
     fig.savefig(os.path.join(folder, "WofD.png"), dpi=110)
+
+    # Orifice profiles (slab |z| < 1 d around the floor top).
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+    for n, r in enumerate(runs):
+        rows = list(csv.DictReader(open(os.path.join(folder, r["file"].replace(".json", "-profiles.csv")))))
+        x = np.array([float(q["x"]) for q in rows])
+        keep = np.abs(x) < r["D"] / 2 + 6
+        for a, field in ((ax[0], "vz"), (ax[1], "phi")):
+            y = np.array([float(q[field]) for q in rows])
+            e = np.array([float(q[field + "_stderr"]) for q in rows])
+            a.errorbar(x[keep] / r["D"], y[keep], yerr=e[keep], fmt="o-", ms=3, capsize=2, label="D = %g d" % r["D"])
+    ax[0].set_ylabel("mass-weighted v$_z$ (√(g d)), slab |z| < 1 d")
+    ax[1].set_ylabel("φ, slab |z| < 1 d")
+    for a in ax:
+        a.set_xlabel("x / D (orifice edges at ±0.5)")
+        a.axvline(-0.5, color="0.7", lw=0.8)
+        a.axvline(0.5, color="0.7", lw=0.8)
+        a.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "profiles.png"), dpi=110)
 
 
 if __name__ == "__main__":
