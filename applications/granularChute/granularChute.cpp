@@ -199,13 +199,9 @@ int main(int argc, char** argv)
                          {"base_top", baseTop},
                          {"base_roughness", dem::baseRoughness(base, s.length, s.width, 1.0)},
                          {"mobile_particles", sim.particles.size() - sim.particles.frozen}});
-        j["metadata"].update(granularShear::runMetadata(
-            sim, {run.steps, secondsSince(wallStart), prepareSeconds, runSeconds, run.complete,
-                  std::string(DEM_VERSION) + "+" + DEM_GIT_HASH}));
-        if (!run.failure.empty()) j["metadata"]["failure"] = run.failure;
-        granularShear::writeFileAtomically(jsonPath, j.dump(2) + "\n");
-
-        if (const int status = granularShear::endedRunStatus(run, "steps")) return status;
+        const granularShear::RunCost cost{0, secondsSince(wallStart), prepareSeconds, runSeconds, false,
+                                          std::string(DEM_VERSION) + "+" + DEM_GIT_HASH};
+        if (const int status = granularShear::writeSummary(j, sim, run, cost, jsonPath)) return status;
         if (!quiet)
             std::cerr << (sum.steady ? "steady from t = " + std::to_string(sum.steadyFrom)
                                      : std::string("no steady state (averaged over the second half)"))

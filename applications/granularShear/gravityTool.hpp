@@ -4,7 +4,9 @@
 // step and contact constants in both unit systems, and a CSV written as the
 // run goes.
 #include "chuteRun.hpp"
+#include "outputFiles.hpp"
 #include "progress.hpp"
+#include "toolCommon.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -102,6 +104,19 @@ inline nlohmann::json runMetadata(const dem::Simulation& sim, const RunCost& c)
             {"particle_steps_per_s", particleStepRate(sim, c.runSteps, c.runSeconds)},
             {"version", c.version},
             {"complete", c.complete}};
+}
+
+// Adds the run's metadata (and its failure, if any) to the summary, writes
+// it atomically and returns how the tool leaves (endedRunStatus: 0, 1 or 130).
+template <class Run>
+int writeSummary(nlohmann::json& j, const dem::Simulation& sim, const Run& run, RunCost cost, const std::string& path)
+{
+    cost.runSteps = run.steps;
+    cost.complete = run.complete;
+    j["metadata"].update(runMetadata(sim, cost));
+    if (!run.failure.empty()) j["metadata"]["failure"] = run.failure;
+    writeFileAtomically(path, j.dump(2) + "\n");
+    return endedRunStatus(run, "steps");
 }
 
 // A CSV written as the run goes, to <path>.tmp, renamed by commit() (an

@@ -234,13 +234,9 @@ int main(int argc, char** argv)
                               {"settle_steps", settle.steps},
                               {"cpu_time_s", cpuSeconds},
                               {"settle_time_s", settleSeconds}});
-        j["metadata"].update(granularShear::runMetadata(
-            sim, {run.steps, secondsSince(wallStart), prepareSeconds, runSeconds, run.complete,
-                  std::string(DEM_VERSION) + "+" + DEM_GIT_HASH}));
-        if (!run.failure.empty()) j["metadata"]["failure"] = run.failure;
-        granularShear::writeFileAtomically(jsonPath, j.dump(2) + "\n");
-
-        if (const int status = granularShear::endedRunStatus(run, "steps")) return status;
+        const granularShear::RunCost cost{0, secondsSince(wallStart), prepareSeconds, runSeconds, false,
+                                          std::string(DEM_VERSION) + "+" + DEM_GIT_HASH};
+        if (const int status = granularShear::writeSummary(j, sim, run, cost, jsonPath)) return status;
         if (!quiet)
             std::cerr << (sum.steady ? "steady" : "NOT steady") << " over t = " << sum.from << ".." << sum.to
                       << ": W = " << sum.rate.mean << " +- " << sum.rate.stdError << " m g^1/2 d^-3/2, phi_bulk = "
