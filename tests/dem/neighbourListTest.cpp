@@ -25,6 +25,20 @@ std::set<IdPair> listedPairs(const Particles& p, const NeighbourList& list)
     return pairs;
 }
 
+// The list holds every pair within the cutoff (1.3, minimum image) once and no other.
+void expectExactlyThePairsWithinCutoff(const Particles& p, const NeighbourList& list, const LeesEdwardsBox& box)
+{
+    std::set<IdPair> expected;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        for (std::size_t j = i + 1; j < p.size(); ++j) {
+            int image;
+            if (norm2(separation(box, p.position[i], p.position[j], image)) < 1.3 * 1.3)
+                expected.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
+        }
+    EXPECT_EQ(listedPairs(p, list), expected);
+    EXPECT_EQ(list.partner.size(), expected.size()) << "no duplicates";
+}
+
 // An antisymmetric marker H(a, b) = -H(b, a), like the spring u_ij.
 Vec3 marker(std::uint32_t a, std::uint32_t b)
 {
@@ -68,15 +82,37 @@ TEST(NeighbourList, CellSearchFindsExactlyThePairsWithinCutoff)
     for (double offset : {0.0, 2.7, 8.95}) {
         auto [p, box, list] = listedRandomBox(700, 9.0, 11, offset, 0.01);
         ASSERT_TRUE(list.usedCells);
-        std::set<IdPair> expected;
-        for (std::size_t i = 0; i < p.size(); ++i)
-            for (std::size_t j = i + 1; j < p.size(); ++j) {
-                int image;
-                if (norm2(separation(box, p.position[i], p.position[j], image)) < 1.3 * 1.3)
-                    expected.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
-            }
-        EXPECT_EQ(listedPairs(p, list), expected) << "offset " << offset;
-        EXPECT_EQ(list.partner.size(), expected.size()) << "no duplicates";
+        SCOPED_TRACE("offset " + std::to_string(offset));
+        expectExactlyThePairsWithinCutoff(p, list, box);
+    }
+}
+
+TEST(NeighbourList, ThreeCellsAcrossXOrYFindExactlyThePairsWithinCutoff)
+{
+    // A thin slab (a silo of depth 4 d: three cells across y) and a box
+    // three cells across x with a Lees-Edwards offset (four x cells are
+    // scanned across the z face, one of them twice through two images).
+    struct Case {
+        Vec3 length;
+        double offset;
+    };
+    for (const Case c : {Case{{12.0, 4.0, 9.0}, 0.0}, Case{{4.2, 9.0, 9.0}, 1.7}, Case{{4.2, 4.0, 9.0}, 3.9}}) {
+        Particles p;
+        p.setMaterial(1.0, 1.0);
+        p.resize(static_cast<std::size_t>(c.length.x * c.length.y * c.length.z * 0.8));
+        Random rng(17);
+        for (Vec3& r : p.position)
+            r = {rng.uniform() * c.length.x, rng.uniform() * c.length.y, rng.uniform() * c.length.z};
+        LeesEdwardsBox box;
+        box.length = c.length;
+        box.shearRate = 0.01;
+        box.offset = c.offset;
+        NeighbourList list;
+        setSkin(list, 1.0, 0.3);
+        rebuildNeighbourList(p, list, box);
+        ASSERT_TRUE(list.usedCells);
+        SCOPED_TRACE(std::to_string(c.length.x) + " x " + std::to_string(c.length.y));
+        expectExactlyThePairsWithinCutoff(p, list, box);
     }
 }
 

@@ -1,0 +1,1 @@
+add_dem_tool(granularSilo)
