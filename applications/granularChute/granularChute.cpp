@@ -129,8 +129,7 @@ int main(int argc, char** argv)
         granularShear::StreamingCsv csv(csvPath, "time,kinetic_energy,rotational_energy,flux,top,Z");
         dem::ChuteObserver observer;
         observer.stop = &stopRequested;
-        const auto runStart = Clock::now();
-        const std::uint64_t steps0 = sim.steps;
+        const granularShear::RunClock runClock(sim);
         double lastEnergy = 0.0;
         observer.onSample = [&](const dem::ChuteSample& sample) {
             if (csv.enabled())
@@ -139,8 +138,7 @@ int main(int argc, char** argv)
             lastEnergy = sample.kineticEnergy;
         };
         observer.onProgress = [&](double t) {
-            const double rate = static_cast<double>(sim.steps - steps0) *
-                                static_cast<double>(sim.particles.size()) / secondsSince(runStart);
+            const double rate = runClock.rate(sim);
             char extra[128];
             std::snprintf(extra, sizeof extra, "t %.4g/%.4g  KE %.3g  %.3g particle-steps/s", t, s.time,
                           lastEnergy, rate);
@@ -148,7 +146,7 @@ int main(int argc, char** argv)
         };
         const dem::ChuteResult run = dem::runChute(sim, s, observer);
         progress.done();
-        const double runSeconds = secondsSince(runStart);
+        const double runSeconds = runClock.seconds();
         csv.commit();
 
         const dem::ChuteSummary sum = dem::summarizeChute(run, s, sim);
@@ -200,17 +198,10 @@ int main(int argc, char** argv)
                                                     : nlohmann::json(nullptr)},
                          {"base_top", baseTop},
                          {"base_roughness", dem::baseRoughness(base, s.length, s.width, 1.0)},
-                         {"mobile_particles", sim.particles.size() - sim.particles.frozen},
-                         {"steps", sim.steps},
-                         {"run_steps", run.steps},
-                         {"neighbour_builds", sim.list.builds},
-                         {"wall_time_s", secondsSince(wallStart)},
-                         {"prepare_time_s", prepareSeconds},
-                         {"run_time_s", runSeconds},
-                         {"particle_steps_per_s",
-                          runSeconds > 0 ? run.steps * static_cast<double>(sim.particles.size()) / runSeconds : 0.0},
-                         {"version", std::string(DEM_VERSION) + "+" + DEM_GIT_HASH},
-                         {"complete", run.complete}});
+                         {"mobile_particles", sim.particles.size() - sim.particles.frozen}});
+        j["metadata"].update(granularShear::runMetadata(
+            sim, {run.steps, secondsSince(wallStart), prepareSeconds, runSeconds, run.complete,
+                  std::string(DEM_VERSION) + "+" + DEM_GIT_HASH}));
         if (!run.failure.empty()) j["metadata"]["failure"] = run.failure;
         granularShear::writeFileAtomically(jsonPath, j.dump(2) + "\n");
 

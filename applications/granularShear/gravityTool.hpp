@@ -4,6 +4,7 @@
 // step and contact constants in both unit systems, and a CSV written as the
 // run goes.
 #include "chuteRun.hpp"
+#include "progress.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -65,6 +66,42 @@ inline nlohmann::json gravityMetadata(const dem::Simulation& sim, const dem::Chu
             {"gamma_n_engine", sim.contact.gammaN},
             {"g_engine", units.g},
             {"box", {sim.box.length.x, sim.box.length.y, sim.box.length.z}}};
+}
+
+// Particle-steps per second of `steps` steps of all of sim's particles.
+inline double particleStepRate(const dem::Simulation& sim, std::uint64_t steps, double seconds)
+{
+    return seconds > 0.0 ? static_cast<double>(steps) * static_cast<double>(sim.particles.size()) / seconds : 0.0;
+}
+
+// Wall time and steps since the start of a run's measured phase.
+struct RunClock {
+    Clock::time_point start = Clock::now();
+    std::uint64_t steps0 = 0;
+    explicit RunClock(const dem::Simulation& sim) : steps0(sim.steps) {}
+    double seconds() const { return secondsSince(start); }
+    double rate(const dem::Simulation& sim) const { return particleStepRate(sim, sim.steps - steps0, seconds()); }
+};
+
+// Steps, times, speed, version and completion of a run (JSON "metadata").
+struct RunCost {
+    std::uint64_t runSteps = 0;
+    double wallSeconds = 0.0, prepareSeconds = 0.0, runSeconds = 0.0;
+    bool complete = false;
+    std::string version;
+};
+
+inline nlohmann::json runMetadata(const dem::Simulation& sim, const RunCost& c)
+{
+    return {{"steps", sim.steps},
+            {"run_steps", c.runSteps},
+            {"neighbour_builds", sim.list.builds},
+            {"wall_time_s", c.wallSeconds},
+            {"prepare_time_s", c.prepareSeconds},
+            {"run_time_s", c.runSeconds},
+            {"particle_steps_per_s", particleStepRate(sim, c.runSteps, c.runSeconds)},
+            {"version", c.version},
+            {"complete", c.complete}};
 }
 
 // A CSV written as the run goes, to <path>.tmp, renamed by commit() (an

@@ -121,8 +121,7 @@ int main(int argc, char** argv)
         granularShear::StreamingCsv csv(csvPath, "time,removed,rate,kinetic_energy,mobile,above_floor,failed");
         dem::SiloObserver observer;
         observer.stop = &stopRequested;
-        const auto runStart = Clock::now();
-        const std::uint64_t steps0 = sim.steps;
+        const granularShear::RunClock runClock(sim);
         double lastRate = 0.0;
         std::uint64_t lastRemoved = 0;
         observer.onSample = [&](const dem::SiloSample& x) {
@@ -133,8 +132,7 @@ int main(int argc, char** argv)
             lastRemoved = x.removed;
         };
         observer.onProgress = [&](double t) {
-            const double rate = static_cast<double>(sim.steps - steps0) *
-                                static_cast<double>(sim.particles.size()) / secondsSince(runStart);
+            const double rate = runClock.rate(sim);
             char extra[160];
             std::snprintf(extra, sizeof extra, "t %.4g/%.4g  removed %llu  W(0..t) %.4g  %.3g particle-steps/s", t,
                           s.time, static_cast<unsigned long long>(lastRemoved), lastRate, rate);
@@ -144,7 +142,7 @@ int main(int argc, char** argv)
         const dem::SiloResult run =
             settle.stopped ? dem::SiloResult{} : dem::runSilo(sim, s, g, reinsertion, observer);
         progress.done();
-        const double runSeconds = secondsSince(runStart);
+        const double runSeconds = runClock.seconds();
         csv.commit();
 
         const dem::SiloSummary sum = dem::summarizeSilo(run, s, g, sim);
@@ -175,7 +173,8 @@ int main(int argc, char** argv)
             "beverloo = W / (rho_b sqrt(g) D^1.5), rho_b = m phi_bulk / (pi d^3/6), phi_bulk = solid volume of the "
             "mobile centres in the window |x| <= W/4, z in [H/3, 2H/3] over its volume, averaged over the same "
             "intervals. Profiles: 1 d bins in x across the inner width, slab |z| < 1 d (sphere slices in z, "
-            "centres binned in x), phi and mass-weighted v_z";
+            "centres binned in x), phi and mass-weighted v_z; W_orifice_profile = -rho_s sum_k phi_k v_z,k (1 d bins), "
+            "the mass flux through the slab averaged over it (a check on W)";
         j["steady_criterion"] = "the mean rates of the first and second halves of the averaged part (blocks/2 "
                                 "blocks each) differ by at most max(steady_tolerance W, 3 sqrt(se1^2 + se2^2)), "
                                 "with at least `blocks` intervals in each half";
@@ -191,6 +190,7 @@ int main(int argc, char** argv)
                         {"phi_bulk", sum.phiBulk},
                         {"rho_bulk", sum.rhoBulk},
                         {"beverloo", {{"mean", sum.beverloo}, {"stderr", sum.beverlooError}}},
+                        {"W_orifice_profile", {{"mean", sum.orificeFlux.mean}, {"stderr", sum.orificeFlux.stdError}}},
                         {"mobile_conserved", run.samples.empty() || run.samples.back().mobile == mobile}};
         const double tc = dem::collisionTime(sim.contact.kn, sim.contact.gammaN, sim.contact.meff);
         j["lammps"] = {
@@ -232,19 +232,11 @@ int main(int argc, char** argv)
                               {"settle_kinetic_energy", settle.kineticEnergy},
                               {"settled", settle.settled},
                               {"settle_steps", settle.steps},
-                              {"steps", sim.steps},
-                              {"run_steps", run.steps},
-                              {"neighbour_builds", sim.list.builds},
-                              {"wall_time_s", secondsSince(wallStart)},
                               {"cpu_time_s", cpuSeconds},
-                              {"prepare_time_s", prepareSeconds},
-                              {"settle_time_s", settleSeconds},
-                              {"run_time_s", runSeconds},
-                              {"particle_steps_per_s",
-                               runSeconds > 0 ? run.steps * static_cast<double>(sim.particles.size()) / runSeconds
-                                              : 0.0},
-                              {"version", std::string(DEM_VERSION) + "+" + DEM_GIT_HASH},
-                              {"complete", run.complete}});
+                              {"settle_time_s", settleSeconds}});
+        j["metadata"].update(granularShear::runMetadata(
+            sim, {run.steps, secondsSince(wallStart), prepareSeconds, runSeconds, run.complete,
+                  std::string(DEM_VERSION) + "+" + DEM_GIT_HASH}));
         if (!run.failure.empty()) j["metadata"]["failure"] = run.failure;
         granularShear::writeFileAtomically(jsonPath, j.dump(2) + "\n");
 
