@@ -146,6 +146,22 @@ def orifice_profile(case, D, width, dx, t0, t1):
                  phiLaw=phiLaw[x], massFluxLaw=massLaw[x]) for x in xs]
 
 
+def whole(x):
+    return abs(x - round(x)) < 1e-6
+
+
+def mesh_for(D, width, args):
+    """blockMesh needs whole cells across the orifice and beside it: the cell size is args.dx,
+    halved until the orifice holds a whole number of cells, and the continuum is narrowed by one
+    cell if the sides do not (the width barely matters: tutorials/silo/convergence.md)."""
+    dx = args.dx
+    while not whole(D / dx):
+        dx /= 2
+    if not whole((width - D) / 2 / dx):
+        width -= dx
+    return argparse.Namespace(**dict(vars(args), dx=dx)), width
+
+
 def beverloo_fit(Ds, Ws, errors=None):
     """Least-squares 2-D Beverloo W = C' (D - k)^(3/2) in the DEM's units; returns C', k."""
     import numpy as np
@@ -183,19 +199,17 @@ def main():
     results = {}
     for D, s in sorted(dem.items()):
         width = float(s["input"]["width"])
-        # blockMesh needs whole cells beside the orifice: narrow the continuum by one cell if not.
-        if abs(round((width - D) / 2 / args.dx) - (width - D) / 2 / args.dx) > 1e-6:
-            width -= args.dx
+        caseArgs, width = mesh_for(D, width, args)
         rhoBulk = RHO_S * float(s["results"]["phi_bulk"])
         for c in variants:
             progress.begin(f"continuum D = {D:g} d, {'fit' if c else 'paper'}")
-            results[(D, "fit" if c else "paper")] = continuum_silo(args.output, D, width, rhoBulk, c, args, env)
+            results[(D, "fit" if c else "paper")] = continuum_silo(args.output, D, width, rhoBulk, c, caseArgs, env)
             progress.end()
     meshCheck = {}
     for D in args.mesh_check:
-        fine = argparse.Namespace(**dict(vars(args), dx=args.dx / 2))
         s = dem[D]
-        width = float(s["input"]["width"])
+        coarse, width = mesh_for(D, float(s["input"]["width"]), args)
+        fine = argparse.Namespace(**dict(vars(coarse), dx=coarse.dx / 2))
         progress.begin(f"mesh check D = {D:g} d at {fine.dx:g} d")
         meshCheck[D] = continuum_silo(args.output, D, width, RHO_S * float(s["results"]["phi_bulk"]), args.coeffs,
                                       fine, env)
@@ -223,22 +237,24 @@ def write_report(args, dem, results, meshCheck):
              "errors). Continuum: `tutorials/silo` (interFoam, the model with `regularisation wellPosed`, "
              f"nuMax {args.nu_max:g} m2/s, predictor off) at d = 1 mm, rhoS = 2500 kg/m3, k = K m g/d = "
              f"{K_SI:.4g} N/m, the DEM's bulk density, the same width and orifice in d (narrowed by one cell where "
-             f"blockMesh needs whole cells beside the orifice), cells {args.dx:g} d, an open fall region "
+             f"blockMesh needs whole cells beside the orifice), cells {args.dx:g} d (halved where the orifice would not "
+             f"hold whole cells; table below), an open fall region "
              f"{args.fall:g} d deep, filled {args.fill_ratio:g} widths high (it cannot refill); W averaged over "
              f"{args.window[0]:g}-{args.window[1]:g} s. Constants: `our fit` = the chute chain's fit from simple "
              "shear at the same contact law (`validation/demToContinuum/chute/fit/granularRheologyCoeffs`); "
              "`paper` = Table II at mu = 0.5.", "",
              "W in m g^1/2 d^-3/2 (per unit depth; 1 unit = %.4g kg/(m s) at d = 1 mm); Beverloo number "
              "B = W/(rho_b sqrt(g) D^1.5)." % RATE_UNIT, "",
-             "| D [d] | DEM W | DEM B | continuum W, our fit | error | continuum W, paper | error | "
-             "DEM CPU s | continuum CPU s (fit, paper) |", "|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             "| D [d] | DEM W | DEM B | continuum cells [d] | continuum W, our fit | error | continuum W, paper | "
+             "error | DEM CPU s | continuum CPU s (fit, paper) |", "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for D, W, se in zip(Ds, Wdem, Wse):
         cells = []
         for c in ("fit", "paper"):
             Wc = continuum_W(D, c)
             cells += ["—", "—"] if Wc is None else [f"{Wc:.2f}", f"{100 * (Wc / W - 1):+.1f} %"]
         cpu = ", ".join(f"{results[(D, c)]['cpu']:.0f}" for c in ("fit", "paper") if (D, c) in results)
-        lines.append(f"| {D:g} | {W:.2f} ± {se:.2f} | {W / (rho[D] * D ** 1.5):.3f} | {cells[0]} | {cells[1]} | "
+        dxCase = results[(D, "fit")]["dx"] if (D, "fit") in results else float("nan")
+        lines.append(f"| {D:g} | {W:.2f} ± {se:.2f} | {W / (rho[D] * D ** 1.5):.3f} | {dxCase:g} | {cells[0]} | {cells[1]} | "
                      f"{cells[2]} | {cells[3]} | {dem[D]['metadata']['cpu_time_s']:.0f} | {cpu} |")
     lines += ["", "Goal (issue 14): W within 10 % of the DEM for every D >= 10 d."]
     big = [(D, continuum_W(D, "fit") / W - 1) for D, W in zip(Ds, Wdem) if D >= 10 and continuum_W(D, "fit")]
