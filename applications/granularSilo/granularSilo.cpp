@@ -74,6 +74,10 @@ int main(int argc, char** argv)
     app.add_option("--time", s.time, "discharge after the opening in sqrt(d/g), > 0")->capture_default_str();
     app.add_option("--reinsert-every", s.reinsertEvery, "steps between re-insertions (and samples), [1, 1e6]")
         ->capture_default_str();
+    app.add_option("--insert-height", s.insertHeight,
+                   "thickness h of the insertion slab [H + 2, H + 2 + h] in d, [1, 1e3]; it bounds the rate "
+                   "the re-insertion sustains (~1.2 W h / 4 at width W)")
+        ->capture_default_str();
     app.add_option("--transient", s.transient, "averages start this long after the opening, [0, time) sqrt(d/g)")
         ->capture_default_str();
     app.add_option("--steady-tolerance", s.steadyTolerance,
@@ -160,6 +164,7 @@ int main(int argc, char** argv)
                            {"settle_time", s.settleTime},
                            {"time", s.time},
                            {"reinsert_every", s.reinsertEvery},
+                           {"insert_height", s.insertHeight},
                            {"transient", s.transient},
                            {"steady_tolerance", s.steadyTolerance},
                            {"blocks", s.blocks}});

@@ -114,7 +114,7 @@ double gasSlab(const SiloSettings& s)
 
 // Highest centre a mobile sphere starts from (above the floor top): the
 // initial gas's top or the insertion slab's.
-double highestStart(const SiloSettings& s) { return std::max(gasFloor + gasSlab(s), s.fill + 6.0); }
+double highestStart(const SiloSettings& s) { return std::max(gasFloor + gasSlab(s), s.fill + 2.0 + s.insertHeight); }
 
 } // namespace
 
@@ -134,6 +134,8 @@ void validate(const SiloSettings& s)
     require(s.time > 0.0 && std::isfinite(s.time), "time", "> 0 (sqrt(d/g))", s.time);
     require(s.reinsertEvery >= 1 && s.reinsertEvery <= 1000000, "reinsert-every", "in [1, 1e6] steps",
             s.reinsertEvery);
+    require(s.insertHeight >= 1.0 && s.insertHeight <= 1e3, "insert-height", "in [1, 1e3] diameters",
+            s.insertHeight);
     require(s.transient >= 0.0 && s.transient < s.time, "transient", "in [0, time) sqrt(d/g)", s.transient);
     require(s.steadyTolerance > 0.0 && s.steadyTolerance < 1.0, "steady-tolerance", "in (0, 1)",
             s.steadyTolerance);
@@ -171,7 +173,7 @@ SiloGeometry siloGeometry(const SiloSettings& s)
     g.floorTop = s.fall + std::max(belowDrain, fastest * span + 0.5 * span * span + 1.0 + s.skin + 1.0);
     g.drain = g.floorTop - s.fall;
     g.insertLow = g.floorTop + s.fill + 2.0;
-    g.insertHigh = g.floorTop + s.fill + 6.0;
+    g.insertHigh = g.floorTop + s.fill + 2.0 + s.insertHeight;
     g.insertLeft = g.innerLeft + 0.5;
     g.insertRight = g.innerRight - 0.5;
     return g;

@@ -53,7 +53,7 @@
 // Re-insertion (the rule a LAMMPS deck reproduces): every --reinsert-every
 // steps each mobile sphere with centre z < -fall is moved to a uniformly
 // random point with x in [-W/2 + d/2, W/2 - d/2], y in [0, Ly), z in
-// [H + 2 d, H + 6 d], at rest, unless it is closer than 1 d (centre
+// [H + 2 d, H + 2 d + h] (h = --insert-height, 4 d), at rest, unless it is closer than 1 d (centre
 // distance) to any other sphere; up to 100 tries, else it stays for the
 // next interval. The tangential springs of moved spheres are cleared and
 // the forces refreshed.
@@ -78,6 +78,8 @@ struct SiloSettings : GravityContact {
     double settleTime = 60.0;     // longest settling with the orifice closed, sqrt(d/g)
     double time = 100.0;          // discharge after the opening, sqrt(d/g)
     int reinsertEvery = 1000;     // steps between re-insertions (and samples)
+    double insertHeight = 4.0;    // thickness of the insertion slab (d): it bounds the rate the
+                                  // re-insertion sustains (~1.2 W h / 4 at width W, in m g^1/2 d^-3/2)
     double transient = 10.0;      // start of the averages, sqrt(d/g) after the opening
     double steadyTolerance = 0.05;
     int blocks = 10;

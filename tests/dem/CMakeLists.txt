@@ -67,6 +67,7 @@ if(TARGET granularSilo)
                  "depth;3;--depth must be in .3 .d . skin., 1e3. = .3.9"
                  "width;5;--width must be in .10, 1e4. diameters"
                  "fill;2;--fill must be in .5, 1e4. diameters"
+                 "insert-height;0.5;--insert-height must be in .1, 1e3. diameters"
                  "blocks;3;--blocks must be even and >= 2")
         list(GET case 0 option)
         list(GET case 1 value)

@@ -210,7 +210,7 @@ TEST(Silo, ReinsertedSphereIsInTheSlabAtRestAndClearOfAllOthers)
     EXPECT_GE(r.x - g.innerLeft, 0.5);
     EXPECT_GE(g.innerRight - r.x, 0.5);
     EXPECT_GE(r.z, g.floorTop + s.fill + 2.0);
-    EXPECT_LE(r.z, g.floorTop + s.fill + 6.0);
+    EXPECT_LE(r.z, g.floorTop + s.fill + 2.0 + s.insertHeight);
     EXPECT_EQ(norm2(sim.particles.velocity[k]), 0.0);
     EXPECT_EQ(norm2(sim.particles.omega[k]), 0.0);
     EXPECT_GE(nearestOther(sim, k), 1.0);
@@ -280,7 +280,7 @@ TEST(Silo, SingleSphereFallsFreelyThroughTheOrificeAndIsReinsertedOnce)
     const std::size_t i = demTest::indexOf(sim, sim.particles.frozen);
     const double left = s.time - run.samples[when].time;
     EXPECT_GT(sim.particles.position[i].z, g.floorTop + s.fill + 2.0 - 0.5 * left * left - 1e-9);
-    EXPECT_LT(sim.particles.position[i].z, g.floorTop + s.fill + 6.0);
+    EXPECT_LT(sim.particles.position[i].z, g.floorTop + s.fill + 2.0 + s.insertHeight);
 }
 
 TEST(Silo, RateAndSteadinessFromHandCountedSeries)

@@ -13,6 +13,8 @@
 #                       bounded, volume kept
 #   columnCollapse      a column of aspect ratio 2 released until it stops:
 #                       runout and height within the published scaling band
+#   columnCollapsePredictorOn  the same with the predictor on and the pressure
+#                       correctors set by diffusionCorrectors (coefficient 0.35)
 #   siloPredictorOn     the silo tutorial (nuMax = 10) with the predictor on
 #                       and the pressure correctors set by diffusionCorrectors
 #                       (defaults): rate steady within 5 % over 0.2-0.4 s and
@@ -51,6 +53,18 @@ pileAtRest)
 columnCollapse)
     copyCase "$project/tests/openfoam/cases/columnCollapse" "$work"
     cd "$work"
+    ./Allrun
+    steps log.interFoam
+    ;;
+columnCollapsePredictorOn)
+    # With 3 correctors the predictor leaves the deposit creeping (E_k spikes of
+    # 4e-3 of the peak); the corrector count, 3 to 68 here, stops it.
+    copyCase "$project/tests/openfoam/cases/columnCollapse" "$work"
+    cd "$work"
+    foamDictionary -entry PIMPLE/momentumPredictor -set yes system/fvSolution > /dev/null
+    foamDictionary -entry functions/correctors -set \
+        '{ type diffusionCorrectors; libs ("libgranularRheologyFoam.so"); nu nu1; coefficient 0.35; }' \
+        system/controlDict > /dev/null
     ./Allrun
     steps log.interFoam
     ;;
