@@ -76,7 +76,7 @@ int main(int argc, char** argv)
         ->capture_default_str();
     app.add_option("--insert-height", s.insertHeight,
                    "thickness h of the insertion slab [H + 2, H + 2 + h] in d, [1, 1e3]; it bounds the rate "
-                   "the re-insertion sustains (~1.2 W h / 4 at width W)")
+                   "the re-insertion sustains (about 61 (W/50) sqrt(h/4) at width W)")
         ->capture_default_str();
     app.add_option("--transient", s.transient, "averages start this long after the opening, [0, time) sqrt(d/g)")
         ->capture_default_str();

@@ -79,7 +79,8 @@ struct SiloSettings : GravityContact {
     double time = 100.0;          // discharge after the opening, sqrt(d/g)
     int reinsertEvery = 1000;     // steps between re-insertions (and samples)
     double insertHeight = 4.0;    // thickness of the insertion slab (d): it bounds the rate the
-                                  // re-insertion sustains (~1.2 W h / 4 at width W, in m g^1/2 d^-3/2)
+                                  // re-insertion sustains (spheres fall through it in ~sqrt(2 h):
+                                  // ~61 (W/50) sqrt(h/4) m g^1/2 d^-3/2 at width W)
     double transient = 10.0;      // start of the averages, sqrt(d/g) after the opening
     double steadyTolerance = 0.05;
     int blocks = 10;
