@@ -1,5 +1,4 @@
 #include "diffusionCorrectors.H"
-#include "diffusionNumber.H"
 #include "volFields.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -35,16 +34,11 @@ Foam::dictionary& Foam::functionObjects::diffusionCorrectors::algorithmDict() co
 
 void Foam::functionObjects::diffusionCorrectors::setCorrectors(const scalar deltaT)
 {
-    if (!mesh_.foundObject<volScalarField>(nuName_))
+    if (!hasViscosity())
     {
         return;  // before the solver has built its transport models (checked in execute)
     }
-    const scalar rate = diffusionNumber::maxRate
-    (
-        mesh_,
-        diffusionNumber::viscosity(mesh_, nuName_, typeName, name())
-    );
-    lastDiffusionNumber_ = rate*deltaT;
+    lastDiffusionNumber_ = maxDiffusionRate()*deltaT;
     const scalar wanted = coefficient_*pow(lastDiffusionNumber_, exponent_);
     label n = minCorrectors_;
     if (wanted > n)
@@ -70,8 +64,7 @@ Foam::functionObjects::diffusionCorrectors::diffusionCorrectors
     const dictionary& dict
 )
 :
-    fvMeshFunctionObject(name, runTime, dict),
-    nuName_(),
+    diffusionNumberObject(name, runTime, dict),
     algorithm_("PIMPLE"),
     coefficient_(0.8),
     exponent_(0.6),
@@ -90,8 +83,7 @@ Foam::functionObjects::diffusionCorrectors::diffusionCorrectors
 
 bool Foam::functionObjects::diffusionCorrectors::read(const dictionary& dict)
 {
-    fvMeshFunctionObject::read(dict);
-    nuName_ = dict.get<word>("nu");
+    diffusionNumberObject::read(dict);
     algorithm_ = dict.lookupOrDefault<word>("algorithm", "PIMPLE");
     if (!mesh_.solutionDict().isDict(algorithm_))
     {
@@ -145,8 +137,7 @@ bool Foam::functionObjects::diffusionCorrectors::adjustTimeStep()
 
 bool Foam::functionObjects::diffusionCorrectors::execute()
 {
-    // After the first step the field must exist: a wrong name stops here.
-    diffusionNumber::viscosity(mesh_, nuName_, typeName, name());
+    diffusionNumberObject::execute();
     setCorrectors(time_.deltaTValue());
     return true;
 }

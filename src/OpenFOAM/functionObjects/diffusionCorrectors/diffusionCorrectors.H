@@ -52,8 +52,7 @@ SourceFiles
 #ifndef functionObjects_diffusionCorrectors_H
 #define functionObjects_diffusionCorrectors_H
 
-#include "fvMeshFunctionObject.H"
-#include "volFieldsFwd.H"
+#include "diffusionNumber.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -64,11 +63,10 @@ namespace functionObjects
 
 class diffusionCorrectors
 :
-    public fvMeshFunctionObject
+    public diffusionNumberObject
 {
     // Private data
 
-        word nuName_;
         word algorithm_;
         scalar coefficient_;
         scalar exponent_;

@@ -2,37 +2,36 @@
 #include "volFields.H"
 #include "surfaceFields.H"
 
-const Foam::volScalarField& Foam::diffusionNumber::viscosity
-(
-    const fvMesh& mesh,
-    const word& nuName,
-    const word& functionObjectType,
-    const word& functionObjectName
-)
+// * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
+
+bool Foam::functionObjects::diffusionNumberObject::hasViscosity() const
 {
-    const volScalarField* nuPtr = mesh.findObject<volScalarField>(nuName);
+    return mesh_.foundObject<volScalarField>(nuName_);
+}
+
+
+const Foam::volScalarField&
+Foam::functionObjects::diffusionNumberObject::viscosity() const
+{
+    const volScalarField* nuPtr = mesh_.findObject<volScalarField>(nuName_);
     if (!nuPtr)
     {
         FatalErrorInFunction
-            << functionObjectType << " " << functionObjectName
-            << ": no viscosity field '" << nuName << "' (entry 'nu');"
-            << " registered volScalarFields: "
-            << mesh.sortedNames<volScalarField>() << exit(FatalError);
+            << type() << " " << name() << ": no viscosity field '" << nuName_
+            << "' (entry 'nu'); registered volScalarFields: "
+            << mesh_.sortedNames<volScalarField>() << exit(FatalError);
     }
     return *nuPtr;
 }
 
 
-Foam::scalar Foam::diffusionNumber::maxRate
-(
-    const fvMesh& mesh,
-    const volScalarField& nuField
-)
+Foam::scalar Foam::functionObjects::diffusionNumberObject::maxDiffusionRate() const
 {
+    const volScalarField& nuField = viscosity();
     const scalarField& nu = nuField.primitiveField();
-    const labelUList& owner = mesh.owner();
-    const labelUList& neighbour = mesh.neighbour();
-    const scalarField& deltaCoeffs = mesh.deltaCoeffs().primitiveField();
+    const labelUList& owner = mesh_.owner();
+    const labelUList& neighbour = mesh_.neighbour();
+    const scalarField& deltaCoeffs = mesh_.deltaCoeffs().primitiveField();
 
     scalar rate = 0;
     forAll(owner, facei)
@@ -48,7 +47,7 @@ Foam::scalar Foam::diffusionNumber::maxRate
         {
             const scalarField nuNbr(nuBf[patchi].patchNeighbourField());
             const scalarField nuOwn(nuBf[patchi].patchInternalField());
-            const scalarField& dc = mesh.deltaCoeffs().boundaryField()[patchi];
+            const scalarField& dc = mesh_.deltaCoeffs().boundaryField()[patchi];
             forAll(dc, i)
             {
                 rate = max(rate, max(nuOwn[i], nuNbr[i])*sqr(dc[i]));
@@ -57,3 +56,43 @@ Foam::scalar Foam::diffusionNumber::maxRate
     }
     return returnReduce(rate, maxOp<scalar>());
 }
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::diffusionNumberObject::diffusionNumberObject
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    nuName_()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::diffusionNumberObject::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+    nuName_ = dict.get<word>("nu");
+    return true;
+}
+
+
+bool Foam::functionObjects::diffusionNumberObject::execute()
+{
+    viscosity();
+    return true;
+}
+
+
+bool Foam::functionObjects::diffusionNumberObject::write()
+{
+    return true;
+}
+
+
+// ************************************************************************* //

@@ -1,5 +1,4 @@
 #include "diffusionNumberLimit.H"
-#include "diffusionNumber.H"
 #include "volFields.H"
 #include "surfaceFields.H"
 #include "addToRunTimeSelectionTable.H"
@@ -25,8 +24,7 @@ Foam::functionObjects::diffusionNumberLimit::diffusionNumberLimit
     const dictionary& dict
 )
 :
-    fvMeshFunctionObject(name, runTime, dict),
-    nuName_(),
+    diffusionNumberObject(name, runTime, dict),
     maxDiffusionNumber_(0),
     nLimited_(0)
 {
@@ -36,17 +34,9 @@ Foam::functionObjects::diffusionNumberLimit::diffusionNumberLimit
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-const Foam::volScalarField&
-Foam::functionObjects::diffusionNumberLimit::viscosity() const
-{
-    return diffusionNumber::viscosity(mesh_, nuName_, typeName, name());
-}
-
-
 bool Foam::functionObjects::diffusionNumberLimit::read(const dictionary& dict)
 {
-    fvMeshFunctionObject::read(dict);
-    nuName_ = dict.get<word>("nu");
+    diffusionNumberObject::read(dict);
     maxDiffusionNumber_ = dict.get<scalar>("maxDiffusionNumber");
     if (!(maxDiffusionNumber_ > 0))
     {
@@ -67,11 +57,11 @@ bool Foam::functionObjects::diffusionNumberLimit::read(const dictionary& dict)
 
 bool Foam::functionObjects::diffusionNumberLimit::adjustTimeStep()
 {
-    if (!mesh_.foundObject<volScalarField>(nuName_))
+    if (!hasViscosity())
     {
         return true;  // before the solver has built its transport models (checked in execute)
     }
-    const scalar rate = diffusionNumber::maxRate(mesh_, viscosity());
+    const scalar rate = maxDiffusionRate();
     if (rate > 0)
     {
         const scalar deltaTMax = maxDiffusionNumber_/rate;
@@ -81,19 +71,6 @@ bool Foam::functionObjects::diffusionNumberLimit::adjustTimeStep()
             ++nLimited_;
         }
     }
-    return true;
-}
-
-
-bool Foam::functionObjects::diffusionNumberLimit::execute()
-{
-    viscosity();  // after the first step the field must exist: a wrong name stops here
-    return true;
-}
-
-
-bool Foam::functionObjects::diffusionNumberLimit::write()
-{
     return true;
 }
 

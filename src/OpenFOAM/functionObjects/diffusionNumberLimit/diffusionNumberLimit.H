@@ -46,8 +46,7 @@ SourceFiles
 #ifndef functionObjects_diffusionNumberLimit_H
 #define functionObjects_diffusionNumberLimit_H
 
-#include "fvMeshFunctionObject.H"
-#include "volFieldsFwd.H"
+#include "diffusionNumber.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -58,24 +57,15 @@ namespace functionObjects
 
 class diffusionNumberLimit
 :
-    public fvMeshFunctionObject
+    public diffusionNumberObject
 {
     // Private data
-
-        //- Name of the kinematic viscosity field
-        word nuName_;
 
         //- Largest diffusion number allowed
         scalar maxDiffusionNumber_;
 
         //- Time steps shortened so far (reported at the end)
         label nLimited_;
-
-
-    // Private Member Functions
-
-        //- The viscosity field; a fatal error naming the entry if absent
-        const volScalarField& viscosity() const;
 
 
 public:
@@ -107,10 +97,6 @@ public:
 
         //- Shorten the time step if the diffusion number would exceed the limit
         virtual bool adjustTimeStep();
-
-        virtual bool execute();
-
-        virtual bool write();
 
         virtual bool end();
 };
