@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <vector>
 
@@ -46,6 +47,10 @@ int main(int argc, char** argv)
     app.add_option("--gravity", gravity, "gravitational acceleration [m/s2]")->capture_default_str();
     app.add_option("--height", height, "layer height [m]")->capture_default_str();
     app.add_option("--points", points, "points across the layer")->capture_default_str();
+    double nuMax = std::numeric_limits<double>::infinity();
+    app.add_option("--nu-max", nuMax,
+                   "the OpenFOAM model's viscosity cap nuMax [m2/s], > 0: the profile of the capped law, which "
+                   "shears at tau/(rho nuMax) where the law's viscosity exceeds it (default: no cap)");
 
     CLI::App* cell = app.add_subcommand("shear-cell", "plane shear cell: fixed bottom, moving top plate under load");
     double topPressure = 500.0, topVelocity = 0.5;
@@ -79,6 +84,7 @@ int main(int argc, char** argv)
     try
     {
         validate(material);
+        if (!(nuMax > 0.0)) throw InvalidParameter("--nu-max", nuMax, "(0, inf)");
         ModelConstants constants = tableII(mu);
         for (const auto& entry : overrides)
         {
@@ -119,16 +125,17 @@ int main(int argc, char** argv)
 
         layerFlow::Profile profile;
         if (*cell)
-            profile = layerFlow::shearCell({height, topPressure, topVelocity, gravity, rho}, points, material, constants,
+            profile = layerFlow::shearCell({height, topPressure, topVelocity, gravity, rho, nuMax}, points, material, constants,
                                            wellPosed);
         else if (*duct)
-            profile = layerFlow::channel({height, channelPressure, acceleration, rho}, points, material, constants,
+            profile = layerFlow::channel({height, channelPressure, acceleration, rho, nuMax}, points, material, constants,
                                          wellPosed);
         else
-            profile = layerFlow::chute({height, angleDegrees * M_PI / 180.0, gravity, rho}, points, material, constants,
+            profile = layerFlow::chute({height, angleDegrees * M_PI / 180.0, gravity, rho, nuMax}, points, material, constants,
                                        wellPosed);
 
         std::printf("# shear stress at the top tau = %.12g Pa\n", profile.shearStressTop);
+        if (std::isfinite(nuMax)) std::printf("# viscosity capped at nuMax = %.12g m2/s\n", nuMax);
         std::printf("z,u,gammaDot,I,p,eta\n");
         for (std::size_t i = 0; i < profile.z.size(); ++i)
         {

@@ -4,6 +4,7 @@
 #include "invalidParameter.hpp"
 #include "stressRatioLaw.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -16,9 +17,11 @@ namespace layerFlow
 
 Profile integrate(const std::function<double(double)>& shearStress, const std::function<double(double)>& pressure,
                   double height, int points, const Material& material, const ModelConstants& constants,
-                  const WellPosedForm* wellPosed)
+                  const WellPosedForm* wellPosed, const ViscosityCap& cap)
 {
     requirePositive("height", height);
+    if (!(cap.nuMax > 0.0)) throw InvalidParameter("nuMax", cap.nuMax, "(0, inf], inf: no cap");
+    requirePositive("bulk density", cap.bulkDensity);
     if (points < 3) throw InvalidParameter("points", points, "[3, inf)");
 
     Profile profile;
@@ -38,8 +41,9 @@ Profile integrate(const std::function<double(double)>& shearStress, const std::f
                    << " exceeds the largest the law can carry: no steady flow";
                 throw std::domain_error(os.str());
             }
-            I = s.inertialNumber;
-            gammaDot = shearRateFromInertialNumber(I, p, material);
+            gammaDot = std::max(shearRateFromInertialNumber(s.inertialNumber, p, material),
+                                tau / (cap.bulkDensity * cap.nuMax));
+            I = inertialNumber(gammaDot, p, material);
         }
         profile.z.push_back(z);
         profile.pressure.push_back(p);
@@ -77,7 +81,7 @@ Profile shearCell(const ShearCell& cell, int points, const Material& material, c
         try
         {
             Profile p = integrate([tau](double) { return tau; }, pressure, cell.height, points, material,
-                                  constants, wellPosed);
+                                  constants, wellPosed, {cell.nuMax, cell.bulkDensity});
             (p.velocity.back() < cell.topVelocity ? lower : upper) = tau;
             last = std::move(p);
         }
@@ -102,7 +106,7 @@ Profile chute(const Chute& chute, int points, const Material& material, const Mo
     const double weight = chute.bulkDensity * chute.gravity;
     return integrate([&](double z) { return weight * std::sin(chute.angle) * (chute.height - z); },
                      [&](double z) { return weight * std::cos(chute.angle) * (chute.height - z); }, chute.height,
-                     points, material, constants, wellPosed);
+                     points, material, constants, wellPosed, {chute.nuMax, chute.bulkDensity});
 }
 
 Profile channel(const Channel& channel, int points, const Material& material, const ModelConstants& constants,
@@ -114,7 +118,7 @@ Profile channel(const Channel& channel, int points, const Material& material, co
     requirePositive("bulk density", channel.bulkDensity);
     const double halfWidth = 0.5 * channel.width, force = channel.bulkDensity * channel.acceleration;
     return integrate([&](double z) { return force * (halfWidth - z); }, [&](double) { return channel.pressure; },
-                     halfWidth, points, material, constants, wellPosed);
+                     halfWidth, points, material, constants, wellPosed, {channel.nuMax, channel.bulkDensity});
 }
 
 }  // namespace layerFlow

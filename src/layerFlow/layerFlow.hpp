@@ -6,6 +6,7 @@
 #include "stressRatioLaw.hpp"
 
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace granular
@@ -26,12 +27,23 @@ struct Profile
     double shearStressTop = 0.0;  // tau at the top of the layer [Pa]
 };
 
+// The OpenFOAM model's cap nu <= nuMax: the capped material carries
+// tau = min(eta p, rho nuMax gammaDot), so where the law's viscosity would
+// exceed the cap it shears at tau / (rho nuMax) instead (a static plug
+// creeps). Both branches rise with gammaDot, so the local shear rate is the
+// larger of the law's and tau / (rho nuMax). An infinite nuMax is the law.
+struct ViscosityCap
+{
+    double nuMax = std::numeric_limits<double>::infinity();  // [m2/s], > 0
+    double bulkDensity = 1.0;                                 // [kg/m3], > 0
+};
+
 // wellPosed: the well-posed form of the law (null: the paper's), as in the
 // OpenFOAM model's regularisation entry.
 // Throws std::domain_error where tau/p exceeds the largest stress ratio the law can carry.
 Profile integrate(const std::function<double(double)>& shearStress, const std::function<double(double)>& pressure,
                   double height, int points, const Material& material, const ModelConstants& constants,
-                  const WellPosedForm* wellPosed = nullptr);
+                  const WellPosedForm* wellPosed = nullptr, const ViscosityCap& cap = {});
 
 // Plane shear cell under gravity g: top plate at z = height moving at
 // topVelocity and carrying pressure topPressure; tau is uniform and found so
@@ -39,6 +51,7 @@ Profile integrate(const std::function<double(double)>& shearStress, const std::f
 struct ShearCell
 {
     double height, topPressure, topVelocity, gravity, bulkDensity;
+    double nuMax = std::numeric_limits<double>::infinity();  // the model's cap [m2/s] (infinite: the law)
 };
 Profile shearCell(const ShearCell& cell, int points, const Material& material, const ModelConstants& constants,
                   const WellPosedForm* wellPosed = nullptr);
@@ -49,6 +62,7 @@ Profile shearCell(const ShearCell& cell, int points, const Material& material, c
 struct Chute
 {
     double height, angle, gravity, bulkDensity;
+    double nuMax = std::numeric_limits<double>::infinity();  // the model's cap [m2/s] (infinite: the law)
 };
 Profile chute(const Chute& chute, int points, const Material& material, const ModelConstants& constants,
               const WellPosedForm* wellPosed = nullptr);
@@ -63,6 +77,7 @@ Profile chute(const Chute& chute, int points, const Material& material, const Mo
 struct Channel
 {
     double width, pressure, acceleration, bulkDensity;
+    double nuMax = std::numeric_limits<double>::infinity();  // the model's cap [m2/s] (infinite: the law)
 };
 Profile channel(const Channel& channel, int points, const Material& material, const ModelConstants& constants,
                 const WellPosedForm* wellPosed = nullptr);

@@ -15,3 +15,10 @@ if(TARGET layerFlowProfile)
     add_test(NAME layerFlow.cli.lawCount COMMAND layerFlowProfile law --p 100,200 --gamma-dot 10)
     set_tests_properties(layerFlow.cli.lawCount PROPERTIES WILL_FAIL TRUE)
 endif()
+
+# --nu-max outside (0, inf) is named with its range.
+if(TARGET layerFlowProfile)
+    add_test(NAME layerFlow.cli.nuMaxRange COMMAND layerFlowProfile --nu-max 0 channel)
+    set_tests_properties(layerFlow.cli.nuMaxRange PROPERTIES PASS_REGULAR_EXPRESSION
+        "invalid --nu-max = 0: allowed range is \\(0, inf\\)")
+endif()

@@ -120,3 +120,45 @@ TEST(LayerFlowChannel, RejectsWhatTheLawCannotCarry)
     EXPECT_ANY_THROW(layerFlow::channel({H, 0.0, f, rho}, 101, beads, hardLaw(1.5)));
     EXPECT_ANY_THROW(layerFlow::channel({H, p0, f, rho}, 2, beads, hardLaw(1.5)));
 }
+
+TEST(LayerFlowChannel, CapBelowTheLawsViscosityGivesPoiseuille)
+{
+    // With nuMax far below the law's viscosity everywhere (the law's least,
+    // at the wall, is ~0.6 p0/(rho gammaDot_wall) ~ 1e-2 m2/s here), the
+    // capped channel is Newtonian: u(z) = f z (H - z) / (2 nuMax).
+    const double nuMax = 1e-6;
+    layerFlow::Channel capped{H, p0, f, rho};
+    capped.nuMax = nuMax;
+    const layerFlow::Profile profile = layerFlow::channel(capped, 2001, beads, hardLaw(1.5));
+    for (std::size_t i = 0; i < profile.z.size(); i += 100)
+    {
+        const double z = profile.z[i], expected = f * z * (H - z) / (2.0 * nuMax);
+        EXPECT_NEAR(profile.velocity[i], expected, 1e-6 * f * H * H / nuMax) << "z = " << z;
+        EXPECT_NEAR(profile.shearRate[i], f * (0.5 * H - z) / nuMax, 1e-9 * f * H / nuMax) << "z = " << z;
+    }
+}
+
+TEST(LayerFlowChannel, CapMovesThePlugButNotTheWallLayer)
+{
+    // nuMax between the two: the sheared wall layer keeps the law's rate,
+    // the plug (tau/p < etaS, the law static) shears at tau/(rho nuMax).
+    const double nuMax = 1.0;
+    const int points = 4001;
+    layerFlow::Channel capped{H, p0, f, rho};
+    capped.nuMax = nuMax;
+    const layerFlow::Profile law = layerFlow::channel({H, p0, f, rho}, points, beads, hardLaw(1.5));
+    const layerFlow::Profile profile = layerFlow::channel(capped, points, beads, hardLaw(1.5));
+    EXPECT_DOUBLE_EQ(profile.shearRate[0], law.shearRate[0]);
+    const double plugZ = 0.5 * H - 0.5 * etaS * p0 / (rho * f);  // tau/p = etaS/2
+    const std::size_t i = static_cast<std::size_t>(std::ceil(plugZ / (0.5 * H) * (points - 1)));
+    EXPECT_EQ(law.shearRate[i], 0.0);
+    EXPECT_NEAR(profile.shearRate[i], f * (0.5 * H - profile.z[i]) / nuMax, 1e-12);
+    // The plug's extra speed: the Newtonian integral of f (H/2 - z)/nuMax
+    // over the plug, f (H/3)^2 / (2 nuMax), on top of the law's centre speed.
+    const double plugHalf = etaS * p0 / (rho * f);
+    EXPECT_NEAR(profile.velocity.back() - law.velocity.back(), f * plugHalf * plugHalf / (2.0 * nuMax),
+                1e-3 * f * plugHalf * plugHalf / (2.0 * nuMax));
+    layerFlow::Channel invalid = capped;
+    invalid.nuMax = 0.0;
+    EXPECT_ANY_THROW(layerFlow::channel(invalid, 101, beads, hardLaw(1.5)));
+}

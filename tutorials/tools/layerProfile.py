@@ -24,6 +24,45 @@ def law_profile(arguments):
     return [float(r["z"]) for r in rows], [float(r["u"]) for r in rows]
 
 
+def model_cap(case):
+    """The nuMax [m2/s] of the case's ChialvoSunSundaresan model (the grains'
+    phase in interFoam cases), macros expanded; None for another model."""
+    path = os.path.join(case, "constant", "transportProperties")
+    errors = []
+    for prefix in ("grains/", ""):
+        model = subprocess.run(["foamDictionary", "-entry", prefix + "transportModel", "-value", path],
+                               capture_output=True, text=True)
+        if model.returncode == 0:
+            if model.stdout.strip() != "ChialvoSunSundaresan":
+                return None
+            cap = subprocess.run(["foamDictionary", "-entry", prefix + "ChialvoSunSundaresanCoeffs/nuMax",
+                                  "-value", path], capture_output=True, text=True)
+            if cap.returncode != 0:
+                return None
+            value = cap.stdout.split()[0].rstrip(";")
+            if value.startswith("$"):  # a macro of the case's caseParameters
+                return float(foamCase.read_parameters(os.path.join(case, "constant", "caseParameters"))[value[1:]])
+            return float(value)
+        errors.append(model.stderr.strip())
+    raise RuntimeError(f"no transportModel in {path} (foamDictionary: {errors[-1][:200]})")
+
+
+def capped_comparison(case, law_arguments, points, u, scale, scale_name, uLaw, zLaw):
+    """One line: the error of (points, u) against the law capped at the
+    model's nuMax (what the discretisation should reproduce, whatever the
+    cap does to the physics) and the cap's own change of the law's profile;
+    None if the case's model has no cap. Separates numerical error from the
+    cap's."""
+    nu_max = model_cap(case)
+    if nu_max is None:
+        return None
+    zCap, uCap = law_profile(["--nu-max", nu_max] + law_arguments)
+    numerics = max(abs(ui - interpolate(zCap, uCap, zi)) for zi, ui in zip(points, u)) / scale
+    cap = max(abs(a - interpolate(zLaw, uLaw, zi)) for zi, a in zip(zCap, uCap)) / scale
+    return (f"against the law capped at the model's nuMax = {nu_max:g} m2/s: max |u - u_capped|/{scale_name} = "
+            f"{100 * numerics:.3f} % (the cap itself moves the law's profile by {100 * cap:.3f} %)")
+
+
 def interpolate(xs, ys, x):
     i = min(max(bisect.bisect_left(xs, x), 1), len(xs) - 1)
     w = (x - xs[i - 1]) / (xs[i] - xs[i - 1])
@@ -90,4 +129,7 @@ def check(case, name, law_arguments, scale, scale_name, tolerance, plot, alpha_f
     passed = errors[worst] <= tolerance
     print(f"{name}: max |u - u_law|/{scale_name} = {100 * errors[worst]:.3f} % at z = {1e3 * z[worst]:.2f} mm "
           f"over {len(z)} cells ({state}): {'PASS' if passed else 'FAIL'} (tolerance {100 * tolerance:g} %)")
+    capped = capped_comparison(case, law_arguments, z, u, scale, scale_name, uLaw, zLaw)
+    if capped:
+        print(f"{name}: {capped}")
     return passed, errors[worst], (z, u, zLaw, uLaw)
