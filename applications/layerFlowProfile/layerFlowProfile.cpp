@@ -6,6 +6,7 @@
 
 #include "dimensionlessGroups.hpp"
 #include "invalidParameter.hpp"
+#include "localRheology.hpp"
 #include "pressureLaw.hpp"
 #include "stressRatioLaw.hpp"
 
@@ -51,6 +52,12 @@ int main(int argc, char** argv)
     app.add_option("--nu-max", nuMax,
                    "the OpenFOAM model's viscosity cap nuMax [m2/s], > 0: the profile of the capped law, which "
                    "shears at tau/(rho nuMax) where the law's viscosity exceeds it (default: no cap)");
+    ContinuumPressure continuumPressure;
+    app.add_option("--normal-stress-ratio", continuumPressure.normalStressRatio,
+                   "the OpenFOAM model's normalStressRatio r = sigma_gradient / p_mean in (0.5, 2]: p (the chute's "
+                   "sigma_zz; --p of 'law') is the gradient-direction normal stress and the law is evaluated at "
+                   "p_mean = p / r (1: p is the mean pressure, the paper's)")
+        ->capture_default_str();
 
     CLI::App* cell = app.add_subcommand("shear-cell", "plane shear cell: fixed bottom, moving top plate under load");
     double topPressure = 500.0, topVelocity = 0.5;
@@ -85,6 +92,7 @@ int main(int argc, char** argv)
     {
         validate(material);
         if (!(nuMax > 0.0)) throw InvalidParameter("--nu-max", nuMax, "(0, inf)");
+        validate(continuumPressure);
         ModelConstants constants = tableII(mu);
         for (const auto& entry : overrides)
         {
@@ -113,9 +121,10 @@ int main(int argc, char** argv)
             {
                 if (!(pointPressures[i] > 0.0)) throw InvalidParameter("--p", pointPressures[i], "> 0");
                 if (!(pointRates[i] >= 0.0)) throw InvalidParameter("--gamma-dot", pointRates[i], ">= 0");
-                const double pHat = dimensionlessPressure(pointPressures[i], material);
+                const double pMean = meanPressure(pointPressures[i], continuumPressure);
+                const double pHat = dimensionlessPressure(pMean, material);
                 const double gammaHat = dimensionlessShearRate(pointRates[i], material);
-                const double I = inertialNumber(pointRates[i], pointPressures[i], material);
+                const double I = inertialNumber(pointRates[i], pMean, material);
                 std::printf("%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g\n", pointPressures[i], pointRates[i], pHat,
                             gammaHat, I, volumeFraction(pHat, gammaHat, constants),
                             stressRatio(I, gammaHat, constants));
@@ -125,17 +134,20 @@ int main(int argc, char** argv)
 
         layerFlow::Profile profile;
         if (*cell)
-            profile = layerFlow::shearCell({height, topPressure, topVelocity, gravity, rho, nuMax}, points, material, constants,
+            profile = layerFlow::shearCell({height, topPressure, topVelocity, gravity, rho, nuMax, continuumPressure}, points, material, constants,
                                            wellPosed);
         else if (*duct)
-            profile = layerFlow::channel({height, channelPressure, acceleration, rho, nuMax}, points, material, constants,
+            profile = layerFlow::channel({height, channelPressure, acceleration, rho, nuMax, continuumPressure}, points, material, constants,
                                          wellPosed);
         else
-            profile = layerFlow::chute({height, angleDegrees * M_PI / 180.0, gravity, rho, nuMax}, points, material, constants,
+            profile = layerFlow::chute({height, angleDegrees * M_PI / 180.0, gravity, rho, nuMax, continuumPressure}, points, material, constants,
                                        wellPosed);
 
         std::printf("# shear stress at the top tau = %.12g Pa\n", profile.shearStressTop);
         if (std::isfinite(nuMax)) std::printf("# viscosity capped at nuMax = %.12g m2/s\n", nuMax);
+        if (continuumPressure.normalStressRatio != 1.0)
+            std::printf("# p is the gradient-direction normal stress: the law at p_mean = p / %.12g "
+                        "(I and eta = tau / p_mean)\n", continuumPressure.normalStressRatio);
         std::printf("z,u,gammaDot,I,p,eta\n");
         for (std::size_t i = 0; i < profile.z.size(); ++i)
         {

@@ -10,13 +10,28 @@
 namespace granular
 {
 
-LocalState localState(double shearRate, double pressure, const Material& material, const ModelConstants& c,
-                      const WellPosedForm* wellPosed)
+void validate(const ContinuumPressure& continuumPressure)
 {
+    const double r = continuumPressure.normalStressRatio;
+    if (!(r > 0.5 && r <= 2.0))
+    {
+        throw InvalidParameter("normalStressRatio", r, "(0.5, 2] (sigma_gradient / p_mean; 1: p is the mean pressure)");
+    }
+}
+
+double meanPressure(double pressure, const ContinuumPressure& continuumPressure)
+{
+    return pressure / continuumPressure.normalStressRatio;  // exact at r = 1
+}
+
+LocalState localState(double shearRate, double pressure, const Material& material, const ModelConstants& c,
+                      const WellPosedForm* wellPosed, const ContinuumPressure& continuumPressure)
+{
+    const double pMean = meanPressure(pressure, continuumPressure);
     LocalState s;
-    s.inertialNumber = inertialNumber(shearRate, pressure, material);
+    s.inertialNumber = inertialNumber(shearRate, pMean, material);
     s.gammaHat = dimensionlessShearRate(shearRate, material);
-    s.pHat = dimensionlessPressure(pressure, material);
+    s.pHat = dimensionlessPressure(pMean, material);
     s.eta = stressRatio(s.inertialNumber, s.gammaHat, s.pHat, c, wellPosed);
     s.phi = volumeFraction(s.pHat, s.gammaHat, c);
     s.regime = regime(std::min(s.phi, 1.0), s.gammaHat, c);
@@ -32,33 +47,36 @@ void validate(const Regularisation& r)
 }
 
 double kinematicViscosity(double shearRate, double pressure, double bulkDensity, const Material& material,
-                          const ModelConstants& c, const Regularisation& r, const WellPosedForm* wellPosed)
+                          const ModelConstants& c, const Regularisation& r, const WellPosedForm* wellPosed,
+                          const ContinuumPressure& continuumPressure)
 {
     const double gammaDot = std::max(shearRate, r.gammaDotMin);
-    const double p = std::max(pressure, 0.0);
+    const double p = meanPressure(std::max(pressure, 0.0), continuumPressure);  // the law's pressure
     const double I = inertialNumber(gammaDot, p, material);
     if (!std::isfinite(I)) return r.nuMin;  // no pressure to carry a stress (p = 0 or below the smallest double / rhoS)
     const double eta = std::max(stressRatio(I, dimensionlessShearRate(gammaDot, material),
                                             dimensionlessPressure(p, material), c, wellPosed),
                                 0.0);
     // Compare before dividing so that a huge p over a tiny gammaDot cannot overflow.
-    const double stress = eta * p;
+    const double stress = eta * p;  // tau = eta p_mean, the stress the continuum carries
     if (stress >= r.nuMax * bulkDensity * gammaDot) return r.nuMax;
     return std::max(stress / (bulkDensity * gammaDot), r.nuMin);
 }
 
 double shearRateAtViscosityCap(double pressure, double bulkDensity, const Material& material,
-                               const ModelConstants& c, const Regularisation& r, const WellPosedForm* wellPosed)
+                               const ModelConstants& c, const Regularisation& r, const WellPosedForm* wellPosed,
+                               const ContinuumPressure& continuumPressure)
 {
     if (!(pressure > 0.0)) return 0.0;
-    double gammaDot = c.etaS * pressure / (bulkDensity * r.nuMax);
+    const double pMean = meanPressure(pressure, continuumPressure);
+    double gammaDot = c.etaS * pMean / (bulkDensity * r.nuMax);
     for (int iteration = 0; iteration < 50; ++iteration)
     {
-        const double eta = std::max(stressRatio(inertialNumber(gammaDot, pressure, material),
+        const double eta = std::max(stressRatio(inertialNumber(gammaDot, pMean, material),
                                                 dimensionlessShearRate(gammaDot, material),
-                                                dimensionlessPressure(pressure, material), c, wellPosed),
+                                                dimensionlessPressure(pMean, material), c, wellPosed),
                                     0.0);
-        const double next = eta * pressure / (bulkDensity * r.nuMax);
+        const double next = eta * pMean / (bulkDensity * r.nuMax);
         const bool converged = std::fabs(next - gammaDot) <= 1e-14 * gammaDot;
         gammaDot = next;
         if (converged) break;

@@ -9,20 +9,45 @@
 namespace granular
 {
 
+// Which pressure a continuum's p stands for. The law is measured against the
+// mean pressure p_mean = tr(sigma)/3, but sigma = p (I - eta S) has no
+// normal-stress differences, so its p may instead be read as the normal stress
+// in the gradient direction, as a chute's momentum balance fixes it
+// (tau / sigma_zz = tan theta). r = sigma_gradient / p_mean maps one onto the
+// other: the law is evaluated at p_mean = p / r and the continuum carries
+// tau = eta(I(p / r), gammaHat) p / r. It lives here, next to Regularisation,
+// rather than in ModelConstants: it is not a constant of eta(I) or of the
+// pressure law (granularFit measures neither against it, and a fitted
+// dictionary does not set it) but how a continuum uses the law, measured
+// separately (sigma_zz/p of the DEM in simple shear).
+struct ContinuumPressure
+{
+    // r; 1 (the default) is the paper's reading: p is the mean pressure.
+    double normalStressRatio = 1.0;
+};
+// Throws InvalidParameter("normalStressRatio") outside (0.5, 2]: with no
+// tensile normal stress sigma_gradient <= 3 p_mean, and dense granular flows
+// give |r - 1| of about 0.1 at most; the range leaves room for any measured r
+// while catching a percentage or a mistyped value.
+void validate(const ContinuumPressure& continuumPressure);
+// The mean pressure p / r the law is evaluated at, for a continuum pressure p.
+double meanPressure(double pressure, const ContinuumPressure& continuumPressure);
+
 // The law evaluated at one point of a continuum, from its shear rate
-// gammaDot = 2|D| [1/s] and its pressure p [Pa].
+// gammaDot = 2|D| [1/s] and its pressure p [Pa] (the law's pressure is
+// meanPressure(p); I, pHat and phi are the law's at that pressure).
 struct LocalState
 {
     double inertialNumber;  // I
     double gammaHat;        // dimensionless shear rate
-    double pHat;            // p d/k
-    double eta;             // stress ratio eta(I, gammaHat)
+    double pHat;            // p_mean d/k
+    double eta;             // stress ratio eta(I, gammaHat) = tau / p_mean
     double phi;             // the solid fraction the pressure law infers (dilatancy)
     Regime regime;          // dominant regime of the pressure law at (phi, gammaHat)
 };
 // wellPosed: evaluate the well-posed form of the stress-ratio law (null: the paper's).
 LocalState localState(double shearRate, double pressure, const Material& material, const ModelConstants& constants,
-                      const WellPosedForm* wellPosed = nullptr);
+                      const WellPosedForm* wellPosed = nullptr, const ContinuumPressure& continuumPressure = {});
 
 // How a continuum solver keeps the viscosity of a yield-stress law finite.
 // The viscosity eta p / (rho gammaDot) diverges where gammaDot -> 0 (static
@@ -37,19 +62,20 @@ struct Regularisation
 };
 void validate(const Regularisation& regularisation);
 
-// Regularised kinematic viscosity nu = eta(I, gammaHat) p / (rho gammaDot) [m^2/s]
-// for bulk density rho [kg/m^3]; finite for every finite input.
+// Regularised kinematic viscosity nu = eta(I, gammaHat) p_mean / (rho gammaDot) [m^2/s]
+// for bulk density rho [kg/m^3], p_mean = meanPressure(p); finite for every finite input.
 double kinematicViscosity(double shearRate, double pressure, double bulkDensity, const Material& material,
                           const ModelConstants& constants, const Regularisation& regularisation,
-                          const WellPosedForm* wellPosed = nullptr);
+                          const WellPosedForm* wellPosed = nullptr, const ContinuumPressure& continuumPressure = {});
 
 // The shear rate at which the viscosity reaches the cap nuMax at pressure p:
 // below it the regularised material is Newtonian. (Solves
-// eta(gammaDot) p / (rho gammaDot) = nuMax by fixed-point iteration; eta
+// eta(gammaDot) p_mean / (rho gammaDot) = nuMax by fixed-point iteration; eta
 // varies slowly with gammaDot there.) 0 for p <= 0.
 double shearRateAtViscosityCap(double pressure, double bulkDensity, const Material& material,
                                const ModelConstants& constants, const Regularisation& regularisation,
-                               const WellPosedForm* wellPosed = nullptr);
+                               const WellPosedForm* wellPosed = nullptr,
+                               const ContinuumPressure& continuumPressure = {});
 
 }  // namespace granular
 

@@ -17,9 +17,10 @@ namespace layerFlow
 
 Profile integrate(const std::function<double(double)>& shearStress, const std::function<double(double)>& pressure,
                   double height, int points, const Material& material, const ModelConstants& constants,
-                  const WellPosedForm* wellPosed, const ViscosityCap& cap)
+                  const WellPosedForm* wellPosed, const ViscosityCap& cap, const ContinuumPressure& continuumPressure)
 {
     requirePositive("height", height);
+    validate(continuumPressure);
     if (!(cap.nuMax > 0.0)) throw InvalidParameter("nuMax", cap.nuMax, "(0, inf], inf: no cap");
     requirePositive("bulk density", cap.bulkDensity);
     if (points < 3) throw InvalidParameter("points", points, "[3, inf)");
@@ -29,25 +30,26 @@ Profile integrate(const std::function<double(double)>& shearStress, const std::f
     {
         const double z = height * i / (points - 1);
         const double p = pressure(z), tau = shearStress(z);
+        const double pMean = meanPressure(p, continuumPressure);  // the law's pressure
         double gammaDot = 0.0, I = 0.0;
         if (p > 0.0 && tau > 0.0)
         {
             const InertialNumberSolution s =
-                solveInertialNumber(tau / p, dimensionlessPressure(p, material), constants, wellPosed);
+                solveInertialNumber(tau / pMean, dimensionlessPressure(pMean, material), constants, wellPosed);
             if (std::isinf(s.inertialNumber))
             {
                 std::ostringstream os;
-                os << "stress ratio " << tau / p << " at z = " << z
+                os << "stress ratio " << tau / pMean << " at z = " << z
                    << " exceeds the largest the law can carry: no steady flow";
                 throw std::domain_error(os.str());
             }
-            gammaDot = std::max(shearRateFromInertialNumber(s.inertialNumber, p, material),
+            gammaDot = std::max(shearRateFromInertialNumber(s.inertialNumber, pMean, material),
                                 tau / (cap.bulkDensity * cap.nuMax));
-            I = inertialNumber(gammaDot, p, material);
+            I = inertialNumber(gammaDot, pMean, material);
         }
         profile.z.push_back(z);
         profile.pressure.push_back(p);
-        profile.stressRatio.push_back(p > 0.0 ? tau / p : 0.0);
+        profile.stressRatio.push_back(p > 0.0 ? tau / pMean : 0.0);
         profile.inertialNumber.push_back(I);
         profile.shearRate.push_back(gammaDot);
     }
@@ -73,7 +75,8 @@ Profile shearCell(const ShearCell& cell, int points, const Material& material, c
 
     // u(height) grows with tau; bisect between rest and the largest tau the
     // law carries at the top, where the least pressure is.
-    double lower = 0.0, upper = etaHard(std::numeric_limits<double>::infinity(), constants) * cell.topPressure;
+    double lower = 0.0, upper = etaHard(std::numeric_limits<double>::infinity(), constants)
+                                * meanPressure(cell.topPressure, cell.continuumPressure);
     Profile last;  // the profile of the last tau that the law could carry
     for (int iteration = 0; iteration < 200 && upper - lower > 1e-13 * upper; ++iteration)
     {
@@ -81,7 +84,7 @@ Profile shearCell(const ShearCell& cell, int points, const Material& material, c
         try
         {
             Profile p = integrate([tau](double) { return tau; }, pressure, cell.height, points, material,
-                                  constants, wellPosed, {cell.nuMax, cell.bulkDensity});
+                                  constants, wellPosed, {cell.nuMax, cell.bulkDensity}, cell.continuumPressure);
             (p.velocity.back() < cell.topVelocity ? lower : upper) = tau;
             last = std::move(p);
         }
@@ -106,7 +109,8 @@ Profile chute(const Chute& chute, int points, const Material& material, const Mo
     const double weight = chute.bulkDensity * chute.gravity;
     return integrate([&](double z) { return weight * std::sin(chute.angle) * (chute.height - z); },
                      [&](double z) { return weight * std::cos(chute.angle) * (chute.height - z); }, chute.height,
-                     points, material, constants, wellPosed, {chute.nuMax, chute.bulkDensity});
+                     points, material, constants, wellPosed, {chute.nuMax, chute.bulkDensity},
+                     chute.continuumPressure);
 }
 
 Profile channel(const Channel& channel, int points, const Material& material, const ModelConstants& constants,
@@ -118,7 +122,8 @@ Profile channel(const Channel& channel, int points, const Material& material, co
     requirePositive("bulk density", channel.bulkDensity);
     const double halfWidth = 0.5 * channel.width, force = channel.bulkDensity * channel.acceleration;
     return integrate([&](double z) { return force * (halfWidth - z); }, [&](double) { return channel.pressure; },
-                     halfWidth, points, material, constants, wellPosed, {channel.nuMax, channel.bulkDensity});
+                     halfWidth, points, material, constants, wellPosed, {channel.nuMax, channel.bulkDensity},
+                     channel.continuumPressure);
 }
 
 }  // namespace layerFlow

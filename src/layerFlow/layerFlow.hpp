@@ -1,6 +1,7 @@
 #ifndef GRANULAR_LAYER_FLOW_HPP
 #define GRANULAR_LAYER_FLOW_HPP
 
+#include "localRheology.hpp"
 #include "material.hpp"
 #include "modelConstants.hpp"
 #include "stressRatioLaw.hpp"
@@ -17,12 +18,16 @@ namespace layerFlow
 // Steady, fully developed flow of a granular layer 0 <= z <= height over a
 // fixed bottom (u(0) = 0), where the shear stress tau(z) and the pressure p(z)
 // are known from the momentum balance. At each height the law must carry the
-// stress ratio tau/p: the local shear rate follows from the core's
-// solveInertialNumber (0 where tau/p is below what the law can carry at rest),
-// and u(z) from integrating it. These are the reference solutions the
+// stress ratio tau/p_mean, p_mean = meanPressure(p) (p itself unless the
+// continuum's p is read as the gradient-direction normal stress,
+// ContinuumPressure): the local shear rate follows from the core's
+// solveInertialNumber (0 where that ratio is below what the law can carry at
+// rest), and u(z) from integrating it. These are the reference solutions the
 // OpenFOAM tutorials are checked against.
 struct Profile
 {
+    // pressure: the continuum's p; inertialNumber and stressRatio: the law's
+    // I and tau/p_mean at p_mean (tau/p and I(p) at normalStressRatio 1).
     std::vector<double> z, velocity, shearRate, inertialNumber, pressure, stressRatio;
     double shearStressTop = 0.0;  // tau at the top of the layer [Pa]
 };
@@ -39,11 +44,13 @@ struct ViscosityCap
 };
 
 // wellPosed: the well-posed form of the law (null: the paper's), as in the
-// OpenFOAM model's regularisation entry.
-// Throws std::domain_error where tau/p exceeds the largest stress ratio the law can carry.
+// OpenFOAM model's regularisation entry; continuumPressure: which pressure p
+// stands for, as the model's normalStressRatio entry.
+// Throws std::domain_error where tau/p_mean exceeds the largest stress ratio the law can carry.
 Profile integrate(const std::function<double(double)>& shearStress, const std::function<double(double)>& pressure,
                   double height, int points, const Material& material, const ModelConstants& constants,
-                  const WellPosedForm* wellPosed = nullptr, const ViscosityCap& cap = {});
+                  const WellPosedForm* wellPosed = nullptr, const ViscosityCap& cap = {},
+                  const ContinuumPressure& continuumPressure = {});
 
 // Plane shear cell under gravity g: top plate at z = height moving at
 // topVelocity and carrying pressure topPressure; tau is uniform and found so
@@ -52,6 +59,7 @@ struct ShearCell
 {
     double height, topPressure, topVelocity, gravity, bulkDensity;
     double nuMax = std::numeric_limits<double>::infinity();  // the model's cap [m2/s] (infinite: the law)
+    ContinuumPressure continuumPressure{};                    // the model's normalStressRatio (default 1)
 };
 Profile shearCell(const ShearCell& cell, int points, const Material& material, const ModelConstants& constants,
                   const WellPosedForm* wellPosed = nullptr);
@@ -63,6 +71,7 @@ struct Chute
 {
     double height, angle, gravity, bulkDensity;
     double nuMax = std::numeric_limits<double>::infinity();  // the model's cap [m2/s] (infinite: the law)
+    ContinuumPressure continuumPressure{};                    // the model's normalStressRatio (default 1)
 };
 Profile chute(const Chute& chute, int points, const Material& material, const ModelConstants& constants,
               const WellPosedForm* wellPosed = nullptr);
@@ -78,6 +87,7 @@ struct Channel
 {
     double width, pressure, acceleration, bulkDensity;
     double nuMax = std::numeric_limits<double>::infinity();  // the model's cap [m2/s] (infinite: the law)
+    ContinuumPressure continuumPressure{};                    // the model's normalStressRatio (default 1)
 };
 Profile channel(const Channel& channel, int points, const Material& material, const ModelConstants& constants,
                 const WellPosedForm* wellPosed = nullptr);

@@ -1,5 +1,5 @@
 include(GoogleTest)
-add_executable(layerFlowTests channelTest.cpp)
+add_executable(layerFlowTests channelTest.cpp normalStressRatioTest.cpp)
 target_link_libraries(layerFlowTests PRIVATE layerFlow GTest::gtest_main)
 gtest_discover_tests(layerFlowTests)
 
@@ -21,4 +21,11 @@ if(TARGET layerFlowProfile)
     add_test(NAME layerFlow.cli.nuMaxRange COMMAND layerFlowProfile --nu-max 0 channel)
     set_tests_properties(layerFlow.cli.nuMaxRange PROPERTIES PASS_REGULAR_EXPRESSION
         "invalid --nu-max = 0: allowed range is \\(0, inf\\)")
+endif()
+
+# --normal-stress-ratio outside (0.5, 2] is named with its range.
+if(TARGET layerFlowProfile)
+    add_test(NAME layerFlow.cli.normalStressRatioRange COMMAND layerFlowProfile --normal-stress-ratio 0.4 chute)
+    set_tests_properties(layerFlow.cli.normalStressRatioRange PROPERTIES PASS_REGULAR_EXPRESSION
+        "invalid normalStressRatio = 0.4: allowed range is \\(0.5, 2\\]")
 endif()
