@@ -51,6 +51,9 @@ expectError "unknown form of the law" "Entry 'regularisation' = wellposed" "well
 foamDictionary -entry ChialvoSunSundaresanCoeffs/pressureRelaxation -set 0 "$coeffs" > /dev/null
 expectError "pressure relaxation of 0" "Entry 'pressureRelaxation' = 0" "(0, 1\]"
 
+foamDictionary -entry ChialvoSunSundaresanCoeffs/normalStressRatio -add 2.5 "$coeffs" > /dev/null
+expectError "normal-stress ratio above 2" "Entry 'normalStressRatio' = 2.5" "(0.5, 2\]" "transportProperties"
+
 # A law whose hard part has no well-posed joint (etaS = 0: a power law at low I).
 foamDictionary -entry ChialvoSunSundaresanCoeffs/etaS -set 0 "$coeffs" > /dev/null
 expectError "no well-posed joint" "Entry 'etaS' = 0" "inside its well-posed"

@@ -154,6 +154,10 @@ void Foam::viscosityModels::ChialvoSunSundaresan::readCoeffs()
         optionalEntry(dict, "gammaDotMin", dimless/dimTime, 1e-6);
     checkEntries(dict, [&]{ granular::validate(regularisation_); });
 
+    continuumPressure_.normalStressRatio =
+        optionalEntry(dict, "normalStressRatio", dimless, 1);
+    checkEntries(dict, [&]{ granular::validate(continuumPressure_); });
+
     const word form = dict.getOrDefault<word>("regularisation", "wellPosed");
     if (form != "wellPosed" && form != "paper")
     {
@@ -327,6 +331,18 @@ void Foam::viscosityModels::ChialvoSunSundaresan::reportLaw() const
                 << "  (searched over 1e-12 < I < 1e3)" << nl;
         }
     }
+    if (continuumPressure_.normalStressRatio == 1)
+    {
+        Info<< "    normalStressRatio 1: p is the mean pressure (the paper's)"
+            << nl;
+    }
+    else
+    {
+        Info<< "    normalStressRatio " << continuumPressure_.normalStressRatio
+            << ": p is the gradient-direction normal stress, the law is"
+            << " evaluated at p_mean = p/" << continuumPressure_.normalStressRatio
+            << nl;
+    }
     Info<< "    pressure seen by the law relaxed by " << pressureRelaxation_
         << " per time step (pressureRelaxation; 1: as solved)" << nl;
     Info<< "    regularisation: gammaDot >= " << regularisation_.gammaDotMin
@@ -339,10 +355,17 @@ void Foam::viscosityModels::ChialvoSunSundaresan::reportLaw() const
     {
         const scalar gammaDotCap = granular::shearRateAtViscosityCap
         (
-            p, rho_, material_, c, regularisation_, wellPosedForm()
+            p, rho_, material_, c, regularisation_, wellPosedForm(),
+            continuumPressure_
         );
         Info<< "        p " << p << " Pa: I_cap "
-            << granular::inertialNumber(gammaDotCap, p, material_) << nl;
+            << granular::inertialNumber
+               (
+                   gammaDotCap,
+                   granular::meanPressure(p, continuumPressure_),
+                   material_
+               )
+            << nl;
     }
     Info<< endl;
 }
@@ -404,7 +427,7 @@ Foam::viscosityModels::ChialvoSunSundaresan::calcNu
         return granular::kinematicViscosity
         (
             gammaDot, pressure, rho_, material_, constants_, regularisation_,
-            wellPosedForm()
+            wellPosedForm(), continuumPressure_
         );
     };
 
@@ -456,7 +479,8 @@ void Foam::viscosityModels::ChialvoSunSundaresan::updateDiagnostics
             s = granular::localState
             (
                 max(shearRate[celli], regularisation_.gammaDotMin),
-                p[celli], material_, constants_, wellPosedForm()
+                p[celli], material_, constants_, wellPosedForm(),
+                continuumPressure_
             );
             if (!wellPosed_ && shearRate[celli] > regularisation_.gammaDotMin)
             {
@@ -516,6 +540,7 @@ Foam::viscosityModels::ChialvoSunSundaresan::ChialvoSunSundaresan
     material_(),
     constants_(),
     regularisation_(),
+    continuumPressure_(),
     wellPosed_(true),
     wellPosedForm_(),
     rho_(0),

@@ -24,6 +24,14 @@ Description
     amplified by nu; fed back into nu at once (nu ~ p) that loop can run
     away. The relaxed pressure is written with the fields for restarts.
 
+    normalStressRatio r (default 1, the paper's: p is the mean pressure
+    tr(sigma)/3) reads p as the normal stress in the gradient direction
+    instead: the model has no normal-stress differences, but the law is
+    measured against the mean pressure while a chute's momentum balance fixes
+    tau/sigma_zz. The law is evaluated at p_mean = p/r and nu = eta(I(p/r),
+    gammaHat) (p/r)/(rho gammaDot); r = sigma_zz/p_mean of the DEM in simple
+    shear (about 1.05), in (0.5, 2].
+
     Viscosity bounds: gammaDot is taken as at least gammaDotMin, p as at least
     0, and nu is clipped to [nuMin, nuMax]: static zones get nuMax, regions
     without contact pressure (free surfaces, air) get nuMin.
@@ -50,6 +58,7 @@ Usage
         gammaDotMin 1e-6;   // [1/s]
         writeFields off;    // write I, gammaHat, eta, phi and regime
         pressureRelaxation 0.2; // (0, 1]: p seen by the law, relaxed per step
+        normalStressRatio 1;    // (0.5, 2]: law at p_mean = p/r (1: p is p_mean)
     }
     \endverbatim
 
@@ -89,6 +98,9 @@ class ChialvoSunSundaresan
         granular::Material material_;
         granular::ModelConstants constants_;
         granular::Regularisation regularisation_;
+
+        //- Which pressure p stands for (normalStressRatio)
+        granular::ContinuumPressure continuumPressure_;
 
         //- The well-posed form of the stress-ratio law (regularisation
         //  wellPosed), or the paper's law (regularisation paper)
