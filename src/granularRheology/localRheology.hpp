@@ -17,18 +17,19 @@ namespace granular
 // other: the law is evaluated at p_mean = p / r and the continuum carries
 // tau = eta(I(p / r), gammaHat) p / r. It lives here, next to Regularisation,
 // rather than in ModelConstants: it is not a constant of eta(I) or of the
-// pressure law (granularFit measures neither against it, and a fitted
-// dictionary does not set it) but how a continuum uses the law, measured
-// separately (sigma_zz/p of the DEM in simple shear).
+// pressure law, which granularFit fits against the mean pressure and writes
+// to the fitted dictionary, but how a continuum reads its p; it is measured
+// apart (sigma_zz/p of the DEM in simple shear).
 struct ContinuumPressure
 {
     // r; 1 (the default) is the paper's reading: p is the mean pressure.
     double normalStressRatio = 1.0;
 };
 // Throws InvalidParameter("normalStressRatio") outside (0.5, 2]: with no
-// tensile normal stress sigma_gradient <= 3 p_mean, and dense granular flows
-// give |r - 1| of about 0.1 at most; the range leaves room for any measured r
-// while catching a percentage or a mistyped value.
+// tensile normal stress sigma_gradient <= 3 p_mean, and our DEM gives
+// sigma_zz/p = 1.03-1.06 (sigma_yy/p = 0.86-0.91) in simple shear and the
+// chute; the range leaves room for any measured r while catching a
+// percentage (5 for 5 %) or a mistyped value.
 void validate(const ContinuumPressure& continuumPressure);
 // The mean pressure p / r the law is evaluated at, for a continuum pressure p.
 double meanPressure(double pressure, const ContinuumPressure& continuumPressure);
