@@ -57,7 +57,9 @@ MODES = {
         # (h, theta, run length): the steady DEM chutes of validation/chuteScan (committed in dem/).
         # plus two run by this chain (h = 10 at 25 deg, h = 20 at 23 deg; written to OUTPUT/dem, copied to dem/).
         chutes=[(10, 24, 200), (10, 25, 200), (10, 26, 200), (20, 22, 150), (20, 23, 300), (20, 24, 400)], chuteArgs=[],
-        shearParticles=1000, shearStrain=4, openfoam=True),
+        shearParticles=1000, shearStrain=4, openfoam=True,
+        # OpenFOAM with normalStressRatio (eta vs sigma_zz, our fit): where the mapping meets the 5 % goal.
+        openfoamSigmaZZ=[(20, 24)]),
     "quick": dict(
         phis="0.56,0.57,0.58,0.59,0.60", rates="1e-3,3e-3", extraStates=[], particles=500, strain=2, transient=0.5,
         fit=["--hard-rate-max", "1e-3", "--fix-hard-shape", "--fix-softness"],
@@ -85,17 +87,9 @@ def layer_flow(binDir, constants, *arguments):
     return [{k: float(v) for k, v in r.items()} for r in rows], comments, cpu
 
 
-def mapped_chute(theta, ratio):
-    """Angle and gravity that make layerFlowProfile/OpenFOAM solve eta = tau/p with
-    p = sigma_zz/ratio: tan(theta') = ratio tan(theta), g' = g cos(theta)/(ratio cos(theta')).
-    Then tau = rho g' sin(theta') (h - z) = rho g sin(theta) (h - z) (the DEM's) and
-    p = rho g' cos(theta') (h - z) = sigma_zz/ratio."""
-    t = math.atan(ratio * math.tan(math.radians(theta)))
-    return math.degrees(t), G * math.cos(math.radians(theta)) / (ratio * math.cos(t))
-
-
-def openfoam_chute(work, name, height, theta, gravity, rhoBulk, coeffsFile, endTime, env):
-    """The tutorial's case at these parameters; returns (z [m], u [m/s], surface u, change, CPU s)."""
+def openfoam_chute(work, name, height, theta, gravity, rhoBulk, coeffsFile, endTime, env, normalStressRatio=None):
+    """The tutorial's case at these parameters; returns (z [m], u [m/s], surface u, change, CPU s).
+    normalStressRatio: the model's entry (None: left out, the default 1, eta against p)."""
     case = os.path.join(work, name)
     done = os.path.join(case, "summary.json")
     summary = fresh_case(case, os.path.join(root, "tutorials", "chute"))
@@ -113,6 +107,13 @@ def openfoam_chute(work, name, height, theta, gravity, rhoBulk, coeffsFile, endT
         tp = os.path.join(case, "constant", "transportProperties")
         text = open(tp).read()
         text, n = re.subn(r"^(\s*)mu\s+\$mu;", r'\1#include "granularRheologyCoeffs"', text, flags=re.M)
+        assert n == 1
+        open(tp, "w").write(text)
+    if normalStressRatio is not None:
+        tp = os.path.join(case, "constant", "transportProperties")
+        text = open(tp).read()
+        text, n = re.subn(r"^(\s*)(nuMin\s)", rf"\1normalStressRatio {normalStressRatio:.10g};\n\1\2", text,
+                          flags=re.M)
         assert n == 1
         open(tp, "w").write(text)
     # The tutorial's pressure reference point is fixed at z = 12 mm (in its air); put it in this case's air.
@@ -304,11 +305,13 @@ def main():
         rho = RHO_S * r["bulk_phi"]
         c["continuum"] = {}
         for name, consts in sets.items():
+            # eta vs sigma_zz: the continuum's p is the chute's sigma_zz, the law evaluated at p / r
+            # (layerFlowProfile --normal-stress-ratio, the model's normalStressRatio entry).
             for mapping, ratio in (("p", 1.0), ("szz", c["shear"]["ratioZZ"])):
-                angle, gravity = mapped_chute(a, ratio)
                 try:
-                    rows, _, cpu = layer_flow(b, consts, "--rho", rho, "--gravity", gravity, "--height", H,
-                                              "--points", 4001, "chute", "--angle", angle)
+                    rows, _, cpu = layer_flow(b, consts, "--rho", rho, "--gravity", G, "--height", H,
+                                              "--points", 4001, "--normal-stress-ratio", ratio, "chute",
+                                              "--angle", a)
                 except subprocess.CalledProcessError as e:
                     c["continuum"][(name, mapping, "layerFlow")] = dict(error=e.stderr.strip())
                     continue
@@ -317,12 +320,13 @@ def main():
                 flowing = [row for row in rows[:-1] if row["gammaDot"] > 0]
                 law = []
                 if flowing:
-                    law, _, _ = layer_flow(b, consts, "law", "--p", ",".join(f"{row['p']:.10g}" for row in flowing),
+                    law, _, _ = layer_flow(b, consts, "--normal-stress-ratio", ratio, "law",
+                                           "--p", ",".join(f"{row['p']:.10g}" for row in flowing),
                                            "--gamma-dot", ",".join(f"{row['gammaDot']:.10g}" for row in flowing))
                 c["continuum"][(name, mapping, "layerFlow")] = dict(
                     z=z, u=[row["u"] for row in rows], I=[row["I"] for row in rows],
                     zPhi=[row["z"] for row in flowing], phi=[row["phi"] for row in law], surface=rows[-1]["u"],
-                    cpu=cpu, angle=angle, gravity=gravity)
+                    cpu=cpu, normalStressRatio=ratio)
             if useOpenFOAM:
                 endTime = 2.0 if h <= 10 else 4.0
                 try:
@@ -331,6 +335,14 @@ def main():
                     c["continuum"][(name, "p", "OpenFOAM")] = s
                 except RuntimeError as e:
                     c["continuum"][(name, "p", "OpenFOAM")] = dict(error=str(e))
+                if consts and (h, a) in cfg.get("openfoamSigmaZZ", []):
+                    # The model-level check of the mapping: the entry normalStressRatio, our fit.
+                    try:
+                        s = openfoam_chute(os.path.join(out, "openfoam"), f"{c['name']}-{name}-szz", H, a, G, rho,
+                                           coeffsFile, endTime, env, normalStressRatio=c["shear"]["ratioZZ"])
+                        c["continuum"][(name, "szz", "OpenFOAM")] = s
+                    except RuntimeError as e:
+                        c["continuum"][(name, "szz", "OpenFOAM")] = dict(error=str(e))
             # phi of the law at the DEM's local p and gammaDot
             bulk = c["bulk"]
             law, _, _ = layer_flow(b, consts, "law", "--p", ",".join(f"{row['p'] * STRESS_UNIT:.10g}" for row in bulk),

@@ -100,7 +100,9 @@ def write(report_dir, out, dem, results, cfg, useOpenFOAM, units):
 
     w("## Continuum against DEM\n")
     w("Surface velocity (sqrt(g d)) and its error, bulk L2 / Linf of u, median relative error of I in the "
-      "bulk bins; 'eta vs sigma_zz': the law solved with p = sigma_zz / r and tau/p = r tan theta, r = "
+      "bulk bins; 'eta vs sigma_zz': the continuum's p is the gradient-direction normal stress sigma_zz and "
+      "the law is evaluated at p_mean = sigma_zz / r (tau/p_mean = r tan theta; layerFlowProfile "
+      "--normal-stress-ratio r, the OpenFOAM model's entry normalStressRatio r), r = "
       "sigma_zz/p measured in simple shear at the chute's bulk state (table below). OpenFOAM: "
       "tutorials/chute (interFoam, 32 cells across the layer), last write against the one before.\n")
     w("| h | theta | constants | solver | u_s | u_s error | L2 | Linf | I error | CPU s |")
@@ -193,11 +195,12 @@ def plots(report_dir, dem, units):
                     ax.plot(e["phi"], [x / D for x in e["zPhi"]], color=color, ls=ls,
                             label=LABELS[key[:2]] + " (own p, gammaDot)")
             if quantity == "u":
-                for name, marker in (("fit", "s"), ("paper", "^")):
-                    e = c["continuum"].get((name, "p", "OpenFOAM"))
+                for key, marker, color in ((("fit", "p"), "s", "C0"), (("paper", "p"), "^", "C1"),
+                                           (("fit", "szz"), "D", "C2")):
+                    e = c["continuum"].get(key + ("OpenFOAM",))
                     if e and "error" not in e:
                         ax.plot([x / V for x in e["u"]], [x / D for x in e["z"]], marker, mfc="none", ms=4,
-                                color="C0" if name == "fit" else "C1", label=f"OpenFOAM, {name}")
+                                color=color, label=f"OpenFOAM, {LABELS[key]}")
             if quantity == "phi":
                 ys = [row["z"] - c["z0"] for row in c["bulk"]]
                 for name, marker in (("fit", "x"), ("paper", "+")):
