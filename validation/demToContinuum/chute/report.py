@@ -212,7 +212,12 @@ def plots(report_dir, dem, units):
             ax.set_title(f"h = {h}, theta = {a}")
             ax.set_xlabel({"u": "u [sqrt(g d)]", "phi": "phi", "I": "I"}[quantity])
             ax.set_ylabel("height above the continuum base [d]")
-        axes[0][0].legend(fontsize=6)
+        # One legend for every panel's curves (some runs, e.g. OpenFOAM vs sigma_zz, are in one panel only).
+        labelled = {}
+        for ax in axes[0]:
+            for handle, label in zip(*ax.get_legend_handles_labels()):
+                labelled.setdefault(label, handle)
+        axes[0][0].legend(list(labelled.values()), list(labelled.keys()), fontsize=6)
         fig.tight_layout()
         fig.savefig(os.path.join(report_dir, f"{quantity}.png"), dpi=110)
         plt.close(fig)
