@@ -1,16 +1,18 @@
 #!/usr/bin/python3
 """Beverloo fit of the DEM silo runs of validation/demSilo/run.
 
-    fit.py DIR
+    fit.py DIR [DIR ...] [--output OUT]
 
-Reads DIR/D*.json (granularSilo summaries) and fits the 2-D (per unit depth)
+Reads D*.json (granularSilo summaries) from every DIR and fits the 2-D (per unit depth)
 Beverloo law W = C rho_b sqrt(g) (D - k d)^(3/2) by weighted least squares
 (Gauss-Newton on W itself, weights 1/stderr^2 from the block errors, each run
 with its own measured rho_b; m = d = g = 1). Standard errors of C and k from
 the covariance (J^T W J)^-1, also scaled by sqrt(chi^2/dof) when that exceeds
-1. Writes DIR/fit.json, DIR/table.md, DIR/WofD.png and DIR/profiles.png (the
-orifice profiles).
+1. Writes OUT/fit.json, OUT/table.md, OUT/WofD.png and OUT/profiles.png (the
+orifice profiles); OUT is the first DIR unless --output names another (for a
+fit over runs of several silos, e.g. widths).
 """
+import argparse
 import bisect
 import csv
 import glob
@@ -28,7 +30,7 @@ def load(folder):
         j = json.load(open(path))
         r, m, i = j["results"], j["metadata"], j["input"]
         runs.append({
-            "file": os.path.basename(path),
+            "file": os.path.relpath(path, folder), "path": path,
             "D": i["orifice"], "width": i["width"], "depth": i["depth"], "fill": i["fill"],
             "time": i["time"], "transient": i["transient"], "settle_time": i["settle_time"],
             "W": r["W"]["mean"], "se": r["W"]["stderr"],
@@ -87,24 +89,31 @@ def beverloo_fit(D, W, se, rho):
 
 
 def main():
-    folder = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "runs")
-    runs = load(folder)
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("folders", nargs="*", default=[os.path.join(os.path.dirname(__file__), "runs")])
+    parser.add_argument("--output", help="folder for the fit, table and plots (default: the first folder)")
+    args = parser.parse_args()
+    folder = args.output or args.folders[0]
+    os.makedirs(folder, exist_ok=True)
+    runs = sorted((r for f in args.folders for r in load(f)), key=lambda r: (r["D"], r["width"]))
     if not runs:
-        sys.exit("no D*.json in " + folder)
+        sys.exit("no D*.json in " + ", ".join(args.folders))
+    for r in runs:  # names relative to the output folder
+        r["file"] = os.path.relpath(r.pop("path"), folder)
     fit = beverloo_fit([r["D"] for r in runs], [r["W"] for r in runs], [r["se"] for r in runs],
                        [r["rho"] for r in runs]) if len(runs) >= 3 else None
     json.dump({"runs": runs, "fit": fit}, open(os.path.join(folder, "fit.json"), "w"), indent=2)
 
-    rows = ["| D (d) | N mobile | steady | averaged t | removed | W ± SE | W halves | W from orifice profiles "
+    rows = ["| D (d) | width (d) | N mobile | steady | averaged t | removed | W ± SE | W halves | W from orifice profiles "
             "| φ_bulk | W/(ρ_b √g D^1.5) | fit W | residual/SE | failed re-insertions (intervals) | CPU s | wall s "
             "| particle-steps/s |",
-            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for n, r in enumerate(runs):
         fw = "%.2f" % fit["model"][n] if fit else "–"
         fr = "%+.1f" % fit["residual_over_stderr"][n] if fit else "–"
-        rows.append("| %g | %d | %s | %.0f–%.0f | %d | %.2f ± %.2f | %.2f / %.2f | %.2f ± %.2f | %.3f | %.3f ± %.3f "
+        rows.append("| %g | %g | %d | %s | %.0f–%.0f | %d | %.2f ± %.2f | %.2f / %.2f | %.2f ± %.2f | %.3f | %.3f ± %.3f "
                     "| %s | %s | %d (%d) | %.0f | %.0f | %.2g |"
-                    % (r["D"], r["mobile"], "yes" if r["steady"] else "no", r["from"], r["to"], r["removed"],
+                    % (r["D"], r["width"], r["mobile"], "yes" if r["steady"] else "no", r["from"], r["to"], r["removed"],
                        r["W"], r["se"], r["W1"], r["W2"], r["Wp"], r["Wp_se"], r["phi"], r["bev"], r["bev_se"],
                        fw, fr, r["failed"], r["failed_intervals"], r["cpu"], r["wall"], r["rate"]))
     text = "\n".join(rows) + "\n"
@@ -131,7 +140,7 @@ def main():
             edges = [a for a, _ in windows]
             text += "| D | " + " | ".join("%g–%g" % (a, a + 5) for a in edges) + " |\n"
             text += "|---|" + "---|" * len(edges) + "\n"
-        text += "| %g | " % r["D"] + " | ".join("%.1f" % w for _, w in windows) + " |\n"
+        text += "| %g (width %g) | " % (r["D"], r["width"]) + " | ".join("%.1f" % w for _, w in windows) + " |\n"
     open(os.path.join(folder, "table.md"), "w").write(text)
     print(text)
 
@@ -163,8 +172,9 @@ def main():
     ax[1].set_ylabel("W / (ρ_b √g D$^{3/2}$)")
     ax[1].legend(fontsize=8)
     r0 = runs[0]
-    fig.suptitle("DEM silo, width %g d, depth %g d, fill %g d, μ = 0.5, K = 2e5, e = 0.88" %
-                 (r0["width"], r0["depth"], r0["fill"]), fontsize=10)
+    widths = sorted({r["width"] for r in runs})
+    fig.suptitle("DEM silo, width %s d, depth %g d, fill %g d, μ = 0.5, K = 2e5, e = 0.88" %
+                 (" and ".join("%g" % w for w in widths), r0["depth"], r0["fill"]), fontsize=10)
     fig.tight_layout()
     fig.savefig(os.path.join(folder, "WofD.png"), dpi=110)
 
@@ -177,7 +187,8 @@ def main():
         for a, field in ((ax[0], "vz"), (ax[1], "phi")):
             y = np.array([float(q[field]) for q in rows])
             e = np.array([float(q[field + "_stderr"]) for q in rows])
-            a.errorbar(x[keep] / r["D"], y[keep], yerr=e[keep], fmt="o-", ms=3, capsize=2, label="D = %g d" % r["D"])
+            a.errorbar(x[keep] / r["D"], y[keep], yerr=e[keep], fmt="o-", ms=3, capsize=2,
+                       label="D = %g d, width %g d" % (r["D"], r["width"]))
     ax[0].set_ylabel("mass-weighted v$_z$ (√(g d)), slab |z| < 1 d")
     ax[1].set_ylabel("φ, slab |z| < 1 d")
     for a in ax:
