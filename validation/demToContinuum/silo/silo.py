@@ -229,10 +229,11 @@ def write_report(args, dem, results, meshCheck):
         r = results.get((D, c))
         return None if r is None else r["W"] / RATE_UNIT
 
+    widths = " and ".join(sorted({"%g" % float(dem[D]["input"]["width"]) for D in Ds}, key=float))
     lines = ["# DEM to continuum: the silo (issue 14, deliverable 4)", "",
              f"Written by `validation/demToContinuum/silo/run` on {platform_line()}.", "",
              "DEM: `validation/demSilo` (granularSilo: quasi-2-D slab 4 d deep, periodic in depth, rough frozen "
-             "walls 50 d apart and a rough frozen floor with a slot orifice of clear width D, fill 50 d kept by "
+             f"walls {widths} d apart and a rough frozen floor with a slot orifice of clear width D, fill 50 d kept by "
              "re-insertion; Silbert contact K = 2e5, e = 0.883, mu = 0.5; W from the re-insertion count, block "
              "errors). Continuum: `tutorials/silo` (interFoam, the model with `regularisation wellPosed`, "
              f"nuMax {args.nu_max:g} m2/s, predictor off) at d = 1 mm, rhoS = 2500 kg/m3, k = K m g/d = "
