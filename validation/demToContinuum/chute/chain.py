@@ -55,8 +55,10 @@ MODES = {
         extraStates=[(0.55, 1e-4), (0.58, 1e-4), (0.59, 1e-4), (0.60, 1e-4)], particles=1000, strain=4,
         transient=1, fit=["--hard-rate-max", "3e-4", "--fix-softness"],
         # (h, theta, run length): the steady DEM chutes of validation/chuteScan (committed in dem/).
-        # plus two run by this chain (h = 10 at 25 deg, h = 20 at 23 deg; written to OUTPUT/dem, copied to dem/).
-        chutes=[(10, 24, 200), (10, 25, 200), (10, 26, 200), (20, 22, 150), (20, 23, 300), (20, 24, 400)], chuteArgs=[],
+        # plus two run by this chain (h = 10 at 25 deg, h = 20 at 23 deg; written to OUTPUT/dem, copied to dem/)
+        # and h = 20 at 21 and 25 deg (run with granularChute into dem/ directly, same options).
+        chutes=[(10, 24, 200), (10, 25, 200), (10, 26, 200), (20, 21, 300), (20, 22, 150), (20, 23, 300),
+                (20, 24, 400), (20, 25, 400)], chuteArgs=[],
         shearParticles=1000, shearStrain=4, openfoam=True,
         # OpenFOAM with normalStressRatio (eta vs sigma_zz, our fit): where the mapping meets the 5 % goal.
         openfoamSigmaZZ=[(20, 24)]),
