@@ -17,3 +17,32 @@ fail()
     echo "FAIL: $*" >&2
     exit 1
 }
+
+# The silo tutorial without its fall region (no baffles: quicker), for the
+# function-object tests: siloWithoutFallRegion <work> copies it there and
+# enters it; after the test's own settings, meshSilo meshes and fills it and
+# keeps the controlDict as system/controlDict.good.
+siloWithoutFallRegion()
+{
+    copyCase "$GRANULAR_PROJECT_DIR/tutorials/silo" "$1"
+    cd "$1"
+    set +u  # RunFunctions expects unset variables to be empty
+    . "$WM_PROJECT_DIR/bin/tools/RunFunctions"
+    foamDictionary -entry fallHeight -set 0 constant/caseParameters > /dev/null
+}
+
+meshSilo()
+{
+    ./Allrun.pre > /dev/null
+    runApplication setFields
+    cp system/controlDict system/controlDict.good
+}
+
+# interFoamRejects <expected message> <what>: interFoam on the case in the
+# current folder must stop with the message (an entry named with its range).
+interFoamRejects()
+{
+    if interFoam > log.bad 2>&1; then fail "$2 accepted"; fi
+    grep -qF "$1" log.bad || { tail -20 log.bad; fail "$2: no named error"; }
+    echo "ok: $2 rejected by name"
+}

@@ -7,20 +7,14 @@
 # is ceil(0.8 * 320^0.6) = ceil(25.48) = 26.
 # Usage: diffusionCorrectors.sh <work>
 . "$(dirname "$0")/caseTestFunctions.sh"
-copyCase "$GRANULAR_PROJECT_DIR/tutorials/silo" "$1"
-cd "$1"
-set +u  # RunFunctions expects unset variables to be empty
-. "$WM_PROJECT_DIR/bin/tools/RunFunctions"
-foamDictionary -entry fallHeight -set 0 constant/caseParameters > /dev/null  # no baffles: quicker
+siloWithoutFallRegion "$1"
 foamDictionary -entry grains -set '{ transportModel Newtonian; nu 10; rho 1500; }' \
     constant/transportProperties > /dev/null
 foamDictionary -entry PIMPLE/momentumPredictor -set yes system/fvSolution > /dev/null
 for entry in "adjustTimeStep no" "deltaT 2e-4" "endTime 0.001" "writeControl timeStep" "writeInterval 5"; do
     foamDictionary -entry ${entry% *} -set ${entry#* } system/controlDict > /dev/null
 done
-./Allrun.pre > /dev/null
-runApplication setFields
-cp system/controlDict system/controlDict.good
+meshSilo
 
 # addCorrectors <entries>
 addCorrectors()
@@ -34,9 +28,7 @@ addCorrectors()
 rejects()
 {
     addCorrectors "$1"
-    if interFoam > log.bad 2>&1; then fail "$3 accepted"; fi
-    grep -qF "$2" log.bad || { tail -20 log.bad; fail "$3: no named error"; }
-    echo "ok: $3 rejected by name"
+    interFoamRejects "$2" "$3"
 }
 rejects "nu nu1; coefficient 0;" "coefficient = 0 is out of range: it must be > 0" "coefficient 0"
 rejects "nu nu1; exponent 1.5;" "exponent = 1.5 is out of range: it must be in (0, 1]" "exponent 1.5"

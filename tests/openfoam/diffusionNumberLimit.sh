@@ -4,17 +4,11 @@
 # case (uniform cells dx, static grains at nu = nuMax: dt = D dx^2 / nuMax).
 # Usage: diffusionNumberLimit.sh <work>
 . "$(dirname "$0")/caseTestFunctions.sh"
-copyCase "$GRANULAR_PROJECT_DIR/tutorials/silo" "$1"
-cd "$1"
-set +u  # RunFunctions expects unset variables to be empty
-. "$WM_PROJECT_DIR/bin/tools/RunFunctions"
-foamDictionary -entry fallHeight -set 0 constant/caseParameters > /dev/null  # no baffles: quicker
+siloWithoutFallRegion "$1"
 foamDictionary -entry nuMax -set 1 constant/caseParameters > /dev/null
 foamDictionary -entry endTime -set 0.002 system/controlDict > /dev/null
 foamDictionary -entry writeInterval -set 0.002 system/controlDict > /dev/null
-./Allrun.pre > /dev/null
-runApplication setFields
-cp system/controlDict system/controlDict.good
+meshSilo
 
 # addLimit <nu field> <maxDiffusionNumber>
 addLimit()
@@ -26,14 +20,9 @@ addLimit()
 }
 
 addLimit nu1 -1
-if interFoam > log.bad 2>&1; then fail "maxDiffusionNumber -1 accepted"; fi
-grep -q "maxDiffusionNumber = -1 is out of range: it must be > 0" log.bad || { cat log.bad; fail "bad limit: no named error"; }
-echo "ok: maxDiffusionNumber -1 rejected by name"
-
+interFoamRejects "maxDiffusionNumber = -1 is out of range: it must be > 0" "maxDiffusionNumber -1"
 addLimit nuGrains 4
-if interFoam > log.bad 2>&1; then fail "unknown field nuGrains accepted"; fi
-grep -q "no viscosity field 'nuGrains' (entry 'nu')" log.bad || { cat log.bad; fail "unknown field: no named error"; }
-echo "ok: an unknown viscosity field rejected by name"
+interFoamRejects "no viscosity field 'nuGrains' (entry 'nu')" "an unknown viscosity field"
 
 addLimit nu1 4
 interFoam > log.interFoam 2>&1 || { tail -30 log.interFoam; fail "interFoam failed"; }
