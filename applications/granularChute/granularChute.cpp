@@ -60,7 +60,7 @@ int main(int argc, char** argv)
     dem::ChuteSettings s;
     std::string contact = "hooke", baseName = "packing";
     std::string csvPath = "granularChute.csv", profilesPath = "granularChute-profiles.csv",
-                jsonPath = "granularChute.json", dataPath;
+                jsonPath = "granularChute.json", dataPath, readDataPath, finalDataPath;
     bool quiet = false;
 
     CLI::App app{
@@ -96,6 +96,15 @@ int main(int argc, char** argv)
     app.add_option("--write-data", dataPath,
                    "also write the initial configuration as a LAMMPS data file (engine units d = rho_s = 1; "
                    "atoms 1..base_particles are the frozen base)");
+    auto* readData = app.add_option(
+        "--read-data", readDataPath,
+        "start from this LAMMPS data file instead of a poured gas (--write-final-data of an earlier run, or "
+        "LAMMPS write_data: engine units, type 2 = frozen base, Velocities section optional); box and "
+        "spheres from the file, tangential springs from zero")
+        ->check(CLI::ExistingFile);
+    app.add_option("--write-final-data", finalDataPath,
+                   "write the final state as a LAMMPS data file with velocities (type 2 = frozen base), "
+                   "to continue with --read-data or in LAMMPS");
     app.add_option("--base", baseName,
                    "frozen base: packing (a layer poured at theta = 0 onto the monolayer, settled, cut "
                    "at z = d/2 + --base-depth through the centres) or monolayer (random monolayer at z = d/2)")
@@ -103,6 +112,8 @@ int main(int argc, char** argv)
     app.add_option("--base-depth", s.baseDepth, "packing base: depth of the kept slice in d, [0.5, 10]")
         ->capture_default_str();
     app.add_flag("--quiet,-q", quiet, "no progress line");
+    for (const char* geometry : {"--height", "--length", "--width", "--base", "--base-depth"})
+        readData->excludes(app.get_option(geometry));
     CLI11_PARSE(app, argc, argv);
 
     try {
@@ -118,8 +129,17 @@ int main(int argc, char** argv)
     Progress progress(!quiet);
 
     try {
-        const std::vector<dem::Vec3> base = dem::chuteBase(s);
-        dem::Simulation sim = dem::chuteOnBase(s, base, dem::mobileParticles(s), s.angle);
+        dem::Simulation sim = readDataPath.empty() ? dem::chuteOnBase(s, dem::chuteBase(s), dem::mobileParticles(s), s.angle)
+                                                   : dem::chuteFromData(s, readDataPath);
+        std::vector<dem::Vec3> base; // frozen spheres (the state may be sorted by cell already)
+        for (std::size_t i = 0; i < sim.particles.size(); ++i)
+            if (sim.particles.isFrozen(i)) base.push_back(sim.particles.position[i]);
+        if (!readDataPath.empty()) { // the geometry is the file's: report it as such
+            s.length = sim.box.length.x;
+            s.width = sim.box.length.y;
+            s.height = static_cast<double>(sim.particles.size() - sim.particles.frozen) * (3.14159265358979323846 / 6.0) /
+                       (0.6 * s.length * s.width);
+        }
         double baseTop = 0.0;
         for (const dem::Vec3& b : base) baseTop = std::max(baseTop, b.z);
         if (!dataPath.empty()) dem::writeLammpsData(dataPath, sim.particles, sim.box, 1.0);
@@ -146,6 +166,8 @@ int main(int argc, char** argv)
         };
         const dem::ChuteResult run = dem::runChute(sim, s, observer);
         progress.done();
+        if (!finalDataPath.empty() && run.failure.empty())
+            dem::writeLammpsData(finalDataPath, sim.particles, sim.box, 1.0, {dem::Vec3{0, 0, 0}, true, true});
         const double runSeconds = runClock.seconds();
         csv.commit();
 
@@ -165,8 +187,9 @@ int main(int argc, char** argv)
                            {"steady_window", s.steadyWindow},
                            {"steady_tolerance", s.steadyTolerance},
                            {"blocks", s.blocks},
-                           {"base", dem::chuteBaseName(s.base)},
-                           {"base_depth", s.baseDepth}});
+                           {"base", readDataPath.empty() ? dem::chuteBaseName(s.base) : "read_data"},
+                           {"base_depth", s.baseDepth},
+                           {"read_data", readDataPath.empty() ? nlohmann::json(nullptr) : nlohmann::json(readDataPath)}});
         j["units"] = "m = d = g = 1 (m the particle mass): lengths d, times sqrt(d/g), velocities sqrt(g d), "
                      "stresses m g/d^2, energies m g d; engine units d = rho_s = k_n = 1 give "
                      "g = 6/(pi K), so p d/k_n = p[m g/d^2] / K; sigma positive in compression, "

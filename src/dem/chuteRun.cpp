@@ -1,4 +1,5 @@
 #include "chuteRun.hpp"
+#include "lammpsData.hpp"
 
 #include "packing.hpp"
 #include "shearRun.hpp"
@@ -300,6 +301,60 @@ Simulation chuteOnBase(const ChuteSettings& s, const std::vector<Vec3>& base, st
     sim.gravity = {units.g * std::sin(theta), 0.0, -units.g * std::cos(theta)};
     setThreads(sim, s.threads);
     refreshForces(sim);
+    return sim;
+}
+
+Simulation chuteFromData(const ChuteSettings& s, const std::string& path)
+{
+    const LammpsData data = readLammpsData(path);
+    Simulation sim = gravitySimulation(s);
+    const ChuteUnits units = chuteUnits(s.stiffness, sim.particles.diameter, 1.0);
+    const std::size_t n = data.id.size();
+    std::vector<std::size_t> order; // file rows: base (type 2) first, each part in the order of the ids
+    order.reserve(n);
+    for (int wanted : {2, 1})
+        for (std::size_t k = 0; k < n; ++k)
+            if (data.type[k] == wanted) order.push_back(k);
+    auto fail = [&](const std::string& what) { throw std::runtime_error(path + ": " + what); };
+    for (std::size_t k = 0; k < n; ++k) {
+        if (data.type[k] != 1 && data.type[k] != 2)
+            fail("atom " + std::to_string(data.id[k]) + " has type " + std::to_string(data.type[k]) +
+                 "; a chute has type 1 (mobile) and type 2 (frozen base) only");
+        if (data.diameter[k] != 1.0 || data.density[k] != 1.0)
+            fail("atom " + std::to_string(data.id[k]) + " has diameter " + std::to_string(data.diameter[k]) +
+                 " and density " + std::to_string(data.density[k]) + "; the engine's units need both 1");
+    }
+    const std::size_t base = static_cast<std::size_t>(std::count(data.type.begin(), data.type.end(), 2));
+    if (base == 0) fail("no atoms of type 2: the frozen base must be type 2 (granularChute --write-final-data)");
+    std::stable_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(base),
+                     [&](std::size_t a, std::size_t b) { return data.id[a] < data.id[b]; });
+    std::stable_sort(order.begin() + static_cast<std::ptrdiff_t>(base), order.end(),
+                     [&](std::size_t a, std::size_t b) { return data.id[a] < data.id[b]; });
+    sim.box.length = data.high - data.low;
+    sim.particles.resize(n);
+    sim.particles.frozen = static_cast<std::uint32_t>(base);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t k = order[i];
+        Vec3 r = data.position[k] - data.low;
+        // Periodic in x and y (positions are wrapped at neighbour rebuilds only, as in
+        // LAMMPS, whose read_data remaps them the same way); z is the open direction.
+        r.x -= sim.box.length.x * std::floor(r.x / sim.box.length.x);
+        r.y -= sim.box.length.y * std::floor(r.y / sim.box.length.y);
+        if (r.x >= sim.box.length.x) r.x = 0.0; // -tiny wraps to L in floating point
+        if (r.y >= sim.box.length.y) r.y = 0.0;
+        if (r.z < 0 || r.z >= sim.box.length.z)
+            fail("atom " + std::to_string(data.id[k]) + " lies outside the box in z (the open direction)");
+        sim.particles.position[i] = r;
+        if (i >= base) {
+            sim.particles.velocity[i] = data.velocity[k];
+            sim.particles.omega[i] = data.omega[k];
+        }
+    }
+    const double theta = s.angle * pi / 180.0;
+    sim.gravity = {units.g * std::sin(theta), 0.0, -units.g * std::cos(theta)};
+    setThreads(sim, s.threads);
+    refreshForces(sim);
+    checkOpenTop(sim);
     return sim;
 }
 

@@ -147,6 +147,17 @@ Simulation prepareChute(const ChuteSettings& s);
 // at d/2), gravity at `angle` degrees.
 Simulation chuteOnBase(const ChuteSettings& s, const std::vector<Vec3>& base, std::size_t mobile, double angle);
 
+// A chute continued from a saved state (granularChute --write-final-data, or
+// LAMMPS write_data of in.chute): a LAMMPS data file in engine units
+// (d = rho_s = 1 for every atom), atoms of type 2 the frozen base (kept in
+// the order of their ids, before the mobile ones; their velocities are
+// zeroed), box and velocities from the file, gravity at the settings'
+// angle. The tangential springs start from zero, as after LAMMPS's
+// read_data. Throws std::runtime_error naming the file and the problem
+// (no type-2 atoms, types other than 1 and 2, a diameter or density other
+// than 1, an atom outside the box).
+Simulation chuteFromData(const ChuteSettings& s, const std::string& path);
+
 // Throws std::runtime_error when a mobile particle is within the cutoff of
 // the top face or below the bottom face (the open top, see above).
 void checkOpenTop(const Simulation& sim);

@@ -9,6 +9,7 @@ add_executable(demTests
     shearRunTest.cpp
     chuteTest.cpp
     siloTest.cpp
+    lammpsDataTest.cpp
 )
 target_link_libraries(demTests PRIVATE dem GTest::gtest_main)
 include(GoogleTest)

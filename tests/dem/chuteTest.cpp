@@ -2,11 +2,14 @@
 // the steady-state test, against physics and hand calculations.
 #include "chuteRun.hpp"
 #include "depthProfiles.hpp"
+#include "lammpsData.hpp"
 #include "testSystems.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 using namespace dem;
@@ -478,4 +481,42 @@ TEST(Chute, DepthRecordsMergeNeighboursWhenFull)
     EXPECT_EQ(rec.sums[0], 6.0);
     EXPECT_EQ(rec.sums[1], 22.0);
     EXPECT_EQ(rec.sums[2], 17.0);
+}
+
+TEST(Chute, ContinuedFromItsDataFileFollowsTheSameTrajectory)
+{
+    // Frictionless (mu = 0: no tangential springs to lose), so continuing
+    // from the written file must follow the in-memory continuation; the two
+    // differ only by where x and y are wrapped (round-off, far below 1e-9 d
+    // after 300 steps of a dense, colliding layer). A restart evaluates the
+    // forces at the full-step velocities (the damping), where the running
+    // integrator holds those of the half step, as LAMMPS's read_data does:
+    // the in-memory state gets the same fresh evaluation.
+    ChuteSettings s = smallChute(25.0, 4.0, 1.0);
+    s.mu = 0.0;
+    Simulation sim = prepareChute(s);
+    advance(sim, 1200);
+    const std::string path = ::testing::TempDir() + "chuteContinued.data";
+    writeLammpsData(path, sim.particles, sim.box, 1.0, {Vec3{0, 0, 0}, true, true});
+    Simulation continued = chuteFromData(s, path);
+    EXPECT_EQ(continued.particles.frozen, sim.particles.frozen);
+    refreshForces(sim);
+    advance(sim, 300);
+    advance(continued, 300);
+    std::map<std::uint32_t, std::pair<Vec3, Vec3>> a;
+    for (std::size_t i = 0; i < sim.particles.size(); ++i)
+        a[sim.particles.id[i]] = {sim.particles.position[i], sim.particles.velocity[i]};
+    ASSERT_EQ(continued.particles.size(), a.size());
+    double moved = 0.0;
+    for (std::size_t i = 0; i < continued.particles.size(); ++i) {
+        const auto& [r, v] = a.at(continued.particles.id[i]);
+        const Vec3 c = continued.particles.position[i];
+        const double dx = c.x - r.x - s.length * std::round((c.x - r.x) / s.length);
+        EXPECT_NEAR(dx, 0.0, 1e-9) << continued.particles.id[i];
+        EXPECT_NEAR(c.z, r.z, 1e-9);
+        EXPECT_NEAR(continued.particles.velocity[i].x, v.x, 1e-9);
+        moved = std::max(moved, std::abs(v.x));
+    }
+    EXPECT_GT(moved, 0.01); // engine units (sqrt(g d) = 0.031): the layer flows, it is not a pile at rest
+    std::remove(path.c_str());
 }
