@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""DEM against DEM (issue 13, results.md section 6): pHat of the mu = 0.5 training table at the
-held-out protocol (N = 2000, strain 10, transient 3) over pHat of results-full (N = 1000, strain 4,
-transient 1) at the same (phi, gammaHat), both seed 1. No model value is evaluated here.
+"""DEM against DEM (issue 13, results.md section 6): pHat of a training table at the held-out
+protocol (N = 2000, strain 10, transient 3; one mu, 0.5 or 0.3) over pHat of results-full
+(N = 1000, strain 4, transient 1) at the same (mu, phi, gammaHat), both seed 1. No model value is
+evaluated here.
 
 usage: protocol.py OUT.md NEW.csv OLD.csv
 """
@@ -9,18 +10,19 @@ import csv
 import sys
 
 
-def table(path):
+def table(path, mu):
     rows = {}
     for r in csv.DictReader(open(path)):
-        if float(r["mu"]) == 0.5:
+        if float(r["mu"]) == mu:
             rows[(float(r["phi"]), float(r["gammaHat"]))] = r
     return rows
 
 
 def main():
-    out, new, old = sys.argv[1], table(sys.argv[2]), table(sys.argv[3])
+    mu = float(next(csv.DictReader(open(sys.argv[2])))["mu"])  # the training table's friction
+    out, new, old = sys.argv[1], table(sys.argv[2], mu), table(sys.argv[3], mu)
     rates = sorted(set(g for _, g in new))
-    lines = ["# Protocol effect on the DEM states, mu = 0.5\n",
+    lines = ["# Protocol effect on the DEM states, mu = %g\n" % mu,
              "pHat(N = 2000, strain 10) / pHat(N = 1000, strain 4) - 1 at the same phi and gammaHat "
              "(`%s` over `%s`); '*': mean overlap of either state above 0.07 (not fitted); '–': not in both.\n"
              % (sys.argv[2], sys.argv[3]),
