@@ -305,7 +305,8 @@ void Foam::viscosityModels::ChialvoSunSundaresan::reportLaw() const
         {
             Info<< "    softness as in the paper for " << f.jointI
                 << " <= I <= " << f.upperI << " and p <= "
-                << granular::pressureFromDimensionless(f.pHatLimit, material_)
+                << continuumPressure_.normalStressRatio
+                  *granular::pressureFromDimensionless(f.pHatLimit, material_)
                 << " Pa, frozen outside: eta never falls as gammaDot rises"
                 << nl;
         }
@@ -316,15 +317,17 @@ void Foam::viscosityModels::ChialvoSunSundaresan::reportLaw() const
             << " fixed p) for gammaDot [1/s] in:" << nl;
         for (const scalar p : {1.0, 1e1, 1e2, 1e3, 1e4, 1e5})
         {
-            const scalar pHat = granular::dimensionlessPressure(p, material_);
+            // p is the continuum's pressure; the law sees p_mean = p/r.
+            const scalar pMean = granular::meanPressure(p, continuumPressure_);
+            const scalar pHat = granular::dimensionlessPressure(pMean, material_);
             Info<< "        p " << p << " Pa:";
             const auto weakening = granular::rateWeakeningIntervals(pHat, c);
             for (const granular::Interval& i : weakening)
             {
                 Info<< " ["
-                    << granular::shearRateFromInertialNumber(i.lower, p, material_)
+                    << granular::shearRateFromInertialNumber(i.lower, pMean, material_)
                     << ", "
-                    << granular::shearRateFromInertialNumber(i.upper, p, material_)
+                    << granular::shearRateFromInertialNumber(i.upper, pMean, material_)
                     << "]";
             }
             Info<< (weakening.empty() ? " none" : "")
