@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace dem {
 
@@ -310,11 +311,6 @@ Simulation chuteFromData(const ChuteSettings& s, const std::string& path)
     Simulation sim = gravitySimulation(s);
     const ChuteUnits units = chuteUnits(s.stiffness, sim.particles.diameter, 1.0);
     const std::size_t n = data.id.size();
-    std::vector<std::size_t> order; // file rows: base (type 2) first, each part in the order of the ids
-    order.reserve(n);
-    for (int wanted : {2, 1})
-        for (std::size_t k = 0; k < n; ++k)
-            if (data.type[k] == wanted) order.push_back(k);
     auto fail = [&](const std::string& what) { throw std::runtime_error(path + ": " + what); };
     for (std::size_t k = 0; k < n; ++k) {
         if (data.type[k] != 1 && data.type[k] != 2)
@@ -326,10 +322,11 @@ Simulation chuteFromData(const ChuteSettings& s, const std::string& path)
     }
     const std::size_t base = static_cast<std::size_t>(std::count(data.type.begin(), data.type.end(), 2));
     if (base == 0) fail("no atoms of type 2: the frozen base must be type 2 (granularChute --write-final-data)");
-    std::stable_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(base),
-                     [&](std::size_t a, std::size_t b) { return data.id[a] < data.id[b]; });
-    std::stable_sort(order.begin() + static_cast<std::ptrdiff_t>(base), order.end(),
-                     [&](std::size_t a, std::size_t b) { return data.id[a] < data.id[b]; });
+    std::vector<std::size_t> order(n); // file rows: base (type 2) first, each part in the order of the ids
+    for (std::size_t k = 0; k < n; ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return std::make_pair(data.type[a] != 2, data.id[a]) < std::make_pair(data.type[b] != 2, data.id[b]);
+    });
     sim.box.length = data.high - data.low;
     sim.particles.resize(n);
     sim.particles.frozen = static_cast<std::uint32_t>(base);
