@@ -273,6 +273,17 @@ std::vector<Vec3> randomSlab(double lx, double ly, double z0, double z1, std::si
     return r;
 }
 
+namespace {
+
+// Gravity g at `angle` degrees from the base normal (-z), tilted toward +x (the flow).
+Vec3 chuteGravity(const ChuteUnits& units, double angle)
+{
+    const double theta = angle * pi / 180.0;
+    return {units.g * std::sin(theta), 0.0, -units.g * std::cos(theta)};
+}
+
+} // namespace
+
 Simulation prepareChute(const ChuteSettings& s)
 {
     return chuteOnBase(s, chuteBase(s), mobileParticles(s), s.angle);
@@ -298,8 +309,7 @@ Simulation chuteOnBase(const ChuteSettings& s, const std::vector<Vec3>& base, st
     std::copy(base.begin(), base.end(), sim.particles.position.begin());
     const std::vector<Vec3> gas = randomSlab(s.length, s.width, z0, z0 + slab, mobile, d, s.seed);
     std::copy(gas.begin(), gas.end(), sim.particles.position.begin() + static_cast<std::ptrdiff_t>(base.size()));
-    const double theta = angle * pi / 180.0;
-    sim.gravity = {units.g * std::sin(theta), 0.0, -units.g * std::cos(theta)};
+    sim.gravity = chuteGravity(units, angle);
     setThreads(sim, s.threads);
     refreshForces(sim);
     return sim;
@@ -347,8 +357,7 @@ Simulation chuteFromData(const ChuteSettings& s, const std::string& path)
             sim.particles.omega[i] = data.omega[k];
         }
     }
-    const double theta = s.angle * pi / 180.0;
-    sim.gravity = {units.g * std::sin(theta), 0.0, -units.g * std::cos(theta)};
+    sim.gravity = chuteGravity(units, s.angle);
     setThreads(sim, s.threads);
     refreshForces(sim);
     checkOpenTop(sim);

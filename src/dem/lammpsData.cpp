@@ -99,7 +99,6 @@ LammpsData readLammpsData(const std::string& path)
             break;
         }
         double a = 0, b = 0, c = 0;
-        std::string k1, k2, k3;
         if (line.find("xy xz yz") != std::string::npos) {
             s >> a >> b >> c;
             if (a != 0 || b != 0 || c != 0) r.fail("a tilted box (xy xz yz not 0) is not supported");
@@ -151,6 +150,8 @@ LammpsData readLammpsData(const std::string& path)
                 d.diameter.push_back(dia);
                 d.density.push_back(rho);
                 d.position.push_back(x);
+                d.velocity.push_back(Vec3{0, 0, 0}); // until a Velocities section says otherwise
+                d.omega.push_back(Vec3{0, 0, 0});
             } else if (section == "Velocities") {
                 long id = 0;
                 Vec3 v, w;
@@ -158,10 +159,6 @@ LammpsData readLammpsData(const std::string& path)
                 if (!s) r.fail("a Velocities line must read 'id vx vy vz wx wy wz' (atom_style sphere)");
                 const auto it = index.find(id);
                 if (it == index.end()) r.fail("Velocities for atom " + std::to_string(id) + ", not in Atoms");
-                if (d.velocity.empty()) {
-                    d.velocity.assign(d.id.size(), Vec3{0, 0, 0});
-                    d.omega.assign(d.id.size(), Vec3{0, 0, 0});
-                }
                 d.velocity[it->second] = v;
                 d.omega[it->second] = w;
             }
@@ -182,10 +179,6 @@ LammpsData readLammpsData(const std::string& path)
         }
     }
     if (!haveAtoms) r.fail("no Atoms section");
-    if (d.velocity.empty()) {
-        d.velocity.assign(d.id.size(), Vec3{0, 0, 0});
-        d.omega.assign(d.id.size(), Vec3{0, 0, 0});
-    }
     return d;
 }
 
