@@ -292,6 +292,7 @@ Simulation prepareChute(const ChuteSettings& s)
 Simulation chuteOnBase(const ChuteSettings& s, const std::vector<Vec3>& base, std::size_t mobile, double angle)
 {
     Simulation sim = gravitySimulation(s);
+    sim.fitReferenceFlow = true; // the layer streams along x: displacements against its mean flow
     const double d = sim.particles.diameter;
     const ChuteUnits units = chuteUnits(s.stiffness, d, 1.0);
 
@@ -319,6 +320,7 @@ Simulation chuteFromData(const ChuteSettings& s, const std::string& path)
 {
     const LammpsData data = readLammpsData(path);
     Simulation sim = gravitySimulation(s);
+    sim.fitReferenceFlow = true; // the layer streams along x: displacements against its mean flow
     const ChuteUnits units = chuteUnits(s.stiffness, sim.particles.diameter, 1.0);
     const std::size_t n = data.id.size();
     auto fail = [&](const std::string& what) { throw std::runtime_error(path + ": " + what); };

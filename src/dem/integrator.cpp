@@ -1,6 +1,7 @@
 #include "integrator.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <initializer_list>
 
 namespace dem {
@@ -74,7 +75,7 @@ inline void kickParticle(Vec3& v, Vec3& w, const FixedVec3& f, const FixedVec3& 
 }
 
 template <bool body>
-void kickDriftLoop(Particles& particles, ForceBuffers& buffers, FixedPointScale units, const LeesEdwardsBox& box,
+KickSummary kickDriftLoop(Particles& particles, ForceBuffers& buffers, FixedPointScale units, ReferenceFlow flow,
                    Vec3 acceleration, int self, double dt, std::size_t begin, std::size_t end, double halves)
 {
     // Both half-kicks in one multiplication; the fixed-point unit is folded
@@ -82,7 +83,7 @@ void kickDriftLoop(Particles& particles, ForceBuffers& buffers, FixedPointScale 
     const double kv = halves * dt / particles.mass / units.force;
     const double kw = halves * dt / particles.inertia / units.torque;
     const Vec3 dvBody = (halves * dt) * acceleration;
-    const double rate = box.shearRate;
+    const double rate = flow.rate, speed = flow.speed;
     const bool shared = buffers.force.size() > 1;
     // Distinct arrays (restrict) and no reduction in the update loop; the
     // largest displacements and speeds are found in a second, cheap pass.
@@ -94,15 +95,20 @@ void kickDriftLoop(Particles& particles, ForceBuffers& buffers, FixedPointScale 
     Vec3* __restrict d = particles.displacement.data();
     const std::uint32_t* __restrict id = particles.id.data();
     const std::uint32_t frozen = particles.frozen;
+    KickSummary out; // displacements as squared lengths
     for (std::size_t i = begin; i < end; ++i) {
         prefetchForWrite(shared, {x, v, w}, i, end);
         kickParticle<body>(v[i], w[i], f[i], t[i], kv, kw, dvBody, body && id[i] >= frozen);
         f[i] = FixedVec3{0, 0, 0}; // ready for the next force evaluation
         t[i] = FixedVec3{0, 0, 0};
-        // Displacement relative to the streaming flow u_x = rate * z.
-        d[i] += dt * Vec3{v[i].x - rate * x[i].z, v[i].y, v[i].z};
-        x[i] += dt * v[i];
+        const Vec3 vi = v[i];
+        const Vec3 di = d[i] + dt * Vec3{vi.x - rate * x[i].z - speed, vi.y, vi.z};
+        d[i] = di;
+        x[i] += dt * vi;
+        out.displacement.add(norm2(di));
+        out.maxSpeed2 = maxKeepingNaN(out.maxSpeed2, norm2(vi));
     }
+    return out;
 }
 
 template <bool body>
@@ -127,22 +133,39 @@ void kickLoop(Particles& particles, const ForceBuffers& buffers, FixedPointScale
 
 } // namespace
 
+ReferenceFlow fittedReferenceFlow(const Particles& particles)
+{
+    double n = 0.0, z = 0.0, u = 0.0;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        if (particles.isFrozen(i)) continue;
+        n += 1.0;
+        z += particles.position[i].z;
+        u += particles.velocity[i].x;
+    }
+    if (n < 2.0) return {};
+    z /= n;
+    u /= n;
+    double zz = 0.0, zu = 0.0;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        if (particles.isFrozen(i)) continue;
+        const double dz = particles.position[i].z - z;
+        zz += dz * dz;
+        zu += dz * (particles.velocity[i].x - u);
+    }
+    const double rate = zz > 0.0 ? zu / zz : 0.0;
+    if (!std::isfinite(rate) || !std::isfinite(u)) return {}; // a blown-up run is caught by its speeds
+    return {rate, u - rate * z};
+}
+
 KickSummary kickDrift(Particles& particles, ForceBuffers& buffers, FixedPointScale units,
-                      const LeesEdwardsBox& box, Vec3 acceleration, int self, double dt, std::size_t begin,
+                      ReferenceFlow flow, Vec3 acceleration, int self, double dt, std::size_t begin,
                       std::size_t end, bool finishStep)
 {
     const double halves = finishStep ? 1.0 : 0.5;
-    if (hasBodyTerms(particles, acceleration))
-        kickDriftLoop<true>(particles, buffers, units, box, acceleration, self, dt, begin, end, halves);
-    else
-        kickDriftLoop<false>(particles, buffers, units, box, acceleration, self, dt, begin, end, halves);
-    const Vec3* d = particles.displacement.data();
-    const Vec3* v = particles.velocity.data();
-    KickSummary out; // displacements as squared lengths, then square-rooted
-    for (std::size_t i = begin; i < end; ++i) {
-        out.displacement.add(norm2(d[i]));
-        out.maxSpeed2 = maxKeepingNaN(out.maxSpeed2, norm2(v[i]));
-    }
+    KickSummary out =
+        hasBodyTerms(particles, acceleration)
+            ? kickDriftLoop<true>(particles, buffers, units, flow, acceleration, self, dt, begin, end, halves)
+            : kickDriftLoop<false>(particles, buffers, units, flow, acceleration, self, dt, begin, end, halves);
     out.displacement.first = std::sqrt(out.displacement.first);
     out.displacement.second = std::sqrt(out.displacement.second);
     return out;

@@ -40,6 +40,21 @@ struct TopTwo {
 // a non-finite velocity must reach the check that stops a blown-up run.
 inline double maxKeepingNaN(double a, double b) { return (a != a || a >= b) ? a : b; }
 
+// The flow u_x = rate z + speed against which particle displacements are
+// tracked for the rebuild test. Any such flow gives a valid test: through it
+// a pair within the cutoff separates by at most |rate| cutoff per unit time
+// (the affine bound) on top of the two displacements. The closer it is to the
+// particles' own motion, the rarer the rebuilds: simple shear uses its
+// streaming profile, a chute the least-squares line through its velocities.
+struct ReferenceFlow {
+    double rate = 0.0, speed = 0.0;
+};
+
+// The least-squares line u_x = rate z + speed through the velocities of the
+// particles that move (frozen ones are at rest in any case); zero for fewer
+// than two of them or no spread in z.
+ReferenceFlow fittedReferenceFlow(const Particles& particles);
+
 // Per-thread result of a kick pass, on its own cache line.
 struct alignas(64) KickSummary {
     TopTwo displacement; // largest displacements since the last list build
@@ -71,9 +86,9 @@ void collectForces(ForceBuffers& buffers, const NeighbourList& list, int self,
 // `finishStep`) and the first of the next as one, and the drift, then clears
 // buffer `self` over [begin, end) for the next force evaluation. No wrapping:
 // that waits for the next rebuild. Accumulates each particle's displacement
-// relative to the streaming flow.
+// relative to the reference flow.
 KickSummary kickDrift(Particles& particles, ForceBuffers& buffers, FixedPointScale units,
-                      const LeesEdwardsBox& box, Vec3 acceleration, int self, double dt, std::size_t begin,
+                      ReferenceFlow flow, Vec3 acceleration, int self, double dt, std::size_t begin,
                       std::size_t end, bool finishStep);
 
 // After collectForces: the second half-kick only (velocities at full step,

@@ -44,6 +44,17 @@ FixedPointScale unitsFor(const Simulation& sim, double maxSpeed2)
     return forceUnits(sim.contact, sim.box, std::sqrt(maxSpeed2), sim.list.maxPairs);
 }
 
+ReferenceFlow referenceFlow(const Simulation& sim)
+{
+    return sim.fitReferenceFlow ? sim.reference : ReferenceFlow{sim.box.shearRate, 0.0};
+}
+
+// At every rebuild, as the displacements restart from zero.
+void refitReferenceFlow(Simulation& sim)
+{
+    if (sim.fitReferenceFlow) sim.reference = fittedReferenceFlow(sim.particles);
+}
+
 bool finite(FixedPointScale u) { return u.force > 0.0 && u.torque > 0.0; }
 
 [[noreturn]] void blewUp(const Simulation& sim)
@@ -78,19 +89,23 @@ std::uint64_t runSteps(Simulation& sim, std::uint64_t steps, bool measureLast, i
         // A thread kicks the owners of its pairs: it alone reads their data
         // in the pair loop, apart from the partner bands of other threads.
         const OwnerRange mine = ranges[t];
+        const ReferenceFlow flow = referenceFlow(sim); // changes only at rebuilds, after a sync
         collectForces(sim.buffers, sim.list, t, ranges, false);
-        sim.kickSummary[t] = kickDrift(sim.particles, sim.buffers, units, sim.box, sim.gravity, t, sim.dt,
+        sim.kickSummary[t] = kickDrift(sim.particles, sim.buffers, units, flow, sim.gravity, t, sim.dt,
                                        mine.begin, mine.end, done > 0);
         sync();
 
         const KickSummary moved = mergedKicks(sim.kickSummary);
-        affine += affineBound(sim.box.shearRate, sim.list.cutoff, sim.dt);
+        affine += affineBound(flow.rate, sim.list.cutoff, sim.dt);
         if (needsRebuild(sim.list, moved.displacement.sum(), affine)) {
             if (t == 0) beginRebuild(sim.particles, sim.list, sim.box, sim.threads);
             sync();
             buildRows(sim.particles, sim.list, sim.box, t);
             sync();
-            if (t == 0) finishRebuild(sim.particles, sim.list);
+            if (t == 0) {
+                finishRebuild(sim.particles, sim.list);
+                refitReferenceFlow(sim);
+            }
             sync();
             affine = 0.0;
         }
@@ -160,6 +175,7 @@ void refreshForces(Simulation& sim)
     if (f.size() != static_cast<std::size_t>(sim.threads) || f[0].size() != sim.particles.size())
         setThreads(sim, sim.threads);
     rebuildNeighbourList(sim.particles, sim.list, sim.box);
+    refitReferenceFlow(sim);
     sim.buffers.clear();
     double maxSpeed2 = 0.0;
     for (const Vec3& v : sim.particles.velocity) maxSpeed2 = maxKeepingNaN(maxSpeed2, norm2(v));

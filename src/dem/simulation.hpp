@@ -24,6 +24,11 @@ struct Simulation {
     // Uniform body acceleration on the mobile particles (gravity of a chute;
     // zero in simple shear).
     Vec3 gravity{0, 0, 0};
+    // Track displacements for the rebuild test against the least-squares
+    // flow refitted at every rebuild (reference), instead of the box's
+    // streaming profile: far rarer rebuilds in a chute.
+    bool fitReferenceFlow = false;
+    ReferenceFlow reference;
     double dt = 0.0;
     double time = 0.0;
     std::uint64_t steps = 0;

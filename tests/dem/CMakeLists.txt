@@ -10,6 +10,7 @@ add_executable(demTests
     chuteTest.cpp
     siloTest.cpp
     lammpsDataTest.cpp
+    referenceFlowTest.cpp
 )
 target_link_libraries(demTests PRIVATE dem GTest::gtest_main)
 include(GoogleTest)
