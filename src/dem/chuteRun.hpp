@@ -80,8 +80,8 @@ Simulation gravitySimulation(const GravityContact& s);
 struct ChuteSettings : GravityContact {
     // A chute tracks displacements against its own mean flow
     // (Simulation::fitReferenceFlow), so a thin skin keeps rebuilds rare and
-    // leaves fewer listed pairs to scan: 0.1 d runs the dense h = 40 d layer
-    // about 12 % faster than 0.3 d (validation/lammps/results.md).
+    // leaves fewer listed pairs to scan (applications/granularChute/README.md,
+    // "Neighbour list").
     ChuteSettings() { skin = 0.1; }
     double angle = 24.0;            // degrees between gravity and the base normal
     double height = 10.0;           // nominal layer thickness h (diameters): 0.6 L W h / (pi/6) mobile spheres
