@@ -44,6 +44,7 @@ void validate(const Regularisation& r)
     requireNonNegative("nuMin", r.nuMin);
     requirePositive("nuMax", r.nuMax);
     if (!(r.nuMax > r.nuMin)) throw InvalidParameter("nuMax", r.nuMax, "(nuMin, inf)");
+    requireNonNegative("pMin", r.pressureMin);
 }
 
 double kinematicViscosity(double shearRate, double pressure, double bulkDensity, const Material& material,
@@ -51,7 +52,7 @@ double kinematicViscosity(double shearRate, double pressure, double bulkDensity,
                           const ContinuumPressure& continuumPressure)
 {
     const double gammaDot = std::max(shearRate, r.gammaDotMin);
-    const double p = meanPressure(std::max(pressure, 0.0), continuumPressure);  // the law's pressure
+    const double p = meanPressure(std::max({pressure, r.pressureMin, 0.0}), continuumPressure);  // the law's pressure
     const double I = inertialNumber(gammaDot, p, material);
     if (!std::isfinite(I)) return r.nuMin;  // no pressure to carry a stress (p = 0 or below the smallest double / rhoS)
     const double eta = std::max(stressRatio(I, dimensionlessShearRate(gammaDot, material),
@@ -67,8 +68,9 @@ double shearRateAtViscosityCap(double pressure, double bulkDensity, const Materi
                                const ModelConstants& c, const Regularisation& r, const WellPosedForm* wellPosed,
                                const ContinuumPressure& continuumPressure)
 {
-    if (!(pressure > 0.0)) return 0.0;
-    const double pMean = meanPressure(pressure, continuumPressure);
+    const double floored = std::max(pressure, r.pressureMin);
+    if (!(floored > 0.0)) return 0.0;
+    const double pMean = meanPressure(floored, continuumPressure);
     double gammaDot = c.etaS * pMean / (bulkDensity * r.nuMax);
     for (int iteration = 0; iteration < 50; ++iteration)
     {

@@ -60,6 +60,14 @@ struct Regularisation
     double gammaDotMin;  // [1/s], > 0
     double nuMin;         // [m^2/s], >= 0
     double nuMax;         // [m^2/s], > nuMin
+    // [Pa], >= 0: the law sees max(p, pressureMin). In a static zone the
+    // capped law is a Stokes fluid of viscosity nuMax whose pressure carries
+    // viscous parts ~ rho nuMax |grad U|: at a large cap numerical noise in U
+    // drives it below zero, the law's viscosity to zero there and the zone
+    // to flow. A floor of about one grain's weight per area (rho g d) keeps
+    // such a zone at the cap and adds a yield stress of at most etaS
+    // pressureMin (0: the law as it is).
+    double pressureMin = 0.0;
 };
 void validate(const Regularisation& regularisation);
 
@@ -72,7 +80,7 @@ double kinematicViscosity(double shearRate, double pressure, double bulkDensity,
 // The shear rate at which the viscosity reaches the cap nuMax at pressure p:
 // below it the regularised material is Newtonian. (Solves
 // eta(gammaDot) p_mean / (rho gammaDot) = nuMax by fixed-point iteration; eta
-// varies slowly with gammaDot there.) 0 for p <= 0.
+// varies slowly with gammaDot there.) 0 for max(p, pressureMin) <= 0.
 double shearRateAtViscosityCap(double pressure, double bulkDensity, const Material& material,
                                const ModelConstants& constants, const Regularisation& regularisation,
                                const WellPosedForm* wellPosed = nullptr,

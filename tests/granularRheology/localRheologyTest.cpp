@@ -9,6 +9,7 @@
 #include <cfenv>
 #include <cmath>
 #include <random>
+#include <string>
 
 using namespace granular;
 
@@ -35,6 +36,33 @@ TEST(LocalRheology, RegularisationBoundsTheViscosity)
     EXPECT_EQ(kinematicViscosity(10.0, -50.0, 1500.0, glassBeads, mu05, regularisation), regularisation.nuMin);
     const Regularisation floor{1e-6, 1e-3, 10.0};
     EXPECT_EQ(kinematicViscosity(1e4, 1e-3, 1500.0, glassBeads, mu05, floor), floor.nuMin);
+}
+
+TEST(LocalRheology, PressureFloorHoldsAStaticZoneAtTheCap)
+{
+    // A static zone whose solved pressure went negative: without the floor the
+    // law gives it no viscosity, with it the viscosity of the floor pressure.
+    Regularisation floored = regularisation;
+    floored.pressureMin = 15.0;
+    const double rho = 1500.0;
+    EXPECT_EQ(kinematicViscosity(1e-3, -500.0, rho, glassBeads, mu05, regularisation), regularisation.nuMin);
+    EXPECT_EQ(kinematicViscosity(1e-3, -500.0, rho, glassBeads, mu05, floored),
+              kinematicViscosity(1e-3, 15.0, rho, glassBeads, mu05, regularisation));
+    EXPECT_EQ(kinematicViscosity(1e-7, -500.0, rho, glassBeads, mu05, floored), floored.nuMax);
+    // Above the floor nothing changes, bit for bit.
+    for (double p : {15.0, 15.000001, 400.0, 1e5})
+        EXPECT_EQ(kinematicViscosity(5.0, p, rho, glassBeads, mu05, floored),
+                  kinematicViscosity(5.0, p, rho, glassBeads, mu05, regularisation));
+    EXPECT_EQ(shearRateAtViscosityCap(-500.0, rho, glassBeads, mu05, floored),
+              shearRateAtViscosityCap(15.0, rho, glassBeads, mu05, regularisation));
+    Regularisation negative = regularisation;
+    negative.pressureMin = -1.0;
+    try {
+        validate(negative);
+        FAIL() << "a negative pMin was accepted";
+    } catch (const InvalidParameter& e) {
+        EXPECT_NE(std::string(e.what()).find("pMin"), std::string::npos) << e.what();
+    }
 }
 
 TEST(LocalRheology, ViscosityFiniteOverExtremeInputs)

@@ -152,6 +152,7 @@ void Foam::viscosityModels::ChialvoSunSundaresan::readCoeffs()
     regularisation_.nuMin = optionalEntry(dict, "nuMin", dimViscosity, 0);
     regularisation_.gammaDotMin =
         optionalEntry(dict, "gammaDotMin", dimless/dimTime, 1e-6);
+    regularisation_.pressureMin = optionalEntry(dict, "pMin", dimPressure, 0);
     checkEntries(dict, [&]{ granular::validate(regularisation_); });
 
     continuumPressure_.normalStressRatio =
@@ -350,7 +351,8 @@ void Foam::viscosityModels::ChialvoSunSundaresan::reportLaw() const
         << " per time step (pressureRelaxation; 1: as solved)" << nl;
     Info<< "    regularisation: gammaDot >= " << regularisation_.gammaDotMin
         << " 1/s, " << regularisation_.nuMin << " <= nu <= "
-        << regularisation_.nuMax << " m2/s" << nl
+        << regularisation_.nuMax << " m2/s, the law's pressure >= "
+        << regularisation_.pressureMin << " Pa (pMin)" << nl
         << "    nuMax makes the material Newtonian below I_cap(p)"
         << (wellPosed_ ? ":" : " (ill posed between I_cap and the lower bound):")
         << nl;
