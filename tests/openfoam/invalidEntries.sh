@@ -51,6 +51,9 @@ expectError "unknown form of the law" "Entry 'regularisation' = wellposed" "well
 foamDictionary -entry ChialvoSunSundaresanCoeffs/pressureRelaxation -set 0 "$coeffs" > /dev/null
 expectError "pressure relaxation of 0" "Entry 'pressureRelaxation' = 0" "(0, 1\]"
 
+foamDictionary -entry ChialvoSunSundaresanCoeffs/pMin -add -1 "$coeffs" > /dev/null
+expectError "negative pressure floor" "Entry 'pMin' = -1" "\[0, inf)" "transportProperties"
+
 foamDictionary -entry ChialvoSunSundaresanCoeffs/normalStressRatio -add 2.5 "$coeffs" > /dev/null
 expectError "normal-stress ratio above 2" "Entry 'normalStressRatio' = 2.5" "(0.5, 2\]" "transportProperties"
 

@@ -33,7 +33,7 @@ Description
     shear (about 1.05), in (0.5, 2].
 
     Viscosity bounds: gammaDot is taken as at least gammaDotMin, p as at least
-    0, and nu is clipped to [nuMin, nuMax]: static zones get nuMax, regions
+    max(pMin, 0), and nu is clipped to [nuMin, nuMax]: static zones get nuMax, regions
     without contact pressure (free surfaces, air) get nuMin.
 
 Usage
@@ -56,6 +56,7 @@ Usage
         nuMax       10;     // [m2/s]
         nuMin       0;      // [m2/s]
         gammaDotMin 1e-6;   // [1/s]
+        pMin        0;      // [Pa] floor of the law's pressure (0: none)
         writeFields off;    // write I, gammaHat, eta, phi and regime
         pressureRelaxation 0.2; // (0, 1]: p seen by the law, relaxed per step
         normalStressRatio 1;    // (0.5, 2]: law at p_mean = p/r (1: p is p_mean)
