@@ -85,8 +85,8 @@ KickSummary kickDriftLoop(Particles& particles, ForceBuffers& buffers, FixedPoin
     const Vec3 dvBody = (halves * dt) * acceleration;
     const double rate = flow.rate, speed = flow.speed;
     const bool shared = buffers.force.size() > 1;
-    // Distinct arrays (restrict) and no reduction in the update loop; the
-    // largest displacements and speeds are found in a second, cheap pass.
+    // Distinct arrays (restrict). The largest displacements and speeds are
+    // found in the same pass: a second one would read d and v again.
     FixedVec3* __restrict f = buffers.force[self].data();
     FixedVec3* __restrict t = buffers.torque[self].data();
     Vec3* __restrict x = particles.position.data();
