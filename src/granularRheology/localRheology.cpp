@@ -47,12 +47,21 @@ void validate(const Regularisation& r)
     requireNonNegative("pMin", r.pressureMin);
 }
 
+namespace
+{
+// The pressure the regularised law sees: the solved one, floored at pMin and 0.
+double flooredPressure(double pressure, const Regularisation& r)
+{
+    return std::max({pressure, r.pressureMin, 0.0});
+}
+}  // namespace
+
 double kinematicViscosity(double shearRate, double pressure, double bulkDensity, const Material& material,
                           const ModelConstants& c, const Regularisation& r, const WellPosedForm* wellPosed,
                           const ContinuumPressure& continuumPressure)
 {
     const double gammaDot = std::max(shearRate, r.gammaDotMin);
-    const double p = meanPressure(std::max({pressure, r.pressureMin, 0.0}), continuumPressure);  // the law's pressure
+    const double p = meanPressure(flooredPressure(pressure, r), continuumPressure);
     const double I = inertialNumber(gammaDot, p, material);
     if (!std::isfinite(I)) return r.nuMin;  // no pressure to carry a stress (p = 0 or below the smallest double / rhoS)
     const double eta = std::max(stressRatio(I, dimensionlessShearRate(gammaDot, material),
@@ -68,7 +77,7 @@ double shearRateAtViscosityCap(double pressure, double bulkDensity, const Materi
                                const ModelConstants& c, const Regularisation& r, const WellPosedForm* wellPosed,
                                const ContinuumPressure& continuumPressure)
 {
-    const double floored = std::max(pressure, r.pressureMin);
+    const double floored = flooredPressure(pressure, r);
     if (!(floored > 0.0)) return 0.0;
     const double pMean = meanPressure(floored, continuumPressure);
     double gammaDot = c.etaS * pMean / (bulkDensity * r.nuMax);
