@@ -31,8 +31,10 @@ def machine():
 
 
 def publish(text, path):
-    """Print the report and write it atomically (temp file + rename)."""
+    """Print the report and write it atomically (temp file + rename), making
+    its folder if needed."""
     print(text)
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     tmp = path + ".tmp"
     with open(tmp, "w") as f:
         f.write(text)
