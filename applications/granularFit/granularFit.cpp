@@ -158,9 +158,11 @@ int main(int argc, char** argv)
     app.add_flag("--per-mu-rate-coefficients", settings.pressure.rateCoefficientsPerFriction,
                  "fit alphaInt and alphaInert per friction coefficient (default: one value shared by all, the paper's form)");
     app.add_option("--pressure-law", pressureLaw,
-                   "form of the pressure law above phiC: 'paper' (pQS + pInt, the default) or 'power-blend' "
-                   "((pQS^n + pInt^n)^(1/n), blendExponent n fitted, shared by all mu; an extension, not the paper's)")
-        ->check(CLI::IsMember({"paper", "power-blend"}))
+                   "form of the pressure law above phiC: 'paper' (pQS + pInt, the default), 'power-blend' "
+                   "((pQS^n + pInt^n)^(1/n), blendExponent n fitted, shared by all mu) or 'dense-inertial' "
+                   "(pQS + (pInt^2 + pQS alphaDense gammaHat^2)/(pInt + pQS), denseBlend 1, alphaDense fitted, "
+                   "shared by all mu); both extensions, not the paper's")
+        ->check(CLI::IsMember({"paper", "power-blend", "dense-inertial"}))
         ->capture_default_str();
     app.add_flag("--per-mu-blend-exponent", settings.pressure.blendExponentPerFriction,
                  "with --pressure-law power-blend: one blendExponent per friction coefficient (default: shared)");
@@ -194,6 +196,7 @@ int main(int argc, char** argv)
     CLI11_PARSE(app, argc, argv);
     settings.stressRatio.joint = !twoStep;
     settings.pressure.freeBlendExponent = pressureLaw == "power-blend";
+    settings.pressure.denseInertial = pressureLaw == "dense-inertial";
     settings.stressRatio.fitSoftness = !fixSoftness;
     settings.stressRatio.fitHardShape = !fixHardShape;
 
@@ -207,7 +210,8 @@ int main(int argc, char** argv)
         if (settings.pressure.blendExponentPerFriction && !settings.pressure.freeBlendExponent)
             throw FitDataError("--per-mu-blend-exponent is only used with --pressure-law power-blend");
         if (!coeffsPath.empty() && app.count("--pressure-law"))
-            throw FitDataError("--pressure-law selects a fit; with --coeffs the dictionary's blendExponent gives the form");
+            throw FitDataError("--pressure-law selects a fit; with --coeffs the dictionary's blendExponent and denseBlend "
+                               "give the form");
         if (!coeffsPath.empty() && validateTable.empty()) throw FitDataError("--coeffs is only used with --validate");
         if (!coeffsPath.empty() && !inputs.empty())
             throw FitDataError("--coeffs: give either a dictionary to validate or results tables to fit, not both");

@@ -140,6 +140,7 @@ nlohmann::json fitToJson(const RheologyFit& fit, double reportMu, const WellPose
                      {"freePhiC", fit.settings.pressure.freePhiC},
                      {"freeBlendExponent", fit.settings.pressure.freeBlendExponent},
                      {"blendExponentPerFriction", fit.settings.pressure.blendExponentPerFriction},
+                     {"denseInertial", fit.settings.pressure.denseInertial},
                      {"hardRateMax", fit.settings.stressRatio.hardRateMax},
                      {"jointStressRatio", fit.settings.stressRatio.joint},
                      {"fitSoftness", fit.settings.stressRatio.fitSoftness},

@@ -37,6 +37,16 @@ PressureLawFit fitPressureLaw(const DataSet& data, const std::vector<double>& fr
         free.push_back({"exponentInt", &ModelConstants::exponentInt, false});
         free.push_back({"exponentInert", &ModelConstants::exponentInert, false});
     }
+    if (settings.denseInertial)
+    {
+        if (settings.freeBlendExponent) throw FitDataError("the power blend and the dense inertial blend do not combine");
+        free.push_back({"alphaDense", &ModelConstants::alphaDense, false});
+        for (ModelConstants& c : constants)
+        {
+            c.denseBlend = 1.0;
+            if (!(c.alphaDense > 0.0)) c.alphaDense = 1.0;  // searched in log: a positive start
+        }
+    }
     if (settings.freeBlendExponent) free.push_back({"blendExponent", &ModelConstants::blendExponent, settings.blendExponentPerFriction});
     const ConstantsLayout layout(free, frictions);
     PressureLawFit result;

@@ -32,6 +32,14 @@ struct PressureLawSettings
     // With freeBlendExponent: one blendExponent per friction coefficient
     // instead of shared (--per-mu-blend-exponent).
     bool blendExponentPerFriction = false;
+    // Extension of the law (not the paper's): the dense inertial blend,
+    // denseBlend = 1 and alphaDense fitted, shared by all frictions also with
+    // rateCoefficientsPerFriction (granularFit --pressure-law dense-inertial):
+    // per friction it is not determined where a friction's data want no dense
+    // term (mu = 1 in validation/phiC/results-full: alphaDense -> 0). denseBlend
+    // stays at 1, the largest value that keeps pHat rising with phi: fits that
+    // leave it free push it there.
+    bool denseInertial = false;
 };
 
 struct PressureLawFit

@@ -34,13 +34,15 @@ ModelConstants tableII(double mu)
 
 const char* const modelConstantNames[modelConstantCount] = {
     "phiC", "etaS", "alphaQS", "alphaInert", "alphaInt", "I0", "alpha1",
-    "beta1", "gammaHat0", "alpha2", "beta2", "exponentQS", "exponentInt", "exponentInert", "blendExponent"};
+    "beta1", "gammaHat0", "alpha2", "beta2", "exponentQS", "exponentInt", "exponentInert", "blendExponent",
+    "denseBlend", "alphaDense"};
 
 double* constantByName(ModelConstants& c, const char* name)
 {
     double* const members[modelConstantCount] = {
         &c.phiC, &c.etaS, &c.alphaQS, &c.alphaInert, &c.alphaInt, &c.I0, &c.alpha1,
-        &c.beta1, &c.gammaHat0, &c.alpha2, &c.beta2, &c.exponentQS, &c.exponentInt, &c.exponentInert, &c.blendExponent};
+        &c.beta1, &c.gammaHat0, &c.alpha2, &c.beta2, &c.exponentQS, &c.exponentInt, &c.exponentInert, &c.blendExponent,
+        &c.denseBlend, &c.alphaDense};
     for (int i = 0; i < modelConstantCount; ++i)
     {
         if (std::strcmp(name, modelConstantNames[i]) == 0) return members[i];
@@ -75,6 +77,12 @@ void validate(const ModelConstants& c)
     requirePositive("exponentInt", c.exponentInt);
     requirePositive("exponentInert", c.exponentInert);
     requirePositive("blendExponent", c.blendExponent);
+    requireInRange("denseBlend", c.denseBlend, 0.0, 1.0);
+    requireNonNegative("alphaDense", c.alphaDense);
+    if (c.denseBlend > 0.0 && c.blendExponent != 1.0)
+    {
+        throw InvalidParameter("denseBlend", c.denseBlend, "0 when blendExponent != 1 (the two dense forms do not combine)");
+    }
 }
 
 }  // namespace granular

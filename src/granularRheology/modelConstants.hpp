@@ -39,6 +39,20 @@ struct ModelConstants
     // carries the low rates above phiC. At phiC pQS = 0 and pHat = pInt for
     // every n, so the law stays continuous; below phiC it is unchanged.
     double blendExponent = 1.0;
+
+    // Extension (issue 13, not in the paper): the dense inertial blend above
+    // phiC. The rate-dependent part of the dense branch becomes
+    //   pRate = (pInt^2 + w pQS pDense) / (pInt + w pQS),  pDense = alphaDense gammaHat^2,
+    // with w = denseBlend in [0, 1]. w = 0 is the paper's pInt (the default;
+    // results bit-identical to it). With w > 0 the intermediate term gives way
+    // to a Bagnold-like dense term once the contact pressure pQS outweighs it
+    // (our DEM's p above phiC barely rises with the rate at low rates and
+    // roughly like gammaHat^2 towards 0.1). At phiC pQS = 0 and pHat = pInt
+    // for every w; w <= 1 keeps pHat rising with phi at every rate (the
+    // inverse, the model's solidFraction, is then unique). Not combined with
+    // blendExponent != 1.
+    double denseBlend = 0.0;
+    double alphaDense = 0.0;
 };
 
 // Interparticle friction coefficients at which the paper tabulates phiC, etaS
@@ -58,7 +72,7 @@ ModelConstants tableII(double mu);
 // The entry names of the constants, in declaration order, and access by name
 // (for dictionaries and command lines). constantByName returns nullptr for an
 // unknown name.
-constexpr int modelConstantCount = 15;
+constexpr int modelConstantCount = 17;
 extern const char* const modelConstantNames[modelConstantCount];
 double* constantByName(ModelConstants& constants, const char* name);
 double constantByName(const ModelConstants& constants, const char* name);  // throws for an unknown name

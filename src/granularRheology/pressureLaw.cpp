@@ -34,13 +34,33 @@ DiluteBlend diluteBlend(double phi, double gammaHat, const ModelConstants& c)
 // paper's sum, computed as the sum (bit-identical). Otherwise scaled by the
 // larger term, so neither a large n nor small contributions overflow or
 // underflow to 0/0: larger (1 + (smaller/larger)^n)^(1/n).
-double denseBlend(double quasiStatic, double intermediate, double n)
+double powerBlend(double quasiStatic, double intermediate, double n)
 {
     if (n == 1.0) return quasiStatic + intermediate;
     const double larger = std::max(quasiStatic, intermediate);
     if (larger == 0.0) return 0.0;
     const double ratio = std::pow(std::min(quasiStatic, intermediate) / larger, n);
     return larger * std::pow(1.0 + ratio, 1.0 / n);
+}
+// The dense inertial blend's two rate-dependent parts (ModelConstants::denseBlend
+// w > 0): pInt^2 / (pInt + w pQS) and w pQS pDense / (pInt + w pQS). Both are 0
+// where pInt + w pQS is (gammaHat = 0 at phiC), not 0/0.
+struct DenseRate
+{
+    double intermediate;
+    double inertial;
+};
+
+DenseRate denseRate(double quasiStatic, double intermediate, double denseInertial, double w)
+{
+    const double denominator = intermediate + w * quasiStatic;
+    if (denominator == 0.0) return {0.0, 0.0};
+    return {intermediate * intermediate / denominator, w * quasiStatic * denseInertial / denominator};
+}
+
+double denseInertialPressure(double gammaHat, const ModelConstants& c)
+{
+    return c.alphaDense * gammaHat * gammaHat;
 }
 }  // namespace
 
@@ -62,7 +82,14 @@ PressureContributions pressureContributions(double phi, double gammaHat, const M
     if (phi >= c.phiC)
     {
         p.quasiStatic = c.alphaQS * std::pow(phi - c.phiC, c.exponentQS);
-        p.blended = denseBlend(p.quasiStatic, p.intermediate, c.blendExponent);
+        if (c.denseBlend > 0.0)
+        {
+            p.inertial = denseInertialPressure(gammaHat, c);
+            const DenseRate rate = denseRate(p.quasiStatic, p.intermediate, p.inertial, c.denseBlend);
+            p.blended = p.quasiStatic + rate.intermediate + rate.inertial;
+            return p;
+        }
+        p.blended = powerBlend(p.quasiStatic, p.intermediate, c.blendExponent);
         return p;
     }
     const DiluteBlend b = diluteBlend(phi, gammaHat, c);
@@ -85,6 +112,20 @@ double volumeFraction(double pHat, double gammaHat, const ModelConstants& c)
     const double intermediate = c.alphaInt * std::pow(gammaHat, c.exponentInt);
     if (pHat >= intermediate)
     {
+        if (c.denseBlend > 0.0)
+        {
+            // pHat = q + (pInt^2 + w q pDense)/(pInt + w q) for q = pQS >= 0:
+            // w q^2 + B q - pInt (pHat - pInt) = 0, B = pInt + w (pDense - pHat),
+            // one root q >= 0 (the constant term is <= 0), taken in the form
+            // without cancellation for either sign of B.
+            const double w = c.denseBlend;
+            const double excess = intermediate * (pHat - intermediate);
+            const double B = intermediate + w * (denseInertialPressure(gammaHat, c) - pHat);
+            const double root = std::sqrt(B * B + 4.0 * w * excess);
+            const double quasiStatic = B >= 0.0 ? (root + B > 0.0 ? 2.0 * excess / (root + B) : 0.0)
+                                                : (root - B) / (2.0 * w);
+            return c.phiC + std::pow(quasiStatic / c.alphaQS, 1.0 / c.exponentQS);
+        }
         if (c.blendExponent == 1.0)
         {
             return c.phiC + std::pow((pHat - intermediate) / c.alphaQS, 1.0 / c.exponentQS);
@@ -121,6 +162,12 @@ RegimeWeights regimeWeights(double phi, double gammaHat, const ModelConstants& c
     {
         // At phiC with gammaHat = 0 both vanish: the paper's limit there is intermediate.
         if (p.blended == 0.0) return {0.0, 1.0, 0.0};
+        if (c.denseBlend > 0.0)
+        {
+            // The dense inertial part counts as inertial: its exponent is 2.
+            const DenseRate rate = denseRate(p.quasiStatic, p.intermediate, p.inertial, c.denseBlend);
+            return {p.quasiStatic / p.blended, rate.intermediate / p.blended, rate.inertial / p.blended};
+        }
         if (c.blendExponent == 1.0)
         {
             const double quasiStatic = p.quasiStatic / p.blended;
@@ -150,6 +197,20 @@ Regime regime(double phi, double gammaHat, const ModelConstants& c)
 
 double pressureRateExponent(double phi, double gammaHat, const ModelConstants& c)
 {
+    if (c.denseBlend > 0.0 && phi >= c.phiC)
+    {
+        // d pRate / d ln gammaHat at fixed pQS = q, with u = pInt (d u = e u,
+        // e = exponentInt) and v = pDense (d v = 2 v): pRate = N/D,
+        // N = u^2 + w q v, D = u + w q: d pRate = (d N - pRate d D) / D. Not the
+        // weights' mean: D depends on the rate.
+        const PressureContributions p = pressureContributions(phi, gammaHat, c);
+        if (p.blended == 0.0) return c.exponentInt;
+        const double u = p.intermediate, q = p.quasiStatic, v = p.inertial, w = c.denseBlend;
+        const double e = c.exponentInt;
+        const double D = u + w * q, rate = (u * u + w * q * v) / D;
+        // (d N - pRate d D) / D, divided by D step by step: no D^2 p to underflow at tiny rates.
+        return ((2.0 * e * u * u + 2.0 * w * q * v) - rate * e * u) / D / p.blended;
+    }
     const RegimeWeights w = regimeWeights(phi, gammaHat, c);
     return w.intermediate * c.exponentInt + w.inertial * 2.0;
 }

@@ -12,8 +12,11 @@ namespace granular
 //   phi >= phiC: pHat = pQS + pInt             (additive blend)
 //                pHat = (pQS^n + pInt^n)^(1/n) with n = blendExponent != 1
 //                (extension, not the paper's; n = 1 is the paper's law)
+//                pHat = pQS + (pInt^2 + w pQS pDense)/(pInt + w pQS), pDense =
+//                alphaDense gammaHat^2, with w = denseBlend > 0 (extension, the
+//                dense inertial blend; w = 0 is the paper's law)
 //   phi <  phiC: pHat = (1/pInert + 1/pInt)^-1  (harmonic blend)
-// Both blends give pInt at phiC, so the law is continuous there.
+// Every blend gives pInt at phiC, so the law is continuous there.
 
 enum class Regime { quasiStatic, intermediate, inertial };
 const char* regimeName(Regime regime);
@@ -25,7 +28,8 @@ struct PressureContributions
 {
     double quasiStatic;  // alphaQS |phi - phiC|^(2/3)
     double intermediate; // alphaInt gammaHat^(1/2)
-    double inertial;     // alphaInert gammaHat^2 / |phi - phiC|^2
+    double inertial;     // alphaInert gammaHat^2 / |phi - phiC|^2 below phiC; above it
+                         // alphaDense gammaHat^2 with denseBlend > 0 (else 0)
     double blended;      // the model's pHat
 };
 
@@ -35,7 +39,8 @@ PressureContributions pressureContributions(double phi, double gammaHat, const M
 double blendedPressure(double phi, double gammaHat, const ModelConstants& constants);
 
 // The inverse (dilatancy law): the phi at which the model gives pHat at
-// gammaHat. Closed form on both sides of phiC, so it is exact up to rounding
+// gammaHat. Closed form on both sides of phiC (a quadratic in pQS for the
+// dense inertial blend), so it is exact up to rounding
 // near phiC; clamped at 0 where pHat is too small for any positive phi.
 // Below phiC it switches to logarithms where pHat pInt or alphaInert
 // gammaHat^2 would underflow (no 0/0 for pHat ~ 1e-320).
@@ -45,7 +50,10 @@ double volumeFraction(double pHat, double gammaHat, const ModelConstants& consta
 // additive weights pQS/pHat and pInt/pHat ((pQS/pHat)^n and (pInt/pHat)^n
 // for blendExponent n), below phiC the harmonic weights
 // pHat/pInert and pHat/pInt. The local exponent d ln pHat / d ln gammaHat is
-// the weighted mean of the regimes' exponents (0, 1/2, 2).
+// the weighted mean of the regimes' exponents (0, 1/2, 2). With denseBlend
+// w > 0 the dense weights are pQS, pInt^2/(pInt + w pQS) and
+// w pQS pDense/(pInt + w pQS) over pHat (the last one inertial); the exponent
+// is then not their mean (pressureRateExponent computes it).
 struct RegimeWeights
 {
     double quasiStatic;

@@ -23,6 +23,7 @@ ModelConstants unusualConstants()
     c.alphaInert = 0.0234567;
     c.exponentInt = 0.51234;
     c.blendExponent = 1.7654321;
+    c.alphaDense = 2.3456789;
     return c;
 }
 
@@ -55,7 +56,7 @@ TEST(CoeffsDictionary, RoundTripGivesTheNumbersBack)
 
     std::istringstream in(text);
     const auto entries = parseCoeffsDictionary(in, "granularRheologyCoeffs");
-    EXPECT_EQ(entries.size(), 15u);
+    EXPECT_EQ(entries.size(), static_cast<std::size_t>(modelConstantCount));
     EXPECT_NE(text.find("blendExponent  1.7654321; // fixed"), std::string::npos) << text;
     const ModelConstants back = constantsFromDictionary(entries, "granularRheologyCoeffs");
     for (const char* name : modelConstantNames)
@@ -74,6 +75,7 @@ TEST(CoeffsDictionary, ParsesInsideAnOpenFoamStyleCoeffsBlock)
     EXPECT_EQ(c.phiC, 0.587);
     EXPECT_EQ(c.alphaQS, 0.2);
     EXPECT_EQ(c.blendExponent, 1.0);  // a dictionary written before the entry existed: the paper's blend
+    EXPECT_EQ(c.denseBlend, 0.0);     // and the dense inertial blend off
 }
 
 TEST(CoeffsDictionary, MissingAndUnknownEntriesAreNamed)

@@ -157,3 +157,42 @@ TEST(PowerBlendPressureFit, PerFrictionBlendExponentsRecoverDifferentValues)
     EXPECT_DOUBLE_EQ(shared.friction(0.1).constants.blendExponent, shared.friction(0.5).constants.blendExponent);
     EXPECT_GT(std::fabs(shared.friction(0.5).constants.blendExponent - 3.0), 0.3);
 }
+
+// --pressure-law dense-inertial: denseBlend 1 and alphaDense of
+// pHat = pQS + (pInt^2 + pQS alphaDense gammaHat^2)/(pInt + pQS) above phiC.
+TEST(DenseInertialPressureFit, RecoversAlphaDenseAndTheOtherConstants)
+{
+    test::SyntheticDesign design;
+    design.noise = 0.0;
+    ModelConstants truth = tableII(0.5);
+    truth.denseBlend = 1.0;
+    truth.alphaDense = 3.0;
+    truth.alphaQS = 0.17;
+    const DataSet data = test::syntheticStates(0.5, truth, design);
+    RheologyFitSettings settings;
+    const RheologyFit paperForm = fitRheology(data, settings);
+    settings.pressure.denseInertial = true;
+    const RheologyFit extended = fitRheology(data, settings);
+    const FrictionFit& f = extended.friction(0.5);
+    EXPECT_EQ(f.constants.denseBlend, 1.0);
+    EXPECT_NEAR(f.constants.alphaDense / 3.0, 1.0, 0.02);
+    EXPECT_TRUE(std::isfinite(f.errors.alphaDense));
+    EXPECT_NEAR(f.constants.alphaQS / truth.alphaQS, 1.0, 0.01);
+    EXPECT_NEAR(f.constants.alphaInt / truth.alphaInt, 1.0, 0.01);
+    EXPECT_NEAR(f.constants.alphaInert / truth.alphaInert, 1.0, 0.01);
+    // The paper's form keeps denseBlend 0 (not fitted) and cannot pass through these states.
+    EXPECT_EQ(paperForm.friction(0.5).constants.denseBlend, 0.0);
+    EXPECT_FALSE(std::isfinite(paperForm.friction(0.5).errors.alphaDense));
+    EXPECT_GT(paperForm.pressure.fit.residualVariance, 100.0 * extended.pressure.fit.residualVariance);
+}
+
+TEST(DenseInertialPressureFit, DoesNotCombineWithThePowerBlend)
+{
+    test::SyntheticDesign design;
+    design.noise = 0.0;
+    const DataSet data = test::syntheticStates(0.5, tableII(0.5), design);
+    RheologyFitSettings settings;
+    settings.pressure.denseInertial = true;
+    settings.pressure.freeBlendExponent = true;
+    EXPECT_THROW(fitRheology(data, settings), FitDataError);
+}

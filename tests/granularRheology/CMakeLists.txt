@@ -2,6 +2,7 @@ include(GoogleTest)
 add_executable(granularRheologyTests
     pressureLawTest.cpp
     powerBlendTest.cpp
+    denseInertialBlendTest.cpp
     stressRatioLawTest.cpp
     constantsAndGroupsTest.cpp
     stressTensorTest.cpp

@@ -20,6 +20,7 @@ set(caseTests
     diffusionCorrectors # corrector count from the diffusion number: named errors, the count worked out by hand and used
     fittedCoefficients  # DEM -> sweep -> fit -> dictionary -> OpenFOAM case (quick)
     powerBlend          # blendExponent 3 in the dictionary: reported, solidFraction the n = 3 inverse
+    denseInertialBlend  # denseBlend 1, alphaDense 100: reported, solidFraction the bisected inverse
 )
 foreach(name ${caseTests})
     add_case_test(${name} ${name}.sh)

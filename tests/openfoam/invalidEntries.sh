@@ -45,6 +45,13 @@ expectError "zero I0" "Entry 'I0' = 0" "(0, inf)"
 foamDictionary -entry ChialvoSunSundaresanCoeffs/blendExponent -add 0 "$coeffs" > /dev/null
 expectError "blend exponent of 0" "Entry 'blendExponent' = 0" "(0, inf)"
 
+foamDictionary -entry ChialvoSunSundaresanCoeffs/denseBlend -add 1.5 "$coeffs" > /dev/null
+expectError "dense blend above 1" "Entry 'denseBlend' = 1.5" "\[0, 1\]"
+
+foamDictionary -entry ChialvoSunSundaresanCoeffs/denseBlend -add 1 "$coeffs" > /dev/null
+foamDictionary -entry ChialvoSunSundaresanCoeffs/blendExponent -add 2 "$coeffs" > /dev/null
+expectError "dense blend with a power blend" "Entry 'denseBlend' = 1" "0 when blendExponent != 1"
+
 foamDictionary -entry ChialvoSunSundaresanCoeffs/regularisation -set wellposed "$coeffs" > /dev/null
 expectError "unknown form of the law" "Entry 'regularisation' = wellposed" "wellPosed (the default) and paper"
 

@@ -277,7 +277,14 @@ void Foam::viscosityModels::ChialvoSunSundaresan::reportLaw() const
         << c.beta1 << ", gammaHat0 " << c.gammaHat0 << ", alpha2 "
         << c.alpha2 << (c.alpha2 == 0 ? " (softness off)" : "")
         << ", beta2 " << c.beta2 << nl;
-    if (c.blendExponent == 1)
+    if (c.denseBlend > 0)
+    {
+        Info<< "    pressure law above phiC: pQS + (pInt^2 + w pQS pDense)"
+            << "/(pInt + w pQS), pDense = alphaDense gammaHat^2, denseBlend w "
+            << c.denseBlend << ", alphaDense " << c.alphaDense
+            << " (extension, not the paper's)" << nl;
+    }
+    else if (c.blendExponent == 1)
     {
         Info<< "    pressure law above phiC: pQS + pInt (the paper's)" << nl;
     }
