@@ -42,6 +42,7 @@ double powerBlend(double quasiStatic, double intermediate, double n)
     const double ratio = std::pow(std::min(quasiStatic, intermediate) / larger, n);
     return larger * std::pow(1.0 + ratio, 1.0 / n);
 }
+
 // The dense inertial blend's two rate-dependent parts (ModelConstants::denseBlend
 // w > 0): pInt^2 / (pInt + w pQS) and w pQS pDense / (pInt + w pQS). Both are 0
 // where pInt + w pQS is (gammaHat = 0 at phiC), not 0/0.

@@ -128,3 +128,25 @@ TEST(GranularFitCli, PressureLawPowerBlendFitsAndWritesTheBlendExponent)
     EXPECT_NE(readText(dir / "paper" / "granularRheologyCoeffs").find("blendExponent  1; // fixed"), std::string::npos);
     fs::remove_all(dir);
 }
+
+TEST(GranularFitCli, PressureLawDenseInertialFitsAndWritesTheDenseEntries)
+{
+    const fs::path dir = freshDirectory("granularFitCliDense");
+    {
+        std::ofstream csv(dir / "results.csv");
+        csv << resultsHeader();
+        ModelConstants truth = tableII(0.5);
+        truth.denseBlend = 1.0;
+        truth.alphaDense = 3.0;
+        for (const StateRow& row : test::syntheticStates(0.5, truth).rows) csv << formatResultsRow(row);
+    }
+    const std::string base = std::string(GRANULAR_FIT_EXE) + " " + (dir / "results.csv").string() + " --no-plots -o ";
+    ASSERT_EQ(run(base + (dir / "dense").string() + " --pressure-law dense-inertial"), 0);
+    // Only with the power blend; the two dense forms do not combine.
+    EXPECT_NE(run(base + (dir / "bad").string() + " --pressure-law dense-inertial --per-mu-blend-exponent"), 0);
+    std::ifstream in(dir / "dense" / "granularRheologyCoeffs");
+    const ModelConstants fitted = constantsFromDictionary(parseCoeffsDictionary(in, "granularRheologyCoeffs"), "dense");
+    EXPECT_EQ(fitted.denseBlend, 1.0);
+    EXPECT_NEAR(fitted.alphaDense, 3.0, 0.3);  // 2 % noise on pHat (3.03 here)
+    fs::remove_all(dir);
+}
