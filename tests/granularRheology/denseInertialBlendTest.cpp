@@ -4,6 +4,7 @@
 // Expected numbers: hand calculations (python3, independently of this code)
 // and properties of the formula.
 #include "pressureLaw.hpp"
+#include "pressureLogSlope.hpp"
 
 #include "invalidParameter.hpp"
 
@@ -22,13 +23,6 @@ ModelConstants withDenseBlend(double w, double alphaDense = 2.0)
     c.denseBlend = w;
     c.alphaDense = alphaDense;
     return c;
-}
-
-double logSlope(double phi, double gammaHat, const ModelConstants& c)
-{
-    const double h = 1e-4;
-    return (std::log(blendedPressure(phi, gammaHat * std::exp(h), c))
-            - std::log(blendedPressure(phi, gammaHat * std::exp(-h), c))) / (2.0 * h);
 }
 }  // namespace
 
@@ -139,7 +133,7 @@ TEST(DenseInertialBlend, RateExponentMatchesFiniteDifferences)
     const ModelConstants c = withDenseBlend(1.0, 2.0);
     for (double phi : {0.57, 0.587, 0.59, 0.60, 0.63})
         for (double gammaHat : {1e-7, 1e-5, 1e-3, 1e-1, 1.0})
-            EXPECT_NEAR(pressureRateExponent(phi, gammaHat, c), logSlope(phi, gammaHat, c), 1e-6)
+            EXPECT_NEAR(pressureRateExponent(phi, gammaHat, c), pressureLogSlope(phi, gammaHat, c), 1e-6)
                 << "phi " << phi << " gammaHat " << gammaHat;
 }
 

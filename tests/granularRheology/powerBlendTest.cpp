@@ -3,6 +3,7 @@
 // the paper's additive blend. Expected numbers: hand calculations (python3,
 // independently of this code) and properties of the formula.
 #include "pressureLaw.hpp"
+#include "pressureLogSlope.hpp"
 
 #include "invalidParameter.hpp"
 
@@ -20,13 +21,6 @@ ModelConstants withBlend(double n)
     ModelConstants c = tableII(0.5);  // phiC 0.587, alphaQS 0.2, alphaInt 0.099
     c.blendExponent = n;
     return c;
-}
-
-double logSlope(double phi, double gammaHat, const ModelConstants& c)
-{
-    const double h = 1e-4;
-    return (std::log(blendedPressure(phi, gammaHat * std::exp(h), c))
-            - std::log(blendedPressure(phi, gammaHat * std::exp(-h), c))) / (2.0 * h);
 }
 }  // namespace
 
@@ -125,7 +119,7 @@ TEST(PowerBlend, RateExponentMatchesFiniteDifferences)
     const ModelConstants c = withBlend(3.0);
     for (double phi : {0.57, 0.587, 0.59, 0.60, 0.63})
         for (double gammaHat : {1e-7, 1e-5, 1e-3, 1e-1})
-            EXPECT_NEAR(pressureRateExponent(phi, gammaHat, c), logSlope(phi, gammaHat, c), 1e-6)
+            EXPECT_NEAR(pressureRateExponent(phi, gammaHat, c), pressureLogSlope(phi, gammaHat, c), 1e-6)
                 << "phi " << phi << " gammaHat " << gammaHat;
 }
 

@@ -1,4 +1,5 @@
 #include "pressureLaw.hpp"
+#include "pressureLogSlope.hpp"
 
 #include "invalidParameter.hpp"
 
@@ -16,9 +17,7 @@ const ModelConstants mu05 = tableII(0.5);  // phiC = 0.587
 // d ln pHat / d ln gammaHat by central differences of the law itself.
 double logSlope(double phi, double gammaHat)
 {
-    const double h = 1e-4;
-    return (std::log(blendedPressure(phi, gammaHat * std::exp(h), mu05))
-            - std::log(blendedPressure(phi, gammaHat * std::exp(-h), mu05))) / (2.0 * h);
+    return pressureLogSlope(phi, gammaHat, mu05);
 }
 }  // namespace
 
