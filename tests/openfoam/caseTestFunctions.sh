@@ -46,3 +46,26 @@ interFoamRejects()
     grep -qF "$1" log.bad || { tail -20 log.bad; fail "$2: no named error"; }
     echo "ok: $2 rejected by name"
 }
+
+# The shear cell with soft grains (k = 1e3 N/m: its solid fraction straddles
+# phiC), for the tests of the pressure law's forms: softShearCell <work>
+# <entry> <value> ... copies it there, enters it, adds each entry to
+# ChialvoSunSundaresanCoeffs and runs 200 SIMPLE iterations (log.simpleFoam).
+softShearCell()
+{
+    copyCase "$GRANULAR_PROJECT_DIR/tutorials/shearCell" "$1"
+    cd "$1"
+    shift
+    foamDictionary -entry k -set 1e3 constant/caseParameters > /dev/null
+    while [ $# -gt 1 ]; do
+        foamDictionary -entry "ChialvoSunSundaresanCoeffs/$1" -add "$2" constant/transportProperties > /dev/null
+        shift 2
+    done
+    foamDictionary -entry endTime -set 200 system/controlDict > /dev/null
+    foamDictionary -entry writeInterval -set 200 system/controlDict > /dev/null
+    set +u  # RunFunctions expects unset variables to be empty
+    . "$WM_PROJECT_DIR/bin/tools/RunFunctions"
+    restore0Dir > /dev/null
+    runApplication blockMesh
+    runApplication simpleFoam
+}

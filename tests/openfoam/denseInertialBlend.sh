@@ -8,18 +8,7 @@
 # found here by bisection from the written gammaHat and I (pHat = (gammaHat/I)^2),
 # not the model's closed form, and not the paper's additive law.
 . "$(dirname "$0")/caseTestFunctions.sh"
-copyCase "$GRANULAR_PROJECT_DIR/tutorials/shearCell" "$1"
-cd "$1"
-foamDictionary -entry k -set 1e3 constant/caseParameters > /dev/null
-foamDictionary -entry ChialvoSunSundaresanCoeffs/denseBlend -add 1 constant/transportProperties > /dev/null
-foamDictionary -entry ChialvoSunSundaresanCoeffs/alphaDense -add 100 constant/transportProperties > /dev/null
-foamDictionary -entry endTime -set 200 system/controlDict > /dev/null
-foamDictionary -entry writeInterval -set 200 system/controlDict > /dev/null
-set +u
-. "$WM_PROJECT_DIR/bin/tools/RunFunctions"
-restore0Dir > /dev/null
-runApplication blockMesh
-runApplication simpleFoam
+softShearCell "$1" denseBlend 1 alphaDense 100
 grep -q "pressure law above phiC: pQS + (pInt^2 + w pQS pDense)/(pInt + w pQS), pDense = alphaDense gammaHat^2, denseBlend w 1, alphaDense 100" \
     log.simpleFoam || fail "the model does not report the dense inertial blend"
 /usr/bin/python3 - <<'PY'

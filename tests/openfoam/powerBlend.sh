@@ -6,17 +6,7 @@
 # inverse of pHat = (pQS^3 + pInt^3)^(1/3), computed here by hand from the
 # written gammaHat and I (pHat = (gammaHat/I)^2), not the paper's additive one.
 . "$(dirname "$0")/caseTestFunctions.sh"
-copyCase "$GRANULAR_PROJECT_DIR/tutorials/shearCell" "$1"
-cd "$1"
-foamDictionary -entry k -set 1e3 constant/caseParameters > /dev/null
-foamDictionary -entry ChialvoSunSundaresanCoeffs/blendExponent -add 3 constant/transportProperties > /dev/null
-foamDictionary -entry endTime -set 200 system/controlDict > /dev/null
-foamDictionary -entry writeInterval -set 200 system/controlDict > /dev/null
-set +u
-. "$WM_PROJECT_DIR/bin/tools/RunFunctions"
-restore0Dir > /dev/null
-runApplication blockMesh
-runApplication simpleFoam
+softShearCell "$1" blendExponent 3
 grep -q "pressure law above phiC: (pQS^n + pInt^n)^(1/n), blendExponent 3" log.simpleFoam \
     || fail "the model does not report blendExponent 3"
 /usr/bin/python3 - <<'PY'
