@@ -11,28 +11,9 @@ grep -q "pressure law above phiC: (pQS^n + pInt^n)^(1/n), blendExponent 3" log.s
     || fail "the model does not report blendExponent 3"
 /usr/bin/python3 - <<'PY'
 import os, sys
-sys.path.insert(0, os.path.join(os.environ["GRANULAR_PROJECT_DIR"], "tutorials", "tools"))
-import foamCase
-t, latest = foamCase.latest_time(".")
-fields = {name: foamCase.read_internal_field(os.path.join(latest, name))
-          for name in ("gammaHat.nu", "I.nu", "solidFraction.nu")}
-phiC, alphaQS, alphaInt, n = 0.587, 0.2, 0.099, 3.0  # Table I/II at mu = 0.5 (the case's friction)
-checked = differs = 0
-worst = 0.0
-for g, I, phi in zip(fields["gammaHat.nu"], fields["I.nu"], fields["solidFraction.nu"]):
-    if phi <= phiC + 1e-4 or g <= 0 or I <= 0:
-        continue
-    pHat = (g / I) ** 2
-    pInt = alphaInt * g ** 0.5
-    expected = phiC + ((pHat ** n - pInt ** n) ** (1 / n) / alphaQS) ** 1.5
-    paper = phiC + (max(pHat - pInt, 0.0) / alphaQS) ** 1.5
-    tol = 1e-3 * (expected - phiC)
-    worst = max(worst, abs(phi - expected) / (expected - phiC))
-    checked += 1
-    differs += abs(paper - expected) > 10 * tol
-if checked < 5 or worst > 1e-3 or differs < 1:
-    sys.exit(f"FAIL: {checked} cells above phiC, worst relative error of phi - phiC {worst:.2e}, "
-             f"{differs} where the blend makes a difference")
-print(f"power blend: {checked} cells above phiC, phi - phiC within {worst:.1e} (relative) of the n = 3 inverse; "
-      f"{differs} cells where it differs from the paper's: PASS")
+sys.path.insert(0, os.path.join(os.environ["GRANULAR_PROJECT_DIR"], "tests", "openfoam"))
+from solidFractionCheck import ALPHA_INT, ALPHA_QS, PHI_C, check
+n = 3.0
+check(lambda pHat, g: PHI_C + ((pHat ** n - (ALPHA_INT * g ** 0.5) ** n) ** (1 / n) / ALPHA_QS) ** 1.5,
+      "power blend (n = 3 inverse)")
 PY
