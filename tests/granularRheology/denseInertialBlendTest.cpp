@@ -4,13 +4,13 @@
 // Expected numbers: hand calculations (python3, independently of this code)
 // and properties of the formula.
 #include "pressureLaw.hpp"
+#include "noFloatingPointTrap.hpp"
 #include "pressureLogSlope.hpp"
 
 #include "invalidParameter.hpp"
 
 #include <gtest/gtest.h>
 
-#include <cfenv>
 #include <cmath>
 
 using namespace granular;
@@ -173,22 +173,5 @@ TEST(DenseInertialBlend, InverseRoundTrips)
 
 TEST(DenseInertialBlend, NoFloatingPointTrapAtRestAtPhiC)
 {
-    for (double w : {0.5, 1.0})
-    {
-        const ModelConstants c = withDenseBlend(w);
-        for (double phi : {c.phiC, c.phiC + 1e-15, 0.6, 0.7})
-            for (double gammaHat : {0.0, 1e-300, 1e-8, 1.0})
-            {
-                std::feclearexcept(FE_ALL_EXCEPT);
-                const double p = blendedPressure(phi, gammaHat, c);
-                const RegimeWeights weights = regimeWeights(phi, gammaHat, c);
-                const double exponent = pressureRateExponent(phi, gammaHat, c);
-                const double back = volumeFraction(p, gammaHat, c);
-                const double tiny = volumeFraction(1e-300, gammaHat, c);
-                EXPECT_EQ(std::fetestexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW), 0)
-                    << "w " << w << " phi " << phi << " gammaHat " << gammaHat;
-                EXPECT_TRUE(std::isfinite(p) && std::isfinite(weights.quasiStatic) && std::isfinite(exponent)
-                            && std::isfinite(back) && std::isfinite(tiny));
-            }
-    }
+    for (double w : {0.5, 1.0}) expectNoFloatingPointTrap(withDenseBlend(w), "w " + std::to_string(w));
 }

@@ -3,13 +3,13 @@
 // the paper's additive blend. Expected numbers: hand calculations (python3,
 // independently of this code) and properties of the formula.
 #include "pressureLaw.hpp"
+#include "noFloatingPointTrap.hpp"
 #include "pressureLogSlope.hpp"
 
 #include "invalidParameter.hpp"
 
 #include <gtest/gtest.h>
 
-#include <cfenv>
 #include <cmath>
 
 using namespace granular;
@@ -153,24 +153,5 @@ TEST(PowerBlend, ValidateRejectsANonPositiveExponent)
 
 TEST(PowerBlend, NoFloatingPointTrapAtRestAtPhiCOrForLargeExponents)
 {
-    // FOAM_SIGFPE: no division by zero, invalid operation or overflow in the
-    // law, its inverse or its weights, at phiC, at rest, for tiny pressures.
-    for (double n : {0.3, 3.0, 300.0})
-    {
-        const ModelConstants c = withBlend(n);
-        for (double phi : {c.phiC, c.phiC + 1e-15, 0.6, 0.7})
-            for (double gammaHat : {0.0, 1e-300, 1e-8, 1.0})
-            {
-                std::feclearexcept(FE_ALL_EXCEPT);
-                const double p = blendedPressure(phi, gammaHat, c);
-                const RegimeWeights w = regimeWeights(phi, gammaHat, c);
-                const double exponent = pressureRateExponent(phi, gammaHat, c);
-                const double back = volumeFraction(p, gammaHat, c);
-                const double tiny = volumeFraction(1e-300, gammaHat, c);
-                EXPECT_EQ(std::fetestexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW), 0)
-                    << "n " << n << " phi " << phi << " gammaHat " << gammaHat;
-                EXPECT_TRUE(std::isfinite(p) && std::isfinite(w.quasiStatic) && std::isfinite(exponent)
-                            && std::isfinite(back) && std::isfinite(tiny));
-            }
-    }
+    for (double n : {0.3, 3.0, 300.0}) expectNoFloatingPointTrap(withBlend(n), "n " + std::to_string(n));
 }
