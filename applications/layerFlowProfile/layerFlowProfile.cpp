@@ -52,6 +52,12 @@ int main(int argc, char** argv)
     app.add_option("--nu-max", nuMax,
                    "the OpenFOAM model's viscosity cap nuMax [m2/s], > 0: the profile of the capped law, which "
                    "shears at tau/(rho nuMax) where the law's viscosity exceeds it (default: no cap)");
+    std::string capForm = "hard";
+    app.add_option("--cap-form", capForm,
+                   "how the cap joins the law, as the OpenFOAM model's capForm entry: hard (nu = min(nu_law, nuMax)) "
+                   "or harmonic (nu = 1/(1/nu_law + 1/nuMax))")
+        ->check(CLI::IsMember({"hard", "harmonic"}))
+        ->capture_default_str();
     ContinuumPressure continuumPressure;
     app.add_option("--normal-stress-ratio", continuumPressure.normalStressRatio,
                    "the OpenFOAM model's normalStressRatio r = sigma_gradient / p_mean in (0.5, 2]: p (the chute's "
@@ -132,19 +138,20 @@ int main(int argc, char** argv)
             return 0;
         }
 
+        const CapForm cap = capForm == "harmonic" ? CapForm::harmonic : CapForm::hard;
         layerFlow::Profile profile;
         if (*cell)
-            profile = layerFlow::shearCell({height, topPressure, topVelocity, gravity, rho, nuMax, continuumPressure}, points, material, constants,
+            profile = layerFlow::shearCell({height, topPressure, topVelocity, gravity, rho, nuMax, continuumPressure, cap}, points, material, constants,
                                            wellPosed);
         else if (*duct)
-            profile = layerFlow::channel({height, channelPressure, acceleration, rho, nuMax, continuumPressure}, points, material, constants,
+            profile = layerFlow::channel({height, channelPressure, acceleration, rho, nuMax, continuumPressure, cap}, points, material, constants,
                                          wellPosed);
         else
-            profile = layerFlow::chute({height, angleDegrees * M_PI / 180.0, gravity, rho, nuMax, continuumPressure}, points, material, constants,
+            profile = layerFlow::chute({height, angleDegrees * M_PI / 180.0, gravity, rho, nuMax, continuumPressure, cap}, points, material, constants,
                                        wellPosed);
 
         std::printf("# shear stress at the top tau = %.12g Pa\n", profile.shearStressTop);
-        if (std::isfinite(nuMax)) std::printf("# viscosity capped at nuMax = %.12g m2/s\n", nuMax);
+        if (std::isfinite(nuMax)) std::printf("# viscosity capped at nuMax = %.12g m2/s (%s)\n", nuMax, capForm.c_str());
         if (continuumPressure.normalStressRatio != 1.0)
             std::printf("# p is the gradient-direction normal stress: the law at p_mean = p / %.12g "
                         "(I and eta = tau / p_mean)\n", continuumPressure.normalStressRatio);

@@ -38,6 +38,14 @@ LocalState localState(double shearRate, double pressure, const Material& materia
     return s;
 }
 
+double cappedShearStress(double lawStress, double newtonianStress, CapForm form)
+{
+    if (form == CapForm::hard) return std::min(lawStress, newtonianStress);
+    // a b / (a + b) as small / (1 + small / large): the sum of two huge stresses would overflow.
+    const double small = std::min(lawStress, newtonianStress), large = std::max(lawStress, newtonianStress);
+    return large > 0.0 ? small / (1.0 + small / large) : 0.0;
+}
+
 void validate(const Regularisation& r)
 {
     requirePositive("gammaDotMin", r.gammaDotMin);
@@ -69,7 +77,10 @@ double kinematicViscosity(double shearRate, double pressure, double bulkDensity,
                                 0.0);
     // Compare before dividing so that a huge p over a tiny gammaDot cannot overflow.
     const double stress = eta * p;  // tau = eta p_mean, the stress the continuum carries
-    if (stress >= r.nuMax * bulkDensity * gammaDot) return r.nuMax;
+    const double newtonianStress = r.nuMax * bulkDensity * gammaDot;
+    if (r.capForm == CapForm::harmonic)  // <= nuMax rho gammaDot: the quotient cannot overflow
+        return std::max(cappedShearStress(stress, newtonianStress, r.capForm) / (bulkDensity * gammaDot), r.nuMin);
+    if (stress >= newtonianStress) return r.nuMax;
     return std::max(stress / (bulkDensity * gammaDot), r.nuMin);
 }
 

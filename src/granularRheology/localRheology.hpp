@@ -50,6 +50,24 @@ struct LocalState
 LocalState localState(double shearRate, double pressure, const Material& material, const ModelConstants& constants,
                       const WellPosedForm* wellPosed = nullptr, const ContinuumPressure& continuumPressure = {});
 
+// How the cap joins the law. hard: nu = min(nu_law, nuMax), the stress
+// min(eta p, rho nuMax gammaDot), with a kink where they cross. harmonic:
+// nu = 1 / (1/nu_law + 1/nuMax), the stress (1/(eta p) + 1/(rho nuMax
+// gammaDot))^-1, smooth in gammaDot and p (a Papanastasiou-like cap): a
+// static zone's stress then rises with gammaDot all the way to the law's,
+// where the hard cap switches between two branches from one step to the
+// next. Its price: nu falls below the law's by the factor 1/(1 + nu_law/nuMax)
+// also where the material flows (relative error nu_law/nuMax), and the
+// crossover is at nuMax/2.
+enum class CapForm
+{
+    hard,
+    harmonic
+};
+// The stress the capped material carries, from the law's stress eta p and the
+// Newtonian one rho nuMax gammaDot (both >= 0); <= both, never overflows.
+double cappedShearStress(double lawStress, double newtonianStress, CapForm form);
+
 // How a continuum solver keeps the viscosity of a yield-stress law finite.
 // The viscosity eta p / (rho gammaDot) diverges where gammaDot -> 0 (static
 // zones) and vanishes where p -> 0 (free surfaces): gammaDot is taken as at
@@ -68,6 +86,7 @@ struct Regularisation
     // such a zone at the cap and adds a yield stress of at most etaS
     // pressureMin (0: the law as it is).
     double pressureMin = 0.0;
+    CapForm capForm = CapForm::hard;  // how nu joins nuMax (above)
 };
 void validate(const Regularisation& regularisation);
 
@@ -77,8 +96,9 @@ double kinematicViscosity(double shearRate, double pressure, double bulkDensity,
                           const ModelConstants& constants, const Regularisation& regularisation,
                           const WellPosedForm* wellPosed = nullptr, const ContinuumPressure& continuumPressure = {});
 
-// The shear rate at which the viscosity reaches the cap nuMax at pressure p:
-// below it the regularised material is Newtonian. (Solves
+// The shear rate at which the law's viscosity reaches the cap nuMax at
+// pressure p: below it the regularised material is Newtonian (the hard cap's
+// kink; the harmonic cap gives nuMax/2 there). (Solves
 // eta(gammaDot) p_mean / (rho gammaDot) = nuMax by fixed-point iteration; eta
 // varies slowly with gammaDot there.) 0 for max(p, pressureMin) <= 0.
 double shearRateAtViscosityCap(double pressure, double bulkDensity, const Material& material,

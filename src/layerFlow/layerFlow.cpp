@@ -15,6 +15,39 @@ namespace granular
 namespace layerFlow
 {
 
+namespace
+{
+// The shear rate at which the harmonically capped material carries tau at p:
+// the core's capped stress rho gammaDot nu(gammaDot, p) equals tau. It lies
+// above the hard cap's rate `atLeast` (there one branch carries tau alone and
+// the series less); bisection in ln gammaDot above it.
+double harmonicCapShearRate(double tau, double p, double atLeast, const Material& material,
+                            const ModelConstants& constants, const WellPosedForm* wellPosed, const ViscosityCap& cap,
+                            const ContinuumPressure& continuumPressure)
+{
+    const Regularisation series{std::numeric_limits<double>::min(), 0.0, cap.nuMax, 0.0, CapForm::harmonic};
+    auto stress = [&](double gammaDot)
+    {
+        return cap.bulkDensity * gammaDot
+             * kinematicViscosity(gammaDot, p, cap.bulkDensity, material, constants, series, wellPosed,
+                                  continuumPressure);
+    };
+    double lower = atLeast, upper = 2.0 * atLeast;
+    for (int doubling = 0; stress(upper) < tau; ++doubling)
+    {
+        if (doubling == 2000) throw std::domain_error("harmonic cap: no shear rate carries the stress");
+        lower = upper;
+        upper *= 2.0;
+    }
+    while (upper - lower > 1e-13 * upper)
+    {
+        const double middle = std::sqrt(lower * upper);
+        (stress(middle) < tau ? lower : upper) = middle;
+    }
+    return 0.5 * (lower + upper);
+}
+}  // namespace
+
 Profile integrate(const std::function<double(double)>& shearStress, const std::function<double(double)>& pressure,
                   double height, int points, const Material& material, const ModelConstants& constants,
                   const WellPosedForm* wellPosed, const ViscosityCap& cap, const ContinuumPressure& continuumPressure)
@@ -45,6 +78,9 @@ Profile integrate(const std::function<double(double)>& shearStress, const std::f
             }
             gammaDot = std::max(shearRateFromInertialNumber(s.inertialNumber, pMean, material),
                                 tau / (cap.bulkDensity * cap.nuMax));
+            if (cap.form == CapForm::harmonic && std::isfinite(cap.nuMax))
+                gammaDot = harmonicCapShearRate(tau, p, gammaDot, material, constants, wellPosed, cap,
+                                                continuumPressure);
             I = inertialNumber(gammaDot, pMean, material);
         }
         profile.z.push_back(z);
@@ -84,7 +120,7 @@ Profile shearCell(const ShearCell& cell, int points, const Material& material, c
         try
         {
             Profile p = integrate([tau](double) { return tau; }, pressure, cell.height, points, material,
-                                  constants, wellPosed, {cell.nuMax, cell.bulkDensity}, cell.continuumPressure);
+                                  constants, wellPosed, {cell.nuMax, cell.bulkDensity, cell.capForm}, cell.continuumPressure);
             (p.velocity.back() < cell.topVelocity ? lower : upper) = tau;
             last = std::move(p);
         }
@@ -109,7 +145,7 @@ Profile chute(const Chute& chute, int points, const Material& material, const Mo
     const double weight = chute.bulkDensity * chute.gravity;
     return integrate([&](double z) { return weight * std::sin(chute.angle) * (chute.height - z); },
                      [&](double z) { return weight * std::cos(chute.angle) * (chute.height - z); }, chute.height,
-                     points, material, constants, wellPosed, {chute.nuMax, chute.bulkDensity},
+                     points, material, constants, wellPosed, {chute.nuMax, chute.bulkDensity, chute.capForm},
                      chute.continuumPressure);
 }
 
@@ -122,7 +158,7 @@ Profile channel(const Channel& channel, int points, const Material& material, co
     requirePositive("bulk density", channel.bulkDensity);
     const double halfWidth = 0.5 * channel.width, force = channel.bulkDensity * channel.acceleration;
     return integrate([&](double z) { return force * (halfWidth - z); }, [&](double) { return channel.pressure; },
-                     halfWidth, points, material, constants, wellPosed, {channel.nuMax, channel.bulkDensity},
+                     halfWidth, points, material, constants, wellPosed, {channel.nuMax, channel.bulkDensity, channel.capForm},
                      channel.continuumPressure);
 }
 

@@ -33,14 +33,17 @@ struct Profile
 };
 
 // The OpenFOAM model's cap nu <= nuMax: the capped material carries
-// tau = min(eta p, rho nuMax gammaDot), so where the law's viscosity would
-// exceed the cap it shears at tau / (rho nuMax) instead (a static plug
-// creeps). Both branches rise with gammaDot, so the local shear rate is the
-// larger of the law's and tau / (rho nuMax). An infinite nuMax is the law.
+// tau = cappedShearStress(eta p, rho nuMax gammaDot, form). The hard cap's
+// is min(eta p, rho nuMax gammaDot): where the law's viscosity would exceed
+// the cap it shears at tau / (rho nuMax) instead (a static plug creeps); both
+// branches rise with gammaDot, so the local shear rate is the larger of the
+// law's and tau / (rho nuMax). The harmonic cap's lies below both branches:
+// its shear rate is above both, found by bisection. An infinite nuMax is the law.
 struct ViscosityCap
 {
     double nuMax = std::numeric_limits<double>::infinity();  // [m2/s], > 0
     double bulkDensity = 1.0;                                 // [kg/m3], > 0
+    CapForm form = CapForm::hard;                             // the model's capForm
 };
 
 // wellPosed: the well-posed form of the law (null: the paper's), as in the
@@ -60,6 +63,7 @@ struct ShearCell
     double height, topPressure, topVelocity, gravity, bulkDensity;
     double nuMax = std::numeric_limits<double>::infinity();  // the model's cap [m2/s] (infinite: the law)
     ContinuumPressure continuumPressure{};                    // the model's normalStressRatio (default 1)
+    CapForm capForm = CapForm::hard;                          // the model's capForm
 };
 Profile shearCell(const ShearCell& cell, int points, const Material& material, const ModelConstants& constants,
                   const WellPosedForm* wellPosed = nullptr);
@@ -72,6 +76,7 @@ struct Chute
     double height, angle, gravity, bulkDensity;
     double nuMax = std::numeric_limits<double>::infinity();  // the model's cap [m2/s] (infinite: the law)
     ContinuumPressure continuumPressure{};                    // the model's normalStressRatio (default 1)
+    CapForm capForm = CapForm::hard;                          // the model's capForm
 };
 Profile chute(const Chute& chute, int points, const Material& material, const ModelConstants& constants,
               const WellPosedForm* wellPosed = nullptr);
@@ -88,6 +93,7 @@ struct Channel
     double width, pressure, acceleration, bulkDensity;
     double nuMax = std::numeric_limits<double>::infinity();  // the model's cap [m2/s] (infinite: the law)
     ContinuumPressure continuumPressure{};                    // the model's normalStressRatio (default 1)
+    CapForm capForm = CapForm::hard;                          // the model's capForm
 };
 Profile channel(const Channel& channel, int points, const Material& material, const ModelConstants& constants,
                 const WellPosedForm* wellPosed = nullptr);

@@ -18,6 +18,7 @@ namespace
 const Material glassBeads{1e-3, 2500.0, 7e7};
 const ModelConstants mu05 = tableII(0.5);
 const Regularisation regularisation{1e-6, 0.0, 10.0};
+const Regularisation harmonic{1e-6, 0.0, 10.0, 0.0, CapForm::harmonic};
 }  // namespace
 
 TEST(LocalRheology, ViscosityIsEtaPOverRhoGammaDot)
@@ -81,10 +82,13 @@ TEST(LocalRheology, ViscosityFiniteOverExtremeInputs)
             {
                 const double gammaDot = i % 97 == 0 ? 0.0 : std::pow(10.0, logRate(random));
                 const double p = i % 89 == 0 ? 0.0 : std::pow(10.0, logPressure(random));
-                const double nu = kinematicViscosity(gammaDot, p, 1500.0, glassBeads, c, regularisation);
-                ASSERT_TRUE(std::isfinite(nu)) << gammaDot << " " << p;
-                ASSERT_GE(nu, regularisation.nuMin);
-                ASSERT_LE(nu, regularisation.nuMax);
+                for (const Regularisation& r : {regularisation, harmonic})
+                {
+                    const double nu = kinematicViscosity(gammaDot, p, 1500.0, glassBeads, c, r);
+                    ASSERT_TRUE(std::isfinite(nu)) << gammaDot << " " << p;
+                    ASSERT_GE(nu, r.nuMin);
+                    ASSERT_LE(nu, r.nuMax);
+                }
                 const LocalState s = localState(gammaDot, p, glassBeads, c);
                 ASSERT_TRUE(std::isfinite(s.eta) && std::isfinite(s.phi) && std::isfinite(s.gammaHat)) << gammaDot << " " << p;
             }
@@ -161,13 +165,97 @@ TEST(LocalRheology, NoFloatingPointTrapAtVanishingPressure)
         {
             for (double gammaDot : {0.0, 1e-6, 1.0, 1e4})
             {
-                std::feclearexcept(FE_ALL_EXCEPT);
-                const double nu = kinematicViscosity(gammaDot, p, 1500.0, glassBeads, mu05, regularisation, wellPosed);
-                const int raised = std::fetestexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW);
-                EXPECT_EQ(raised, 0) << "p = " << p << ", gammaDot = " << gammaDot
-                                     << (wellPosed ? ", wellPosed" : ", paper");
-                EXPECT_TRUE(nu >= regularisation.nuMin && nu <= regularisation.nuMax) << p << " " << gammaDot;
+                for (const Regularisation& r : {regularisation, harmonic})
+                {
+                    std::feclearexcept(FE_ALL_EXCEPT);
+                    const double nu = kinematicViscosity(gammaDot, p, 1500.0, glassBeads, mu05, r, wellPosed);
+                    const int raised = std::fetestexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW);
+                    EXPECT_EQ(raised, 0) << "p = " << p << ", gammaDot = " << gammaDot
+                                         << (wellPosed ? ", wellPosed" : ", paper")
+                                         << (r.capForm == CapForm::harmonic ? ", harmonic cap" : ", hard cap");
+                    EXPECT_TRUE(nu >= r.nuMin && nu <= r.nuMax) << p << " " << gammaDot;
+                }
             }
+        }
+    }
+}
+
+TEST(LocalRheology, CappedShearStressByHand)
+{
+    EXPECT_EQ(cappedShearStress(2.0, 3.0, CapForm::hard), 2.0);
+    EXPECT_EQ(cappedShearStress(3.0, 2.0, CapForm::hard), 2.0);
+    EXPECT_DOUBLE_EQ(cappedShearStress(2.0, 3.0, CapForm::harmonic), 1.2);  // 1/(1/2 + 1/3)
+    EXPECT_DOUBLE_EQ(cappedShearStress(1.0, 1.0, CapForm::harmonic), 0.5);
+    EXPECT_EQ(cappedShearStress(0.0, 0.0, CapForm::harmonic), 0.0);
+    EXPECT_EQ(cappedShearStress(0.0, 5.0, CapForm::harmonic), 0.0);
+    std::feclearexcept(FE_ALL_EXCEPT);
+    EXPECT_DOUBLE_EQ(cappedShearStress(1e308, 1e308, CapForm::harmonic), 5e307);  // no overflow in the sum's use
+    EXPECT_EQ(std::fetestexcept(FE_DIVBYZERO | FE_INVALID), 0);
+}
+
+TEST(LocalRheology, HarmonicCapIsTheLawAndTheCapInSeries)
+{
+    // nu = 1/(1/nu_law + 1/nuMax) against the law's own viscosity (uncapped).
+    const Regularisation uncapped{1e-6, 0.0, 1e300};
+    const WellPosedForm form = wellPosedForm(mu05);
+    const double rho = 1500.0;
+    for (const WellPosedForm* wellPosed : {static_cast<const WellPosedForm*>(nullptr), &form})
+    {
+        for (double p : {10.0, 1e3, 1e5})
+        {
+            for (double gammaDot : {1e-5, 1e-2, 1.0, 50.0})
+            {
+                const double law = kinematicViscosity(gammaDot, p, rho, glassBeads, mu05, uncapped, wellPosed);
+                const double expected = 1.0 / (1.0 / law + 1.0 / harmonic.nuMax);
+                EXPECT_NEAR(kinematicViscosity(gammaDot, p, rho, glassBeads, mu05, harmonic, wellPosed), expected,
+                            1e-13 * expected) << p << " " << gammaDot;
+            }
+        }
+    }
+    // At the hard cap's crossover it gives half the cap.
+    const double crossover = shearRateAtViscosityCap(1e3, rho, glassBeads, mu05, harmonic);
+    EXPECT_NEAR(kinematicViscosity(crossover, 1e3, rho, glassBeads, mu05, harmonic), 0.5 * harmonic.nuMax,
+                1e-9 * harmonic.nuMax);
+}
+
+TEST(LocalRheology, HarmonicCapHasNoKinkWhereTheHardCapHasOne)
+{
+    // The slope d ln tau / d ln gammaDot of the capped stress rho gammaDot nu
+    // just below and just above the crossover: the hard cap jumps there from
+    // 1 (Newtonian) to the law's slope (~0 in a static zone), the harmonic
+    // cap changes it continuously.
+    const WellPosedForm form = wellPosedForm(mu05);
+    const double rho = 1500.0, p = 1e3;
+    auto slope = [&](const Regularisation& r, double gammaDot)
+    {
+        const double h = 1e-6;
+        auto tau = [&](double g) { return rho * g * kinematicViscosity(g, p, rho, glassBeads, mu05, r, &form); };
+        return (std::log(tau(gammaDot * (1 + h))) - std::log(tau(gammaDot * (1 - h)))) / (std::log1p(h) - std::log1p(-h));
+    };
+    for (const Regularisation& r : {regularisation, harmonic})
+    {
+        const double crossover = shearRateAtViscosityCap(p, rho, glassBeads, mu05, r, &form);
+        const double jump = std::fabs(slope(r, crossover * 1.0001) - slope(r, crossover * 0.9999));
+        if (r.capForm == CapForm::hard) { EXPECT_GT(jump, 0.5); }
+        else { EXPECT_LT(jump, 1e-3); }
+    }
+}
+
+TEST(LocalRheology, HarmonicCapStressRisesWithShearRate)
+{
+    // Well-posed law: the capped stress rises with gammaDot at fixed p from
+    // creep to flow, so a layer's shear rate is a unique function of tau.
+    const WellPosedForm form = wellPosedForm(mu05);
+    const double rho = 1500.0;
+    for (double p : {1.0, 1e2, 1e4})
+    {
+        double previous = 0.0;
+        for (double e = -8.0; e <= 4.0; e += 0.01)
+        {
+            const double gammaDot = std::pow(10.0, e);
+            const double tau = rho * gammaDot * kinematicViscosity(gammaDot, p, rho, glassBeads, mu05, harmonic, &form);
+            ASSERT_GT(tau, previous) << "p = " << p << ", gammaDot = " << gammaDot;
+            previous = tau;
         }
     }
 }

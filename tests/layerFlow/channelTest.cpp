@@ -162,3 +162,39 @@ TEST(LayerFlowChannel, CapMovesThePlugButNotTheWallLayer)
     invalid.nuMax = 0.0;
     EXPECT_ANY_THROW(layerFlow::channel(invalid, 101, beads, hardLaw(1.5)));
 }
+
+TEST(LayerFlowChannel, HarmonicCapPutsTheLawAndTheCapInSeries)
+{
+    // capForm harmonic: 1/tau = 1/tau_law(gammaDot) + 1/(rho nuMax gammaDot)
+    // at every z, tau_law = p0 (etaS + alpha1 / ((I0/I)^beta1 + 1)) typed in here.
+    const double nuMax = 1.0;
+    const int points = 4001;
+    layerFlow::Channel capped{H, p0, f, rho};
+    capped.nuMax = nuMax;
+    capped.capForm = CapForm::harmonic;
+    const layerFlow::Profile profile = layerFlow::channel(capped, points, beads, hardLaw(1.5));
+    auto lawStress = [](double gammaDot)
+    {
+        const double I = gammaDot / rateScale;
+        return p0 * (etaS + alpha1 / (std::pow(I0 / I, 1.5) + 1.0));
+    };
+    for (std::size_t i = 0; i + 1 < profile.z.size(); i += 250)
+    {
+        const double tau = rho * f * (0.5 * H - profile.z[i]), gammaDot = profile.shearRate[i];
+        const double series = 1.0 / (1.0 / lawStress(gammaDot) + 1.0 / (rho * nuMax * gammaDot));
+        EXPECT_NEAR(series, tau, 1e-9 * tau) << "z = " << profile.z[i];
+    }
+    // In the plug (tau/p < etaS) the law's stress is etaS p0 to within ~1e-5 at
+    // these creeping rates, so gammaDot = tau / (rho nuMax (1 - tau / (etaS p0))):
+    // twice the hard cap's creep where tau/p = etaS/2.
+    const double plugZ = 0.5 * H - 0.5 * etaS * p0 / (rho * f);
+    const std::size_t i = static_cast<std::size_t>(std::ceil(plugZ / (0.5 * H) * (points - 1)));
+    const double tau = rho * f * (0.5 * H - profile.z[i]);
+    EXPECT_NEAR(profile.shearRate[i], tau / (rho * nuMax * (1.0 - tau / (etaS * p0))), 1e-3 * profile.shearRate[i]);
+    // Faster than the hard cap everywhere (the series carries less than either branch).
+    layerFlow::Channel hard = capped;
+    hard.capForm = CapForm::hard;
+    const layerFlow::Profile hardProfile = layerFlow::channel(hard, points, beads, hardLaw(1.5));
+    for (std::size_t j = 0; j + 1 < profile.z.size(); j += 100)
+        EXPECT_GT(profile.shearRate[j], hardProfile.shearRate[j]) << "z = " << profile.z[j];
+}

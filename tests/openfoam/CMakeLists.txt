@@ -21,6 +21,7 @@ set(caseTests
     fittedCoefficients  # DEM -> sweep -> fit -> dictionary -> OpenFOAM case (quick)
     powerBlend          # blendExponent 3 in the dictionary: reported, solidFraction the n = 3 inverse
     denseInertialBlend  # denseBlend 1, alphaDense 100: reported, solidFraction the bisected inverse
+    harmonicCap         # capForm harmonic: the shear cell matches the harmonically capped law, not the hard one
 )
 foreach(name ${caseTests})
     add_case_test(${name} ${name}.sh)

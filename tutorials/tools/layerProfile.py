@@ -25,8 +25,9 @@ def law_profile(arguments):
 
 
 def model_cap(case):
-    """The nuMax [m2/s] of the case's ChialvoSunSundaresan model (the grains'
-    phase in interFoam cases), macros expanded; None for another model."""
+    """The nuMax [m2/s] and capForm of the case's ChialvoSunSundaresan model
+    (the grains' phase in interFoam cases), macros expanded; None for another
+    model."""
     path = os.path.join(case, "constant", "transportProperties")
     errors = []
     for prefix in ("grains/", ""):
@@ -39,10 +40,13 @@ def model_cap(case):
                                   "-value", path], capture_output=True, text=True)
             if cap.returncode != 0:
                 return None
-            value = cap.stdout.split()[0].rstrip(";")
-            if value.startswith("$"):  # a macro of the case's caseParameters
-                return float(foamCase.read_parameters(os.path.join(case, "constant", "caseParameters"))[value[1:]])
-            return float(value)
+            form = subprocess.run(["foamDictionary", "-entry", prefix + "ChialvoSunSundaresanCoeffs/capForm",
+                                   "-value", path], capture_output=True, text=True)
+            parameters = foamCase.read_parameters(os.path.join(case, "constant", "caseParameters"))
+            expand = lambda text: parameters[text[1:]] if text.startswith("$") else text  # caseParameters macros
+            value = expand(cap.stdout.split()[0].rstrip(";"))
+            capForm = expand(form.stdout.split()[0].rstrip(";")) if form.returncode == 0 else "hard"
+            return float(value), str(capForm)
         errors.append(model.stderr.strip())
     raise RuntimeError(f"no transportModel in {path} (foamDictionary: {errors[-1][:200]})")
 
@@ -53,13 +57,14 @@ def capped_comparison(case, law_arguments, points, u, scale, scale_name, uLaw, z
     cap does to the physics) and the cap's own change of the law's profile;
     None if the case's model has no cap. Separates numerical error from the
     cap's."""
-    nu_max = model_cap(case)
-    if nu_max is None:
+    model = model_cap(case)
+    if model is None:
         return None
-    zCap, uCap = law_profile(["--nu-max", nu_max] + law_arguments)
+    nu_max, cap_form = model
+    zCap, uCap = law_profile(["--nu-max", nu_max, "--cap-form", cap_form] + law_arguments)
     numerics = max(abs(ui - interpolate(zCap, uCap, zi)) for zi, ui in zip(points, u)) / scale
     cap = max(abs(a - interpolate(zLaw, uLaw, zi)) for zi, a in zip(zCap, uCap)) / scale
-    return (f"against the law capped at the model's nuMax = {nu_max:g} m2/s: max |u - u_capped|/{scale_name} = "
+    return (f"against the law capped at the model's nuMax = {nu_max:g} m2/s ({cap_form}): max |u - u_capped|/{scale_name} = "
             f"{100 * numerics:.3f} % (the cap itself moves the law's profile by {100 * cap:.3f} %)")
 
 

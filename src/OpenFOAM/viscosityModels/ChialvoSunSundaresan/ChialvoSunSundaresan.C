@@ -153,6 +153,19 @@ void Foam::viscosityModels::ChialvoSunSundaresan::readCoeffs()
     regularisation_.gammaDotMin =
         optionalEntry(dict, "gammaDotMin", dimless/dimTime, 1e-6);
     regularisation_.pressureMin = optionalEntry(dict, "pMin", dimPressure, 0);
+    const word capForm = dict.getOrDefault<word>("capForm", "hard");
+    if (capForm != "hard" && capForm != "harmonic")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'capForm' = " << capForm << " is not allowed:"
+            << " the allowed values are hard (nu = min(nu_law, nuMax), the"
+            << " default) and harmonic (nu = 1/(1/nu_law + 1/nuMax))"
+            << nl << exit(FatalIOError);
+    }
+    regularisation_.capForm =
+        capForm == "harmonic"
+      ? granular::CapForm::harmonic
+      : granular::CapForm::hard;
     checkEntries(dict, [&]{ granular::validate(regularisation_); });
 
     continuumPressure_.normalStressRatio =
@@ -360,6 +373,14 @@ void Foam::viscosityModels::ChialvoSunSundaresan::reportLaw() const
         << " 1/s, " << regularisation_.nuMin << " <= nu <= "
         << regularisation_.nuMax << " m2/s, the law's pressure >= "
         << regularisation_.pressureMin << " Pa (pMin)" << nl
+        << "    capForm "
+        << (
+               regularisation_.capForm == granular::CapForm::harmonic
+             ? "harmonic: nu = 1/(1/nu_law + 1/nuMax) (smooth; nu_law/nuMax"
+               " below the law where it flows)"
+             : "hard: nu = min(nu_law, nuMax)"
+           )
+        << nl
         << "    nuMax makes the material Newtonian below I_cap(p)"
         << (wellPosed_ ? ":" : " (ill posed between I_cap and the lower bound):")
         << nl;
