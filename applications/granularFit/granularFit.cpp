@@ -151,6 +151,8 @@ int main(int argc, char** argv)
     app.add_option("--hard-rate-max", settings.stressRatio.hardRateMax,
                    "states with gammaHat <= this fix the hard-particle law etaHard(I)")->capture_default_str();
     app.add_flag("--free-exponents", settings.pressure.freeExponents, "also fit the exponents 2/3, 1/2, 2 of the pressure law");
+    app.add_flag("--per-mu-exponents", settings.pressure.exponentsPerFriction,
+                 "with --free-exponents: one set of exponents per friction coefficient (default: shared)");
     app.add_flag("--free-phic", settings.pressure.freePhiC, "refit phiC with the pressure law (default: the separatrix value)");
     app.add_flag("--weight-by-errors", settings.pressure.weightByErrors,
                  "weight the pressure fit by the states' own errors: ln pHat residuals divided by pHatErr/pHat "
@@ -207,6 +209,8 @@ int main(int argc, char** argv)
         if (!(settings.pressure.errorFloor >= 0.0)) throw FitDataError("--error-floor must be >= 0");
         if (app.count("--error-floor") && !settings.pressure.weightByErrors)
             throw FitDataError("--error-floor is only used with --weight-by-errors");
+        if (settings.pressure.exponentsPerFriction && !settings.pressure.freeExponents)
+            throw FitDataError("--per-mu-exponents is only used with --free-exponents");
         if (settings.pressure.blendExponentPerFriction && !settings.pressure.freeBlendExponent)
             throw FitDataError("--per-mu-blend-exponent is only used with --pressure-law power-blend");
         if (!coeffsPath.empty() && app.count("--pressure-law"))

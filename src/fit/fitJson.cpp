@@ -134,6 +134,7 @@ nlohmann::json fitToJson(const RheologyFit& fit, double reportMu, const WellPose
     j["leftOutByOverlap"] = fit.leftOutByOverlap;
     j["settings"] = {{"lowRateMax", number(fit.settings.lowRateMax)},
                      {"freeExponents", fit.settings.pressure.freeExponents},
+                     {"exponentsPerFriction", fit.settings.pressure.exponentsPerFriction},
                      {"weightByErrors", fit.settings.pressure.weightByErrors},
                      {"errorFloor", fit.settings.pressure.errorFloor},
                      {"rateCoefficientsPerFriction", fit.settings.pressure.rateCoefficientsPerFriction},

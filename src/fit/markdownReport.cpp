@@ -117,6 +117,15 @@ void writeMarkdownReport(std::ostream& out, const RheologyFit& fit, double repor
             out << "| " << f.mu << " | " << withError(f.constants.alphaInt, f.errors.alphaInt) << " | "
                 << withError(f.constants.alphaInert, f.errors.alphaInert) << " |\n";
     }
+    if (fit.settings.pressure.exponentsPerFriction)
+    {
+        out << "\nExponents per friction (--per-mu-exponents):\n\n| mu | exponentQS | exponentInt | exponentInert |\n"
+               "|---|---|---|---|\n";
+        for (const FrictionFit& f : fit.byFriction)
+            out << "| " << f.mu << " | " << withError(f.constants.exponentQS, f.errors.exponentQS) << " | "
+                << withError(f.constants.exponentInt, f.errors.exponentInt) << " | "
+                << withError(f.constants.exponentInert, f.errors.exponentInert) << " |\n";
+    }
     if (fit.settings.pressure.blendExponentPerFriction)
     {
         out << "\nblendExponent per friction (--per-mu-blend-exponent):\n\n| mu | blendExponent |\n|---|---|\n";
@@ -126,6 +135,7 @@ void writeMarkdownReport(std::ostream& out, const RheologyFit& fit, double repor
     out << "\nmu-independent (shared by all frictions" << (fit.settings.pressure.rateCoefficientsPerFriction
                                                            ? "; alphaInt and alphaInert: the first mu's, see above" : "")
         << (fit.settings.pressure.blendExponentPerFriction ? "; blendExponent: the first mu's, see above" : "")
+        << (fit.settings.pressure.exponentsPerFriction ? "; the exponents: the first mu's, see above" : "")
         << "):\n\n| constant | fitted | paper |\n|---|---|---|\n";
     for (const char* name : modelConstantNames)
     {

@@ -23,6 +23,8 @@ PressureLawFit fitPressureLaw(const DataSet& data, const std::vector<double>& fr
             throw FitDataError(row.source + ": --weight-by-errors needs a positive pHatErr at every state (or --error-floor > 0)");
         }
     }
+    if (settings.exponentsPerFriction && !settings.freeExponents)
+        throw FitDataError("exponents per friction need free exponents (--per-mu-exponents with --free-exponents)");
     const bool weighted = settings.weightByErrors;
     const double floor = settings.errorFloor;
     std::vector<FreeConstant> free = {
@@ -33,9 +35,10 @@ PressureLawFit fitPressureLaw(const DataSet& data, const std::vector<double>& fr
     if (settings.freePhiC) free.push_back({"phiC", &ModelConstants::phiC, true});
     if (settings.freeExponents)
     {
-        free.push_back({"exponentQS", &ModelConstants::exponentQS, false});
-        free.push_back({"exponentInt", &ModelConstants::exponentInt, false});
-        free.push_back({"exponentInert", &ModelConstants::exponentInert, false});
+        const bool perFriction = settings.exponentsPerFriction;
+        free.push_back({"exponentQS", &ModelConstants::exponentQS, perFriction});
+        free.push_back({"exponentInt", &ModelConstants::exponentInt, perFriction});
+        free.push_back({"exponentInert", &ModelConstants::exponentInert, perFriction});
     }
     if (settings.denseInertial)
     {

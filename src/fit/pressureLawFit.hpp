@@ -14,6 +14,10 @@ namespace granular::fit
 struct PressureLawSettings
 {
     bool freeExponents = false;
+    // With freeExponents: one set of exponents per friction coefficient
+    // instead of shared (--per-mu-exponents; the DEM's p at phiC grows like
+    // gammaHat^0.7 at mu = 0.1 and ^0.47 at mu = 1 over 1e-2 ... 3e-1).
+    bool exponentsPerFriction = false;
     bool freePhiC = false;
     // Weighted least squares: each residual divided by the state's relative
     // standard error of pHat (pHatErr/pHat, the error of ln pHat), combined in

@@ -144,6 +144,10 @@ TEST(GranularFitCli, PressureLawDenseInertialFitsAndWritesTheDenseEntries)
     ASSERT_EQ(run(base + (dir / "dense").string() + " --pressure-law dense-inertial"), 0);
     // Only with the power blend; the two dense forms do not combine.
     EXPECT_NE(run(base + (dir / "bad").string() + " --pressure-law dense-inertial --per-mu-blend-exponent"), 0);
+    // Exponents per friction only with free exponents; reported per mu.
+    EXPECT_NE(run(base + (dir / "bad").string() + " --per-mu-exponents"), 0);
+    ASSERT_EQ(run(base + (dir / "exponents").string() + " --pressure-law dense-inertial --free-exponents --per-mu-exponents"), 0);
+    EXPECT_NE(readText(dir / "exponents" / "report.md").find("Exponents per friction (--per-mu-exponents)"), std::string::npos);
     std::ifstream in(dir / "dense" / "granularRheologyCoeffs");
     const ModelConstants fitted = constantsFromDictionary(parseCoeffsDictionary(in, "granularRheologyCoeffs"), "dense");
     EXPECT_EQ(fitted.denseBlend, 1.0);

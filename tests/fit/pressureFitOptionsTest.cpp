@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace granular;
@@ -194,5 +195,48 @@ TEST(DenseInertialPressureFit, DoesNotCombineWithThePowerBlend)
     RheologyFitSettings settings;
     settings.pressure.denseInertial = true;
     settings.pressure.freeBlendExponent = true;
+    EXPECT_THROW(fitRheology(data, settings), FitDataError);
+}
+
+// --per-mu-exponents: the three exponents of the pressure law per friction.
+TEST(PerFrictionExponents, RecoverDifferentExponentsPerFrictionThatASharedFitCannot)
+{
+    test::SyntheticDesign design;
+    design.noise = 0.0;
+    ModelConstants a = tableII(0.1), b = tableII(0.5);
+    a.exponentInt = 0.65;
+    b.exponentInt = 0.47;
+    a.exponentQS = 0.75;
+    DataSet data = test::syntheticStates(0.1, a, design);
+    const DataSet other = test::syntheticStates(0.5, b, design);
+    data.rows.insert(data.rows.end(), other.rows.begin(), other.rows.end());
+    RheologyFitSettings settings;
+    settings.pressure.rateCoefficientsPerFriction = true;
+    settings.pressure.freeExponents = true;
+    const RheologyFit shared = fitRheology(data, settings);
+    settings.pressure.exponentsPerFriction = true;
+    const RheologyFit perMu = fitRheology(data, settings);
+    for (const ModelConstants* truth : {&a, &b})
+    {
+        const double mu = truth == &a ? 0.1 : 0.5;
+        const ModelConstants& c = perMu.friction(mu).constants;
+        EXPECT_NEAR(c.exponentInt, truth->exponentInt, 0.01) << "mu = " << mu;
+        EXPECT_NEAR(c.exponentQS, truth->exponentQS, 0.01) << "mu = " << mu;
+        EXPECT_NEAR(c.exponentInert, truth->exponentInert, 0.02) << "mu = " << mu;
+        EXPECT_TRUE(std::isfinite(perMu.friction(mu).errors.exponentInt));
+    }
+    // Shared: one exponentInt for both, away from at least one truth.
+    EXPECT_DOUBLE_EQ(shared.friction(0.1).constants.exponentInt, shared.friction(0.5).constants.exponentInt);
+    EXPECT_GT(std::max(std::fabs(shared.friction(0.1).constants.exponentInt - a.exponentInt),
+                       std::fabs(shared.friction(0.5).constants.exponentInt - b.exponentInt)),
+              0.05);
+}
+
+TEST(PerFrictionExponents, NeedFreeExponents)
+{
+    test::SyntheticDesign design;
+    const DataSet data = test::syntheticStates(0.5, tableII(0.5), design);
+    RheologyFitSettings settings;
+    settings.pressure.exponentsPerFriction = true;
     EXPECT_THROW(fitRheology(data, settings), FitDataError);
 }
