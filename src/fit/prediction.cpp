@@ -19,6 +19,8 @@ StatePrediction predictState(const StateRow& state, const ModelConstants& consta
     s.state = state;
     s.pModel = blendedPressure(state.phi, state.gammaHat, constants);
     s.pError = s.pModel / state.pHat - 1.0;
+    s.phiModel = volumeFraction(state.pHat, state.gammaHat, constants);
+    s.phiError = s.phiModel - state.phi;
     if (std::isfinite(state.eta))
     {
         s.etaModel = stressRatio(inertialNumberOf(state), state.gammaHat, constants);
@@ -63,14 +65,16 @@ std::vector<GroupSummary> summariseByRegime(const std::vector<StatePrediction>& 
     const Regime all[] = {Regime::quasiStatic, Regime::intermediate, Regime::inertial};
     for (int g = 0; g <= 3; ++g)
     {
-        std::vector<double> p, eta;
+        std::vector<double> p, eta, phi;
         for (std::size_t i = 0; i < states.size(); ++i)
         {
             if (g < 3 && regimes[i] != all[g]) continue;
             p.push_back(states[i].pError);
             eta.push_back(states[i].etaError);
+            phi.push_back(states[i].phiError);
         }
-        groups.push_back({g < 3 ? regimeName(all[g]) : "all", summariseErrors(p, pTolerance), summariseErrors(eta, etaTolerance)});
+        groups.push_back({g < 3 ? regimeName(all[g]) : "all", summariseErrors(p, pTolerance), summariseErrors(eta, etaTolerance),
+                          summariseErrors(phi, phiTolerance)});
     }
     return groups;
 }

@@ -19,13 +19,19 @@ namespace granular::fit
 // The model against one measured state.
 //   pModel   = blendedPressure(phi, gammaHat)                  (p at the state's phi and rate)
 //   etaModel = stressRatio(I, gammaHat), I = gammaHat/sqrt(pHat) (eta at the measured I)
+//   phiModel = volumeFraction(pHat, gammaHat)                  (the solid fraction the model infers
+//              from the measured p and rate: what the OpenFOAM model writes as solidFraction)
 // Errors are relative: pError = pModel/pHat - 1, etaError = etaModel/eta - 1
-// (NaN where the state has no eta).
+// (NaN where the state has no eta); phiError = phiModel - phi is absolute.
+// Next to phiC p varies by a factor of several per 0.004 in phi at low rates,
+// so a large pError there can be a small phiError.
 struct StatePrediction
 {
     StateRow state;
     double pModel = missing;
     double pError = missing;
+    double phiModel = missing;
+    double phiError = missing;
     double etaModel = missing;
     double etaError = missing;
 };
@@ -55,6 +61,7 @@ struct GroupSummary
     std::string group;      // "quasi-static", "intermediate", "inertial", "all"
     ErrorSummary p;
     ErrorSummary eta;
+    ErrorSummary phi;       // absolute errors of the inferred solid fraction
 };
 
 // The predictions of one set of constants on a table, with the regime of each
@@ -70,6 +77,8 @@ struct PredictionTable
 // Tolerances of issue 13's goal: p within 15 %, eta within 3 %.
 constexpr double pTolerance = 0.15;
 constexpr double etaTolerance = 0.03;
+// The inferred solid fraction within 0.003 (absolute; Table I's tolerance on phiC).
+constexpr double phiTolerance = 0.003;
 
 // constantsOf(state) gives the constants for a state (e.g. per friction
 // coefficient); classifyingOf(state) the constants whose regime weights

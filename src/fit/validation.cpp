@@ -165,18 +165,31 @@ std::string percentAbs(double x)
     return b;
 }
 
-void summaryTable(std::ostream& out, const Validation& v, bool pressure)
+std::string absolute(double x, bool withSign)
 {
-    const double tolerance = pressure ? pTolerance : etaTolerance;
-    out << "| regime | states | constants | median error | median abs. error | max abs. error | within " << percentAbs(tolerance)
+    if (!std::isfinite(x)) return "–";
+    char b[32];
+    std::snprintf(b, sizeof b, withSign ? "%+.4f" : "%.4f", x);
+    return b;
+}
+
+enum class Quantity { pressure, stressRatio, solidFraction };
+
+void summaryTable(std::ostream& out, const Validation& v, Quantity q)
+{
+    const bool relative = q != Quantity::solidFraction;
+    const double tolerance = q == Quantity::pressure ? pTolerance : q == Quantity::stressRatio ? etaTolerance : phiTolerance;
+    auto shown = [&](double x, bool withSign) { return relative ? (withSign ? percent(x) : percentAbs(x)) : absolute(x, withSign); };
+    out << "| regime | states | constants | median error | median abs. error | max abs. error | within " << shown(tolerance, false)
         << " |\n|---|---:|---|---:|---:|---:|---:|\n";
     for (std::size_t g = 0; g < v.tested.groups.size(); ++g)
     {
         for (const PredictionTable* t : {&v.tested, &v.paper})
         {
-            const ErrorSummary& s = pressure ? t->groups[g].p : t->groups[g].eta;
-            out << "| " << t->groups[g].group << " | " << s.count << " | " << t->label << " | " << percent(s.median) << " | "
-                << percentAbs(s.medianAbs) << " | " << percentAbs(s.maxAbs) << " | " << s.withinTolerance << "/" << s.count
+            const GroupSummary& group = t->groups[g];
+            const ErrorSummary& s = q == Quantity::pressure ? group.p : q == Quantity::stressRatio ? group.eta : group.phi;
+            out << "| " << group.group << " | " << s.count << " | " << t->label << " | " << shown(s.median, true) << " | "
+                << shown(s.medianAbs, false) << " | " << shown(s.maxAbs, false) << " | " << s.withinTolerance << "/" << s.count
                 << " |\n";
         }
     }
@@ -194,9 +207,12 @@ void writeValidationMarkdown(std::ostream& out, const Validation& v)
            "measured I = gammaHat/sqrt(pHat). Regimes: the largest regime weight (core's regimeWeights) of the constants "
            "under test, the same states in both rows.\n\n";
     out << "## Pressure pHat\n\n";
-    summaryTable(out, v, true);
+    summaryTable(out, v, Quantity::pressure);
     out << "## Stress ratio eta\n\n";
-    summaryTable(out, v, false);
+    summaryTable(out, v, Quantity::stressRatio);
+    out << "## Inferred solid fraction\n\nphi_model = volumeFraction(pHat, gammaHat) (the core's inverse, what the OpenFOAM model "
+           "writes as solidFraction) from the DEM's p and rate; absolute error phi_model - phi.\n\n";
+    summaryTable(out, v, Quantity::solidFraction);
     if (!v.notes.empty())
     {
         out << "## Folds\n\n";
@@ -204,15 +220,16 @@ void writeValidationMarkdown(std::ostream& out, const Validation& v)
         out << "\n";
     }
     out << "## States\n\n| mu | phi | gammaHat | regime | pHat (DEM) | p error | p error (paper) | eta (DEM) | eta error | eta error "
-           "(paper) |\n|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|\n";
+           "(paper) | phi error | phi error (paper) |\n|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (std::size_t i = 0; i < v.tested.states.size(); ++i)
     {
         const StatePrediction& t = v.tested.states[i];
         const StatePrediction& p = v.paper.states[i];
-        char b[320];
-        std::snprintf(b, sizeof b, "| %g | %.4f | %.3g | %s | %.4g | %s | %s | %.4g | %s | %s |\n", t.state.mu, t.state.phi,
-                      t.state.gammaHat, regimeName(v.tested.regimes[i]), t.state.pHat, percent(t.pError).c_str(),
-                      percent(p.pError).c_str(), t.state.eta, percent(t.etaError).c_str(), percent(p.etaError).c_str());
+        char b[400];
+        std::snprintf(b, sizeof b, "| %g | %.4f | %.3g | %s | %.4g | %s | %s | %.4g | %s | %s | %s | %s |\n", t.state.mu,
+                      t.state.phi, t.state.gammaHat, regimeName(v.tested.regimes[i]), t.state.pHat, percent(t.pError).c_str(),
+                      percent(p.pError).c_str(), t.state.eta, percent(t.etaError).c_str(), percent(p.etaError).c_str(),
+                      absolute(t.phiError, true).c_str(), absolute(p.phiError, true).c_str());
         out << b;
     }
 }
@@ -236,7 +253,8 @@ json tableJson(const PredictionTable& t)
 {
     json groups = json::object();
     for (const GroupSummary& g : t.groups)
-        groups[g.group] = {{"p", summaryJson(g.p, pTolerance)}, {"eta", summaryJson(g.eta, etaTolerance)}};
+        groups[g.group] = {{"p", summaryJson(g.p, pTolerance)}, {"eta", summaryJson(g.eta, etaTolerance)},
+                           {"phi", summaryJson(g.phi, phiTolerance)}};
     json states = json::array();
     for (std::size_t i = 0; i < t.states.size(); ++i)
     {
@@ -252,7 +270,9 @@ json tableJson(const PredictionTable& t)
                           {"pError", s.pError},
                           {"eta", number(s.state.eta)},
                           {"etaModel", number(s.etaModel)},
-                          {"etaError", number(s.etaError)}});
+                          {"etaError", number(s.etaError)},
+                          {"phiModel", number(s.phiModel)},
+                          {"phiError", number(s.phiError)}});
     }
     return {{"label", t.label}, {"summary", groups}, {"states", states}};
 }

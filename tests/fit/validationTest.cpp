@@ -10,6 +10,7 @@
 #include "validation.hpp"
 
 #include "modelConstants.hpp"
+#include "pressureLaw.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -77,6 +78,25 @@ TEST(Validation, TheTrueConstantsPredictTheirOwnStatesExactly)
     }
     // The paper's constants are the truth here, so its column is exact too.
     EXPECT_LT(group(v.paper, "all").p.maxAbs, 1e-12);
+}
+
+TEST(Validation, SolidFractionErrorIsTheShiftOfTheStatesPhi)
+{
+    // Each state's pHat is the law's at phi + 0.002 (forward law only) but
+    // labelled phi: the inferred solid fraction is 0.002 above, at every state.
+    DataSet data = noiseless(0.5);
+    for (StateRow& row : data.rows) row.pHat = blendedPressure(row.phi + 0.002, row.gammaHat, tableII(0.5));
+    const Validation v = validateConstants(data, tableII(0.5), 0.5, "truth", {});
+    for (const StatePrediction& s : v.tested.states) EXPECT_NEAR(s.phiError, 0.002, 1e-9) << s.state.source;
+    const GroupSummary& all = group(v.tested, "all");
+    EXPECT_NEAR(all.phi.median, 0.002, 1e-9);
+    EXPECT_EQ(all.phi.withinTolerance, all.phi.count) << "0.002 is within the 0.003 tolerance";
+    EXPECT_GT(all.p.maxAbs, 0.15) << "while p is off by more than 15 % somewhere (next to phiC)";
+    std::ostringstream md;
+    writeValidationMarkdown(md, v);
+    EXPECT_NE(md.str().find("## Inferred solid fraction"), std::string::npos);
+    EXPECT_NE(md.str().find("+0.0020"), std::string::npos);
+    EXPECT_EQ(validationToJson(v)["tested"]["summary"]["all"]["phi"]["withinTolerance"], all.phi.count);
 }
 
 TEST(Validation, ScaledPressureCoefficientsGiveTheScaleAsTheError)

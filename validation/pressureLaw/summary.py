@@ -14,7 +14,7 @@ import sys
 REGIMES = ["quasi-static", "intermediate", "inertial", "all"]
 
 
-def summarise(errors, tol):
+def summarise(errors, tol, relative=True):
     e = [x for x in errors if x is not None]
     if not e:
         return "–"
@@ -24,12 +24,16 @@ def summarise(errors, tol):
     med = s[n // 2] if n % 2 else 0.5 * (s[n // 2 - 1] + s[n // 2])
     mabs = a[n // 2] if n % 2 else 0.5 * (a[n // 2 - 1] + a[n // 2])
     within = sum(1 for x in a if x <= tol)
+    if not relative:  # the inferred solid fraction: absolute
+        return "%+.4f / %.4f / %.4f (%d/%d)" % (med, mabs, a[-1], within, n)
     return "%+.0f / %.0f / %.0f %% (%d/%d)" % (100 * med, 100 * mabs, 100 * a[-1], within, n)
 
 
 def table(out, title, runs, keep):
     out.append("### %s\n" % title)
-    out.append("Cells: median error / median |error| / max |error|, (states within 15 % for p, 3 % for eta / states).\n")
+    out.append("Cells: median error / median |error| / max |error|, (states within 15 % for p, 3 % for eta, 0.003 for "
+               "phi / states). phi: the solid fraction the constants infer from the DEM's p and rate, minus the DEM's "
+               "(absolute; absent in older validation.json).\n")
     out.append("| constants | quantity | " + " | ".join(REGIMES) + " |")
     out.append("|---|---|" + "---|" * len(REGIMES))
     for label, j in runs:
@@ -37,10 +41,12 @@ def table(out, title, runs, keep):
             t = j[which]
             phic = t.get("constants", {}).get("phiC")
             states = [s for s in t["states"] if keep(s, j["tested"].get("constants", {}).get("phiC"))]
-            for q, key, tol in (("p", "pError", 0.15), ("eta", "etaError", 0.03)):
+            for q, key, tol in (("p", "pError", 0.15), ("eta", "etaError", 0.03), ("phi", "phiError", 0.003)):
+                if any(key not in s for s in states):
+                    continue
                 cells = []
                 for r in REGIMES:
-                    cells.append(summarise([s[key] for s in states if r == "all" or s["regime"] == r], tol))
+                    cells.append(summarise([s[key] for s in states if r == "all" or s["regime"] == r], tol, q != "phi"))
                 out.append("| %s | %s | %s |" % (name, q, " | ".join(cells)))
     out.append("")
 
