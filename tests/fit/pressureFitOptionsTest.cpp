@@ -32,6 +32,18 @@ DataSet perturbedWithErrors()
     }
     return data;
 }
+
+// Noiseless states of constants a at mu = 0.1 and b at mu = 0.5 in one table,
+// for the options that fit a constant per friction.
+DataSet noiselessAtTwoFrictions(const ModelConstants& a, const ModelConstants& b)
+{
+    test::SyntheticDesign design;
+    design.noise = 0.0;
+    DataSet data = test::syntheticStates(0.1, a, design);
+    const DataSet other = test::syntheticStates(0.5, b, design);
+    data.rows.insert(data.rows.end(), other.rows.begin(), other.rows.end());
+    return data;
+}
 }  // namespace
 
 TEST(WeightedPressureFit, FollowsThePreciseStatesWhereTheUnweightedFitDoesNot)
@@ -75,16 +87,12 @@ TEST(WeightedPressureFit, MissingErrorsNeedAFloor)
 
 TEST(PerFrictionRateCoefficients, RecoverDifferentValuesPerFrictionThatASharedFitCannot)
 {
-    test::SyntheticDesign design;
-    design.noise = 0.0;
     ModelConstants a = tableII(0.1), b = tableII(0.5);
     a.alphaInert = 0.03;
     a.alphaInt = 0.11;
     b.alphaInert = 0.015;
     b.alphaInt = 0.08;
-    DataSet data = test::syntheticStates(0.1, a, design);
-    const DataSet other = test::syntheticStates(0.5, b, design);
-    data.rows.insert(data.rows.end(), other.rows.begin(), other.rows.end());
+    const DataSet data = noiselessAtTwoFrictions(a, b);
     RheologyFitSettings settings;
     const RheologyFit shared = fitRheology(data, settings);
     settings.pressure.rateCoefficientsPerFriction = true;
@@ -140,14 +148,10 @@ TEST(PowerBlendPressureFit, DataOfThePaperLawGiveTheNeutralExponent)
 
 TEST(PowerBlendPressureFit, PerFrictionBlendExponentsRecoverDifferentValues)
 {
-    test::SyntheticDesign design;
-    design.noise = 0.0;
     ModelConstants a = tableII(0.1), b = tableII(0.5);
     a.blendExponent = 1.0;
     b.blendExponent = 3.0;
-    DataSet data = test::syntheticStates(0.1, a, design);
-    const DataSet other = test::syntheticStates(0.5, b, design);
-    data.rows.insert(data.rows.end(), other.rows.begin(), other.rows.end());
+    const DataSet data = noiselessAtTwoFrictions(a, b);
     RheologyFitSettings settings;
     settings.pressure.freeBlendExponent = true;
     const RheologyFit shared = fitRheology(data, settings);
@@ -201,15 +205,11 @@ TEST(DenseInertialPressureFit, DoesNotCombineWithThePowerBlend)
 // --per-mu-exponents: the three exponents of the pressure law per friction.
 TEST(PerFrictionExponents, RecoverDifferentExponentsPerFrictionThatASharedFitCannot)
 {
-    test::SyntheticDesign design;
-    design.noise = 0.0;
     ModelConstants a = tableII(0.1), b = tableII(0.5);
     a.exponentInt = 0.65;
     b.exponentInt = 0.47;
     a.exponentQS = 0.75;
-    DataSet data = test::syntheticStates(0.1, a, design);
-    const DataSet other = test::syntheticStates(0.5, b, design);
-    data.rows.insert(data.rows.end(), other.rows.begin(), other.rows.end());
+    const DataSet data = noiselessAtTwoFrictions(a, b);
     RheologyFitSettings settings;
     settings.pressure.rateCoefficientsPerFriction = true;
     settings.pressure.freeExponents = true;
