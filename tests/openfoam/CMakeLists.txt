@@ -37,7 +37,7 @@ endforeach()
 # The hard cases of the stability suite (issue 11; see hardCase.sh): each
 # with the momentum predictor on unless said otherwise, judged by a check.
 # (The chute tutorial itself is the chute from rest with nuMax = 10.)
-foreach(hardCase shearCellInterFoam chuteFromRestSoft pileAtRest columnCollapse columnCollapsePredictorOn
+foreach(hardCase shearCellInterFoam chuteFromRestSoft pileAtRest columnCollapse columnCollapsePredictorOn columnCollapseLargeCap
                  siloPredictorOn)
     add_case_test(hard.${hardCase} hardCase.sh ${hardCase})
 endforeach()

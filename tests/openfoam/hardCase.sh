@@ -15,6 +15,12 @@
 #                       runout and height within the published scaling band
 #   columnCollapsePredictorOn  the same with the predictor on and the pressure
 #                       correctors set by diffusionCorrectors (coefficient 0.35)
+#   columnCollapseLargeCap  the column at nuMax = 1e2 with the predictor on
+#                       and the set-up that stops it there (capForm harmonic,
+#                       pressureRelaxation 1, pMin 1 Pa, fluxVelocity, p_rgh
+#                       relTol 0, 0.9 s): the published band, stopped, and the
+#                       runout within 2 % of the same column (nuMax = 1e2)
+#                       with the predictor off as shipped
 #   siloPredictorOn     the silo tutorial (nuMax = 10) with the predictor on
 #                       and the pressure correctors set by diffusionCorrectors
 #                       (defaults): rate steady within 5 % over 0.2-0.4 s and
@@ -67,6 +73,41 @@ columnCollapsePredictorOn)
         system/controlDict > /dev/null
     ./Allrun
     steps log.interFoam
+    ;;
+columnCollapseLargeCap)
+    # The hard cap keeps twitching there (not stopped by 0.9 s at 10 and 30) and the
+    # relaxed law's pressure (0.2) lets the start burst (E_k 0.44-0.80 E_p(0) at 0.03 s)
+    # (README, Robustness, item 8).
+    for mode in off on; do
+        copyCase "$project/tests/openfoam/cases/columnCollapse" "$work/$mode"
+        (
+            cd "$work/$mode"
+            foamDictionary -entry nuMax -set 100 constant/caseParameters > /dev/null
+            foamDictionary -entry endTime -set 0.9 system/controlDict > /dev/null
+            if [ $mode = on ]; then
+                coeffs=grains/ChialvoSunSundaresanCoeffs
+                for entry in "capForm harmonic" "pressureRelaxation 1" "pMin 1"; do
+                    foamDictionary -entry "$coeffs/${entry% *}" -add "${entry#* }" constant/transportProperties > /dev/null
+                done
+                foamDictionary -entry PIMPLE/momentumPredictor -set yes system/fvSolution > /dev/null
+                foamDictionary -entry solvers/p_rgh/relTol -set 0 system/fvSolution > /dev/null
+                [ -f system/fvOptions ] || echo 'FoamFile { version 2.0; format ascii; class dictionary; object fvOptions; }' > system/fvOptions
+                echo 'fluxVelocity { type fluxVelocity; fields (U); }' >> system/fvOptions
+            fi
+            ./Allrun > log.Allrun 2>&1 || { cat log.Allrun; fail "column collapse, predictor $mode, nuMax 1e2"; }
+            tail -1 log.Allrun
+            steps log.interFoam
+            grep -o "runout (L_inf - L0)/L0 = [0-9.e+-]*" log.Allrun | grep -o "[0-9.e+-]*$" > ../runout-$mode.txt
+        )
+    done
+    /usr/bin/python3 - "$work" <<'PY'
+import sys
+off, on = (float(open(f"{sys.argv[1]}/runout-{m}.txt").read()) for m in ("off", "on"))
+change = (on - off) / off
+print(f"columnCollapseLargeCap: runout {on:.4g} (predictor on) against {off:.4g} (off): {100 * change:+.2f} %: "
+      f"{'PASS' if abs(change) <= 0.02 else 'FAIL'} (within 2 %)")
+sys.exit(0 if abs(change) <= 0.02 else 1)
+PY
     ;;
 siloPredictorOn)
     # With 3 correctors the predictor blows up here (diffusion numbers up to
