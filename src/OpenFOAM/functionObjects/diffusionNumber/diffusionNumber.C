@@ -1,6 +1,7 @@
 #include "diffusionNumber.H"
 #include "volFields.H"
 #include "surfaceFields.H"
+#include "fvcGrad.H"
 
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
 
@@ -25,6 +26,22 @@ Foam::functionObjects::diffusionNumberObject::viscosity() const
 }
 
 
+Foam::tmp<Foam::volScalarField>
+Foam::functionObjects::diffusionNumberObject::shearRate() const
+{
+    const volVectorField* UPtr = mesh_.findObject<volVectorField>(UName_);
+    if (!UPtr)
+    {
+        FatalErrorInFunction
+            << type() << " " << name() << ": no velocity field '" << UName_
+            << "' (entry 'U'); registered volVectorFields: "
+            << mesh_.sortedNames<volVectorField>() << exit(FatalError);
+    }
+    // 2|D| = sqrt(2) |symm(grad U)|, the shear rate of the viscosity models
+    return sqrt(2.0)*mag(symm(fvc::grad(*UPtr)));
+}
+
+
 Foam::scalar Foam::functionObjects::diffusionNumberObject::maxDiffusionRate() const
 {
     const volScalarField& nuField = viscosity();
@@ -33,11 +50,33 @@ Foam::scalar Foam::functionObjects::diffusionNumberObject::maxDiffusionRate() co
     const labelUList& neighbour = mesh_.neighbour();
     const scalarField& deltaCoeffs = mesh_.deltaCoeffs().primitiveField();
 
+    // Shear rates of the cells, and the least that counts (0: every face).
+    tmp<volScalarField> tshearRate;
+    scalar leastShearRate = 0;
+    if (shearRateFraction_ > 0)
+    {
+        tshearRate = shearRate();
+        tshearRate.ref().correctBoundaryConditions();  // processor neighbours' rates
+        leastShearRate = shearRateFraction_*gMax(tshearRate().primitiveField());
+    }
+    // A face counts unless one of its cells shears more slowly than that.
+    auto counts = [leastShearRate](const scalar rateA, const scalar rateB)
+    {
+        return leastShearRate == 0 || min(rateA, rateB) >= leastShearRate;
+    };
+
     scalar rate = 0;
     forAll(owner, facei)
     {
-        const scalar nuFace = max(nu[owner[facei]], nu[neighbour[facei]]);
-        rate = max(rate, nuFace*sqr(deltaCoeffs[facei]));
+        if
+        (
+            leastShearRate == 0
+         || counts(tshearRate()[owner[facei]], tshearRate()[neighbour[facei]])
+        )
+        {
+            const scalar nuFace = max(nu[owner[facei]], nu[neighbour[facei]]);
+            rate = max(rate, nuFace*sqr(deltaCoeffs[facei]));
+        }
     }
     // Faces between processors count once from each side: as internal faces.
     const volScalarField::Boundary& nuBf = nuField.boundaryField();
@@ -48,9 +87,18 @@ Foam::scalar Foam::functionObjects::diffusionNumberObject::maxDiffusionRate() co
             const scalarField nuNbr(nuBf[patchi].patchNeighbourField());
             const scalarField nuOwn(nuBf[patchi].patchInternalField());
             const scalarField& dc = mesh_.deltaCoeffs().boundaryField()[patchi];
+            scalarField rateOwn(dc.size(), 0), rateNbr(dc.size(), 0);
+            if (leastShearRate > 0)
+            {
+                rateOwn = tshearRate().boundaryField()[patchi].patchInternalField();
+                rateNbr = tshearRate().boundaryField()[patchi].patchNeighbourField();
+            }
             forAll(dc, i)
             {
-                rate = max(rate, max(nuOwn[i], nuNbr[i])*sqr(dc[i]));
+                if (counts(rateOwn[i], rateNbr[i]))
+                {
+                    rate = max(rate, max(nuOwn[i], nuNbr[i])*sqr(dc[i]));
+                }
             }
         }
     }
@@ -68,7 +116,9 @@ Foam::functionObjects::diffusionNumberObject::diffusionNumberObject
 )
 :
     fvMeshFunctionObject(name, runTime, dict),
-    nuName_()
+    nuName_(),
+    UName_("U"),
+    shearRateFraction_(0)
 {}
 
 
@@ -78,6 +128,15 @@ bool Foam::functionObjects::diffusionNumberObject::read(const dictionary& dict)
 {
     fvMeshFunctionObject::read(dict);
     nuName_ = dict.get<word>("nu");
+    UName_ = dict.lookupOrDefault<word>("U", "U");
+    shearRateFraction_ = dict.lookupOrDefault<scalar>("shearRateFraction", 0);
+    if (!(shearRateFraction_ >= 0 && shearRateFraction_ < 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << type() << " " << name() << ": shearRateFraction = "
+            << shearRateFraction_ << " is out of range: it must be in [0, 1)"
+            << exit(FatalIOError);
+    }
     return true;
 }
 
@@ -85,6 +144,10 @@ bool Foam::functionObjects::diffusionNumberObject::read(const dictionary& dict)
 bool Foam::functionObjects::diffusionNumberObject::execute()
 {
     viscosity();
+    if (shearRateFraction_ > 0)
+    {
+        shearRate();  // a wrong 'U' stops here
+    }
     return true;
 }
 

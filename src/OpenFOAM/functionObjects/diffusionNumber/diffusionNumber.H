@@ -11,6 +11,20 @@ Description
     step dt is max over the faces of nu_f dt delta_f^-2, nu_f the larger of
     the two cells' viscosities, 1/delta_f the face delta coefficient.
 
+    Optional: shearRateFraction f in [0, 1) (default 0: every face) counts
+    only the faces whose two cells both shear at a rate 2|D| of at least f
+    times the largest in the mesh, from the velocity field (entry 'U',
+    default U). Why: in a granular flow the largest diffusion numbers sit in
+    the static and plug zones held at the viscosity cap, where the velocity
+    has no gradient for the viscous operator to act on; the corrector loop
+    must converge where the material deforms. Measured in the silo tutorial
+    with the predictor on (validation/stability/siloCorrectors): the count
+    it needs stays about 17 from a cap of 1 to 1e2 m2/s while the largest
+    diffusion number grows 100-fold; with f = 1e-3 or 1e-4 the count follows
+    at both caps and the rate is right, with 1e-2 too few are set. A zone
+    that starts to shear counts from the next step; with the velocity
+    uniform (at rest) every face counts.
+
 SourceFiles
     diffusionNumber.C
 
@@ -40,6 +54,14 @@ protected:
         //- Name of the kinematic viscosity field (entry 'nu')
         word nuName_;
 
+        //- Name of the velocity field (entry 'U', default U)
+        word UName_;
+
+        //- Faces count where both cells shear at least this fraction of
+        //  the largest shear rate (entry 'shearRateFraction', default 0:
+        //  every face)
+        scalar shearRateFraction_;
+
 
     // Protected Member Functions
 
@@ -49,8 +71,12 @@ protected:
         //- The viscosity field; a fatal error naming the entry if absent
         const volScalarField& viscosity() const;
 
+        //- The cells' shear rates 2|D| of the velocity field; a fatal
+        //  error naming the entry if absent
+        tmp<volScalarField> shearRate() const;
+
         //- Largest nu_f*deltaCoeff_f^2 over the internal and processor
-        //  faces [1/s]
+        //  faces that count (shearRateFraction) [1/s]
         scalar maxDiffusionRate() const;
 
 
