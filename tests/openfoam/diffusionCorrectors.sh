@@ -36,6 +36,10 @@ rejects "nu nu1; minCorrectors 4; maxCorrectors 2;" "maxCorrectors = 2 is out of
     "maxCorrectors below minCorrectors"
 rejects "nu nu1; algorithm PISO;" "fvSolution has no dictionary 'PISO' (entry 'algorithm')" "a missing algorithm dictionary"
 rejects "nu nuGrains;" "no viscosity field 'nuGrains' (entry 'nu')" "an unknown viscosity field"
+rejects "nu nu1; shearRateFraction 1;" "shearRateFraction = 1 is out of range: it must be in [0, 1)" "shearRateFraction 1"
+rejects "nu nu1; shearRateFraction -0.1;" "shearRateFraction = -0.1 is out of range: it must be in [0, 1)" \
+    "shearRateFraction -0.1"
+rejects "nu nu1; shearRateFraction 1e-3; U Ugrains;" "no velocity field 'Ugrains' (entry 'U')" "an unknown velocity field"
 
 addCorrectors "nu nu1;"
 interFoam > log.interFoam 2>&1 || { tail -30 log.interFoam; fail "interFoam failed"; }

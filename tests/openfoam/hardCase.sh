@@ -24,7 +24,9 @@
 #   siloPredictorOn     the silo tutorial (nuMax = 10) with the predictor on
 #                       and the pressure correctors set by diffusionCorrectors
 #                       (defaults): rate steady within 5 % over 0.2-0.4 s and
-#                       within 5 % of the same silo with the predictor off
+#                       within 5 % of the same silo with the predictor off;
+#                       and the same with shearRateFraction 1e-3: also right,
+#                       with fewer pressure solves than with the defaults
 . "$(dirname "$0")/caseTestFunctions.sh"
 work=$1
 name=$2
@@ -112,28 +114,40 @@ PY
 siloPredictorOn)
     # With 3 correctors the predictor blows up here (diffusion numbers up to
     # ~1600 in the static grains); diffusionCorrectors sets 3 to 67.
-    for mode in off on; do
+    rm -f "$work/rates.txt"  # one line per mode below, appended by checkFlowRate
+    for mode in off on onShearRate; do
         copyCase "$project/tutorials/silo" "$work/$mode"
         (
             cd "$work/$mode"
             foamDictionary -entry endTime -set 0.41 system/controlDict > /dev/null
-            if [ $mode = on ]; then
+            extra=""
+            [ $mode = onShearRate ] && extra="shearRateFraction 1e-3;"
+            if [ $mode != off ]; then
                 foamDictionary -entry PIMPLE/momentumPredictor -set yes system/fvSolution > /dev/null
                 foamDictionary -entry functions/correctors -set \
-                    '{ type diffusionCorrectors; libs ("libgranularRheologyFoam.so"); nu nu1; }' \
+                    "{ type diffusionCorrectors; libs (\"libgranularRheologyFoam.so\"); nu nu1; $extra }" \
                     system/controlDict > /dev/null
             fi
             ./Allrun --window 0.2 0.4 --table ../rates.txt
             steps log.interFoam
         )
     done
-    /usr/bin/python3 - "$work/rates.txt" <<'PY'
-import sys
-(_, _, W_off, _), (_, _, W_on, _) = [map(float, l.split()) for l in open(sys.argv[1])]
-change = (W_on - W_off) / W_off
-print(f"siloPredictorOn: W = {W_on:.4g} (predictor on) against {W_off:.4g} kg/(m s) (off): {100 * change:+.2f} %: "
-      f"{'PASS' if abs(change) <= 0.05 else 'FAIL'} (within 5 %)")
-sys.exit(0 if abs(change) <= 0.05 else 1)
+    /usr/bin/python3 - "$work" <<'PY'
+import re, sys
+work = sys.argv[1]
+(_, _, W_off, _), (_, _, W_on, _), (_, _, W_rate, _) = [map(float, l.split()) for l in open(work + "/rates.txt")]
+solves = {mode: open(f"{work}/{mode}/log.interFoam").read().count("Solving for p_rgh") for mode in ("on", "onShearRate")}
+ok = True
+for label, W in (("defaults", W_on), ("shearRateFraction 1e-3", W_rate)):
+    change = (W - W_off) / W_off
+    ok &= abs(change) <= 0.05
+    print(f"siloPredictorOn ({label}): W = {W:.4g} (predictor on) against {W_off:.4g} kg/(m s) (off): "
+          f"{100 * change:+.2f} %: {'PASS' if abs(change) <= 0.05 else 'FAIL'} (within 5 %)")
+fewer = solves["onShearRate"] < solves["on"]
+ok &= fewer
+print(f"siloPredictorOn: {solves['onShearRate']} pressure solves with shearRateFraction 1e-3 against {solves['on']} "
+      f"with the defaults: {'PASS' if fewer else 'FAIL'} (fewer)")
+sys.exit(0 if ok else 1)
 PY
     ;;
 *)

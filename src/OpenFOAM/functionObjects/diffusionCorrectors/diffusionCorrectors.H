@@ -40,6 +40,8 @@ Usage
             minCorrectors   3;          // >= 1 (default: fvSolution's nCorrectors)
             maxCorrectors   500;        // >= minCorrectors (default 500)
             algorithm       PIMPLE;     // fvSolution dictionary (default PIMPLE)
+            shearRateFraction 0;        // in [0, 1): only faces shearing at >= f max 2|D| count
+            U               U;          // velocity field of shearRateFraction (default U)
         }
     }
     \endverbatim

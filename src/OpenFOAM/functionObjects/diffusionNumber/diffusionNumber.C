@@ -3,6 +3,36 @@
 #include "surfaceFields.H"
 #include "fvcGrad.H"
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+// The registered field 'fieldName' of the entry 'entry'; a fatal error naming
+// both, and the fields of that type there are, if absent.
+template<class FieldType>
+const FieldType& namedField
+(
+    const Foam::fvMesh& mesh,
+    const Foam::functionObject& owner,
+    const Foam::word& fieldName,
+    const char* entry,
+    const char* what
+)
+{
+    const FieldType* fieldPtr = mesh.findObject<FieldType>(fieldName);
+    if (!fieldPtr)
+    {
+        FatalErrorInFunction
+            << owner.type() << " " << owner.name() << ": no " << what
+            << " field '" << fieldName << "' (entry '" << entry
+            << "'); registered " << FieldType::typeName << "s: "
+            << mesh.sortedNames<FieldType>() << Foam::exit(Foam::FatalError);
+    }
+    return *fieldPtr;
+}
+}
+
+
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
 
 bool Foam::functionObjects::diffusionNumberObject::hasViscosity() const
@@ -14,31 +44,17 @@ bool Foam::functionObjects::diffusionNumberObject::hasViscosity() const
 const Foam::volScalarField&
 Foam::functionObjects::diffusionNumberObject::viscosity() const
 {
-    const volScalarField* nuPtr = mesh_.findObject<volScalarField>(nuName_);
-    if (!nuPtr)
-    {
-        FatalErrorInFunction
-            << type() << " " << name() << ": no viscosity field '" << nuName_
-            << "' (entry 'nu'); registered volScalarFields: "
-            << mesh_.sortedNames<volScalarField>() << exit(FatalError);
-    }
-    return *nuPtr;
+    return namedField<volScalarField>(mesh_, *this, nuName_, "nu", "viscosity");
 }
 
 
 Foam::tmp<Foam::volScalarField>
 Foam::functionObjects::diffusionNumberObject::shearRate() const
 {
-    const volVectorField* UPtr = mesh_.findObject<volVectorField>(UName_);
-    if (!UPtr)
-    {
-        FatalErrorInFunction
-            << type() << " " << name() << ": no velocity field '" << UName_
-            << "' (entry 'U'); registered volVectorFields: "
-            << mesh_.sortedNames<volVectorField>() << exit(FatalError);
-    }
+    const volVectorField& U =
+        namedField<volVectorField>(mesh_, *this, UName_, "U", "velocity");
     // 2|D| = sqrt(2) |symm(grad U)|, the shear rate of the viscosity models
-    return sqrt(2.0)*mag(symm(fvc::grad(*UPtr)));
+    return sqrt(2.0)*mag(symm(fvc::grad(U)));
 }
 
 

@@ -34,6 +34,8 @@ Usage
             libs                ("libgranularRheologyFoam.so");
             nu                  nu1;        // kinematic viscosity field
             maxDiffusionNumber  10;         // > 0
+            shearRateFraction   0;          // in [0, 1) (diffusionNumber.H; default 0)
+            U                   U;          // (default U)
         }
     }
     \endverbatim
