@@ -50,3 +50,7 @@ foreach(tutorial_endTime shearCell:50 chute:0.05 silo:0.02)
     add_case_test(parallelMatchesSerial.${tutorial} parallelMatchesSerial.sh ${tutorial} ${endTime})
     set_tests_properties(openfoam.parallelMatchesSerial.${tutorial} PROPERTIES PROCESSORS 2)
 endforeach()
+# The silo with the predictor on and diffusionCorrectors counting the faces that shear
+# (shearRateFraction): the same fields and corrector counts on 2 ranks.
+add_case_test(parallelMatchesSerial.siloCorrectors parallelMatchesSerial.sh silo 0.02 1e-3)
+set_tests_properties(openfoam.parallelMatchesSerial.siloCorrectors PROPERTIES PROCESSORS 2)

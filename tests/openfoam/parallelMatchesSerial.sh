@@ -1,9 +1,13 @@
 #!/bin/bash
 # A short run of a tutorial decomposed on 2 ranks (decomposePar, mpirun -np 2
 # ... -parallel, reconstructPar) matches the serial run: max |U_par - U_ser|
-# below 1e-6 of max |U|.  Usage: parallelMatchesSerial.sh <work> <tutorial> <endTime>
+# below 1e-6 of max |U|. With a shear-rate fraction, the run has the momentum
+# predictor on and diffusionCorrectors with that shearRateFraction (whose
+# shear rates cross the processor faces), and both runs must also set the
+# same corrector counts.
+# Usage: parallelMatchesSerial.sh <work> <tutorial> <endTime> [shearRateFraction]
 . "$(dirname "$0")/caseTestFunctions.sh"
-work=$1 tutorial=$2 endTime=$3
+work=$1 tutorial=$2 endTime=$3 fraction=${4:-}
 
 for mode in serial parallel; do
     copyCase "$GRANULAR_PROJECT_DIR/tutorials/$tutorial" "$work/$mode"
@@ -16,6 +20,12 @@ for mode in serial parallel; do
         # Tight tolerances: the ranks' preconditioners differ from the serial
         # one, so loose tolerances alone would separate the runs.
         sed -E -i 's/(tolerance[[:space:]]+)[^;]+;/\11e-14;/g; s/(relTol[[:space:]]+)[^;]+;/\10;/g' system/fvSolution
+        if [ -n "$fraction" ]; then
+            foamDictionary -entry PIMPLE/momentumPredictor -set yes system/fvSolution > /dev/null
+            foamDictionary -entry functions/correctors -set \
+                "{ type diffusionCorrectors; libs (\"libgranularRheologyFoam.so\"); nu nu1; shearRateFraction $fraction; }" \
+                system/controlDict > /dev/null
+        fi
         if [ -x Allrun.pre ]; then
             ./Allrun.pre > /dev/null  # the tutorial's own mesh and fields (the silo's baffles)
         else
@@ -36,7 +46,7 @@ for mode in serial parallel; do
 done
 
 /usr/bin/python3 - "$work" <<'PY'
-import os, sys
+import os, re, sys
 sys.path.insert(0, os.path.join(os.environ["GRANULAR_PROJECT_DIR"], "tutorials", "tools"))
 import foamCase
 work = sys.argv[1]
@@ -49,5 +59,13 @@ scale = max(max(abs(c) for c in u) for u in us)
 diff = max(max(abs(a - b) for a, b in zip(u, v)) for u, v in zip(us, up))
 verdict = "PASS" if diff <= 1e-6 * scale else "FAIL"
 print(f"parallel vs serial at t = {ts:g}: max |dU| = {diff:.3g} m/s, {diff / scale:.3g} of max |U|: {verdict} (tolerance 1e-6)")
-sys.exit(0 if verdict == "PASS" else 1)
+ok = verdict == "PASS"
+logs = [open(os.path.join(work, m, f)).read() for m in ("serial", "parallel")
+        for f in sorted(os.listdir(os.path.join(work, m))) if f.startswith("log.") and f.endswith("Foam")]
+summaries = [re.findall(r"diffusionCorrectors \S+: nCorrectors set between \d+ and \d+", log) for log in logs]
+if any(summaries):
+    same = summaries[0] == summaries[1] and len(summaries[0]) == 1
+    print(f"corrector counts: serial '{summaries[0]}', parallel '{summaries[1]}': {'PASS' if same else 'FAIL'} (the same)")
+    ok &= same
+sys.exit(0 if ok else 1)
 PY
