@@ -38,6 +38,17 @@ meshSilo()
     cp system/controlDict system/controlDict.good
 }
 
+# predictorOnWithCorrectors "<entries>": the case in the current folder with
+# the momentum predictor on and the pressure correctors set by
+# diffusionCorrectors (nu1, the grains' viscosity, and the entries given).
+predictorOnWithCorrectors()
+{
+    foamDictionary -entry PIMPLE/momentumPredictor -set yes system/fvSolution > /dev/null
+    foamDictionary -entry functions/correctors -set \
+        "{ type diffusionCorrectors; libs (\"libgranularRheologyFoam.so\"); nu nu1; $1 }" \
+        system/controlDict > /dev/null
+}
+
 # interFoamRejects <expected message> <what>: interFoam on the case in the
 # current folder must stop with the message (an entry named with its range).
 interFoamRejects()

@@ -69,10 +69,7 @@ columnCollapsePredictorOn)
     # 4e-3 of the peak); the corrector count, 3 to 68 here, stops it.
     copyCase "$project/tests/openfoam/cases/columnCollapse" "$work"
     cd "$work"
-    foamDictionary -entry PIMPLE/momentumPredictor -set yes system/fvSolution > /dev/null
-    foamDictionary -entry functions/correctors -set \
-        '{ type diffusionCorrectors; libs ("libgranularRheologyFoam.so"); nu nu1; coefficient 0.35; }' \
-        system/controlDict > /dev/null
+    predictorOnWithCorrectors "coefficient 0.35;"
     ./Allrun
     steps log.interFoam
     ;;
@@ -120,14 +117,8 @@ siloPredictorOn)
         (
             cd "$work/$mode"
             foamDictionary -entry endTime -set 0.41 system/controlDict > /dev/null
-            extra=""
-            [ $mode = onShearRate ] && extra="shearRateFraction 1e-3;"
-            if [ $mode != off ]; then
-                foamDictionary -entry PIMPLE/momentumPredictor -set yes system/fvSolution > /dev/null
-                foamDictionary -entry functions/correctors -set \
-                    "{ type diffusionCorrectors; libs (\"libgranularRheologyFoam.so\"); nu nu1; $extra }" \
-                    system/controlDict > /dev/null
-            fi
+            [ $mode = on ] && predictorOnWithCorrectors ""
+            [ $mode = onShearRate ] && predictorOnWithCorrectors "shearRateFraction 1e-3;"
             ./Allrun --window 0.2 0.4 --table ../rates.txt
             steps log.interFoam
         )

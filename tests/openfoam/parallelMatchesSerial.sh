@@ -20,12 +20,7 @@ for mode in serial parallel; do
         # Tight tolerances: the ranks' preconditioners differ from the serial
         # one, so loose tolerances alone would separate the runs.
         sed -E -i 's/(tolerance[[:space:]]+)[^;]+;/\11e-14;/g; s/(relTol[[:space:]]+)[^;]+;/\10;/g' system/fvSolution
-        if [ -n "$fraction" ]; then
-            foamDictionary -entry PIMPLE/momentumPredictor -set yes system/fvSolution > /dev/null
-            foamDictionary -entry functions/correctors -set \
-                "{ type diffusionCorrectors; libs (\"libgranularRheologyFoam.so\"); nu nu1; shearRateFraction $fraction; }" \
-                system/controlDict > /dev/null
-        fi
+        [ -n "$fraction" ] && predictorOnWithCorrectors "shearRateFraction $fraction;"
         if [ -x Allrun.pre ]; then
             ./Allrun.pre > /dev/null  # the tutorial's own mesh and fields (the silo's baffles)
         else
