@@ -130,7 +130,9 @@ int main(int argc, char** argv)
     double reportMu = std::nan("");
     double reportPressure = 1e-4;
     bool twoStep = false, noPlots = false, fixSoftness = false, fixHardShape = false;
-    std::string validateTable, coeffsPath;
+    std::vector<std::string> validateTables;
+    std::string coeffsPath;
+    bool averagePackings = false;
     int crossFolds = 0;
     unsigned crossSeed = 1;
     RheologyFitSettings settings;
@@ -186,9 +188,14 @@ int main(int argc, char** argv)
         ->capture_default_str();
     app.add_flag("--no-plots", noPlots, "do not run the plotting script");
     app.add_option("--python", python, "python3 with matplotlib for the plots")->capture_default_str();
-    app.add_option("--validate", validateTable,
+    app.add_option("--validate", validateTables,
                    "predict the states of this results table (not fitted to) with the fitted constants, or with --coeffs; "
-                   "writes validation.md and validation.json, the paper's constants side by side");
+                   "writes validation.md and validation.json, the paper's constants side by side; repeat for more tables")
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    app.add_flag("--average-packings", averagePackings,
+                 "states that differ only in their seed (initial packings of one state) count as one: their mean, with "
+                 "the standard error across packings; in the fitted tables and the --validate tables alike");
     app.add_option("--coeffs", coeffsPath, "with --validate: a granularRheologyCoeffs dictionary to validate instead of fitting "
                                            "(its friction coefficient: --mu, or the only one of the table)");
     app.add_option("--cross-validate", crossFolds, "K-fold cross-validation of the fit on the results table(s): fit on K-1 "
@@ -216,7 +223,7 @@ int main(int argc, char** argv)
         if (!coeffsPath.empty() && app.count("--pressure-law"))
             throw FitDataError("--pressure-law selects a fit; with --coeffs the dictionary's blendExponent and denseBlend "
                                "give the form");
-        if (!coeffsPath.empty() && validateTable.empty()) throw FitDataError("--coeffs is only used with --validate");
+        if (!coeffsPath.empty() && validateTables.empty()) throw FitDataError("--coeffs is only used with --validate");
         if (!coeffsPath.empty() && !inputs.empty())
             throw FitDataError("--coeffs: give either a dictionary to validate or results tables to fit, not both");
         if (app.count("--cross-validate") && crossFolds < 2) throw FitDataError("--cross-validate: K must be 2 or more");
@@ -224,7 +231,13 @@ int main(int argc, char** argv)
             throw FitDataError("no results table to fit (a positional argument), and no --validate with --coeffs");
         const std::filesystem::path dir(outputDir);
         DataSet heldOut;  // read before the fit: a bad table stops at once
-        if (!validateTable.empty()) heldOut = readForOption("--validate", validateTable);
+        for (const std::string& table : validateTables)
+        {
+            const DataSet one = readForOption("--validate", table);
+            heldOut.rows.insert(heldOut.rows.end(), one.rows.begin(), one.rows.end());
+            heldOut.source += (heldOut.source.empty() ? "" : ", ") + one.source;
+        }
+        if (averagePackings) heldOut = averagedOverPackings(heldOut);
         if (!coeffsPath.empty())
         {
             const ModelConstants constants = readCoeffs(coeffsPath);
@@ -238,7 +251,7 @@ int main(int argc, char** argv)
             std::cerr << "granularFit: wrote validation.md and validation.json in " << dir.string() << "\n";
             return 0;
         }
-        const DataSet data = readAll(inputs);
+        const DataSet data = averagePackings ? averagedOverPackings(readAll(inputs)) : readAll(inputs);
         const double mu = chooseFriction(data, reportMu);
         std::cerr << "granularFit: " << data.rows.size() << " states from " << data.source << "\n";
         const RheologyFit fit = fitRheology(data, settings);
@@ -275,7 +288,7 @@ int main(int argc, char** argv)
         writeText(dir / "report.md", report.str());
         std::cerr << "granularFit: wrote " << (dir / "granularRheologyCoeffs").string() << ", report.md, fit.json and "
                   << plots.size() << " plots in " << dir.string() << "\n";
-        if (!validateTable.empty())
+        if (!validateTables.empty())
         {
             const Validation v = validateConstants(heldOut, reported.constants, mu, "the fit of " + data.source, {settings.maxOverlap});
             std::ostringstream md;

@@ -67,6 +67,16 @@ DataSet withFriction(const DataSet& data, double mu);
 // Rows for which keep(row) holds.
 DataSet filtered(const DataSet& data, const std::function<bool(const StateRow&)>& keep);
 
+// Rows that differ only in their seed (the same mu, phi, gammaHat, contact,
+// restitution, particles and strain: several initial packings of one state)
+// become one row: the mean of every average over the packings, and as its error
+// the standard error of that mean, sqrt(s^2/n + (rms block error)^2/n), s the
+// sample standard deviation across the n packings. Rows with one packing are
+// unchanged. Order: first appearance. The merged row's seed is missing, its
+// steps and wallTime the sums, its source "file:line+line..."; the set's
+// source says how many runs became how many states.
+DataSet averagedOverPackings(const DataSet& data);
+
 // Distinct values of a quantity, ascending, merged within a relative tolerance.
 std::vector<double> distinctValues(const DataSet& data, double StateRow::*member, double relativeTolerance = 1e-9);
 

@@ -9,6 +9,7 @@ add_executable(granularFitTests
     granularSweepTest.cpp
     validationTest.cpp
     pressureFitOptionsTest.cpp
+    packingAverageTest.cpp
 )
 target_link_libraries(granularFitTests PRIVATE granularFit granularSweepCore GTest::gtest_main)
 add_dependencies(granularFitTests granularFitApp granularSweep)
