@@ -3,6 +3,7 @@
 #include "coeffsDictionary.hpp"
 #include "resultsCsv.hpp"
 #include "syntheticData.hpp"
+#include "testFiles.hpp"
 
 #include "modelConstants.hpp"
 
@@ -17,25 +18,11 @@
 using namespace granular;
 using namespace granular::fit;
 namespace fs = std::filesystem;
+using test::freshDirectory;
+using test::readText;
 
 namespace
 {
-std::string readText(const fs::path& p)
-{
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-fs::path freshDirectory(const std::string& name)
-{
-    const fs::path dir = fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
 // Synthetic states for mu = 0.1 and 0.5 as a results table.
 void writeSyntheticTable(const fs::path& path)
 {

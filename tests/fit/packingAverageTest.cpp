@@ -5,6 +5,7 @@
 #include "dataSet.hpp"
 #include "resultsCsv.hpp"
 #include "syntheticData.hpp"
+#include "testFiles.hpp"
 
 #include "modelConstants.hpp"
 
@@ -20,6 +21,8 @@
 using namespace granular;
 using namespace granular::fit;
 namespace fs = std::filesystem;
+using test::freshDirectory;
+using test::readText;
 
 namespace
 {
@@ -47,13 +50,6 @@ StateRow packing(double seed, double pHat, double pHatErr, const std::string& so
     return row;
 }
 
-std::string readText(const fs::path& p)
-{
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 }  // namespace
 
 TEST(PackingAverage, SeedsOfOneStateBecomeTheirMeanWithTheErrorAcrossPackings)
@@ -107,9 +103,7 @@ TEST(PackingAverage, ATableWithOnePackingPerStateIsUnchanged)
 // states count on their own.
 TEST(PackingAverage, CommandLineAveragesRepeatedValidateTables)
 {
-    const fs::path dir = fs::temp_directory_path() / ("granularFitPackings-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = freshDirectory("granularFitPackings");
     test::SyntheticDesign design;
     design.noise = 0.0;
     const DataSet truth = test::syntheticStates(0.5, tableII(0.5), design);

@@ -7,6 +7,7 @@
 #include "fitDataError.hpp"
 #include "resultsCsv.hpp"
 #include "syntheticData.hpp"
+#include "testFiles.hpp"
 #include "validation.hpp"
 
 #include "modelConstants.hpp"
@@ -25,6 +26,8 @@
 using namespace granular;
 using namespace granular::fit;
 namespace fs = std::filesystem;
+using test::freshDirectory;
+using test::readText;
 
 namespace
 {
@@ -44,13 +47,6 @@ const GroupSummary& group(const PredictionTable& t, const std::string& name)
     throw std::runtime_error("no group " + name);
 }
 
-std::string readText(const fs::path& p)
-{
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 }  // namespace
 
 TEST(Validation, ErrorSummaryByHand)
@@ -225,9 +221,7 @@ TEST(Validation, CrossValidationNeedsTwoFoldsAtLeast)
 
 TEST(Validation, CommandLineValidatesADictionaryAndRejectsBadInputByOption)
 {
-    const fs::path dir = fs::temp_directory_path() / ("granularFitValidate-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = freshDirectory("granularFitValidate");
     {
         std::ofstream csv(dir / "heldOut.csv");
         csv << resultsHeader();
