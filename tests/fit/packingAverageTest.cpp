@@ -139,3 +139,51 @@ TEST(PackingAverage, CommandLineAveragesRepeatedValidateTables)
     EXPECT_NEAR(each["tested"]["summary"]["all"]["p"]["maxAbsError"].get<double>(), 1.0 - 1.0 / 1.4, 1e-6);
     fs::remove_all(dir);
 }
+
+// The fitted tables too: two packings of every state, one at the synthetic
+// pressures, one at 1.4 times them, fit as one table at 1.2 times them.
+TEST(PackingAverage, TheFitOfAveragedPackingsIsTheFitOfTheirMean)
+{
+    const fs::path dir = freshDirectory("granularFitPackingsFit");
+    const DataSet states = test::syntheticStates(0.5, tableII(0.5));
+    {
+        std::ofstream first(dir / "seed1.csv"), second(dir / "seed2.csv"), mean(dir / "mean.csv");
+        for (std::ofstream* out : {&first, &second, &mean}) *out << resultsHeader();
+        for (StateRow row : states.rows)
+        {
+            const auto scaled = [&row](double factor, double seed) {
+                StateRow r = row;
+                r.seed = seed;
+                r.pHat *= factor;
+                r.tauHat *= factor;
+                return r;
+            };
+            first << formatResultsRow(scaled(1.0, 1));
+            second << formatResultsRow(scaled(1.4, 2));
+            mean << formatResultsRow(scaled(1.2, 1));
+        }
+    }
+    const std::string exe = GRANULAR_FIT_EXE;
+    ASSERT_EQ(std::system((exe + " " + (dir / "seed1.csv").string() + " " + (dir / "seed2.csv").string()
+                           + " --average-packings --no-plots -o " + (dir / "averaged").string() + " 2>/dev/null").c_str()),
+              0);
+    ASSERT_EQ(std::system((exe + " " + (dir / "mean.csv").string() + " --no-plots -o " + (dir / "mean").string()
+                           + " 2>/dev/null").c_str()),
+              0);
+    const auto constants = [&dir](const std::string& name) {
+        std::ifstream in(dir / name / "granularRheologyCoeffs");
+        return constantsFromDictionary(parseCoeffsDictionary(in, name), name);
+    };
+    const ModelConstants averaged = constants("averaged"), mean = constants("mean");
+    EXPECT_NEAR(averaged.phiC, mean.phiC, 1e-9);
+    for (double ModelConstants::*alpha : {&ModelConstants::alphaQS, &ModelConstants::alphaInt, &ModelConstants::alphaInert})
+    {
+        EXPECT_NEAR(averaged.*alpha / (mean.*alpha), 1.0, 1e-6);
+    }
+    const std::string header = readText(dir / "averaged" / "granularRheologyCoeffs");
+    EXPECT_NE(header.find("(" + std::to_string(2 * states.rows.size()) + " runs, packings averaged: "
+                          + std::to_string(states.rows.size()) + " states)"),
+              std::string::npos)
+        << header;
+    fs::remove_all(dir);
+}
