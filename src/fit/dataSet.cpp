@@ -1,5 +1,7 @@
 #include "dataSet.hpp"
 
+#include "fitDataError.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <cmath>
@@ -93,6 +95,15 @@ DataSet averagedOverPackings(const DataSet& data)
     {
         const auto [it, added] = index.emplace(stateKey(row), states.size());
         if (added) states.emplace_back();
+        for (const StateRow* other : states[it->second])
+        {
+            // One packing twice would count as two and shrink the spread.
+            if (other->seed == row.seed)
+            {
+                throw FitDataError("--average-packings: " + other->source + " and " + row.source
+                                   + " are the same state with the same seed; give each packing once");
+            }
+        }
         states[it->second].push_back(&row);
     }
     DataSet merged{{}, data.source};

@@ -74,7 +74,8 @@ DataSet filtered(const DataSet& data, const std::function<bool(const StateRow&)>
 // sample standard deviation across the n packings. Rows with one packing are
 // unchanged. Order: first appearance. The merged row's seed is missing, its
 // steps and wallTime the sums, its source "file:line+line..."; the set's
-// source says how many runs became how many states.
+// source says how many runs became how many states. Two rows of one state with
+// the same (finite) seed are an error naming both (FitDataError).
 DataSet averagedOverPackings(const DataSet& data);
 
 // Distinct values of a quantity, ascending, merged within a relative tolerance.

@@ -3,6 +3,7 @@
 // packings. Expected numbers are worked by hand from the rows below.
 #include "coeffsDictionary.hpp"
 #include "dataSet.hpp"
+#include "fitDataError.hpp"
 #include "resultsCsv.hpp"
 #include "syntheticData.hpp"
 #include "testFiles.hpp"
@@ -95,6 +96,22 @@ TEST(PackingAverage, ATableWithOnePackingPerStateIsUnchanged)
     EXPECT_EQ(merged.source, "a.csv");
     EXPECT_DOUBLE_EQ(merged.rows[0].pHatErr, 0.1);
     EXPECT_EQ(merged.rows[1].source, "a.csv:3");
+}
+
+TEST(PackingAverage, TheSamePackingTwiceIsAnErrorNamingBothRows)
+{
+    DataSet data;
+    data.rows = {packing(1, 1.0, 0.1, "a.csv:2"), packing(2, 3.0, 0.1, "a.csv:3"), packing(1, 1.0, 0.1, "b.csv:7")};
+    try
+    {
+        averagedOverPackings(data);
+        FAIL() << "no error";
+    }
+    catch (const FitDataError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("a.csv:2 and b.csv:7 are the same state with the same seed"), std::string::npos)
+            << e.what();
+    }
 }
 
 // Two held-out tables of the same noiseless states, the second's pressures
