@@ -53,16 +53,27 @@ std::string displayPath(const std::string& path)
     return relative.generic_string();
 }
 
-DataSet readAll(const std::vector<std::string>& paths)
+// One set of states from several tables; `read` reads one and names its source.
+template <class Read>
+DataSet readTables(const std::vector<std::string>& paths, Read read)
 {
     DataSet all;
     for (const std::string& path : paths)
     {
-        const DataSet one = readResultsFile(path);
+        const DataSet one = read(path);
         all.rows.insert(all.rows.end(), one.rows.begin(), one.rows.end());
-        all.source += (all.source.empty() ? "" : ", ") + displayPath(path);
+        all.source += (all.source.empty() ? "" : ", ") + one.source;
     }
     return all;
+}
+
+DataSet readAll(const std::vector<std::string>& paths)
+{
+    return readTables(paths, [](const std::string& path) {
+        DataSet one = readResultsFile(path);
+        one.source = displayPath(path);
+        return one;
+    });
 }
 
 double chooseFriction(const DataSet& data, double requested)
@@ -230,13 +241,8 @@ int main(int argc, char** argv)
         if (inputs.empty() && coeffsPath.empty())
             throw FitDataError("no results table to fit (a positional argument), and no --validate with --coeffs");
         const std::filesystem::path dir(outputDir);
-        DataSet heldOut;  // read before the fit: a bad table stops at once
-        for (const std::string& table : validateTables)
-        {
-            const DataSet one = readForOption("--validate", table);
-            heldOut.rows.insert(heldOut.rows.end(), one.rows.begin(), one.rows.end());
-            heldOut.source += (heldOut.source.empty() ? "" : ", ") + one.source;
-        }
+        // Read before the fit: a bad table stops at once.
+        DataSet heldOut = readTables(validateTables, [](const std::string& path) { return readForOption("--validate", path); });
         if (averagePackings) heldOut = averagedOverPackings(heldOut);
         if (!coeffsPath.empty())
         {
