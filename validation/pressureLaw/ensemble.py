@@ -66,10 +66,12 @@ def main():
                   "| single packings within 15 % |",
                   "|---|---|---|---|---|---|---|---|---|"]
         within_mean = within_single = total_single = 0
+        spreads = []
         for s in states:
             p = packings(s["source"], cache)
             mean = statistics.mean(p)
             spread = statistics.stdev(p) / mean
+            spreads.append(spread)
             single = sum(1 for x in p if abs(s["pModel"] / x - 1) <= TOLERANCE)
             within_mean += abs(s["pError"]) <= TOLERANCE
             within_single += single
@@ -77,7 +79,6 @@ def main():
             lines.append("| %.3f | %+.4f | %g | %d | %.4g (%.1f %%) | %.0f %% | %.2f, %.2f | %+.1f %% | %d of %d |" % (
                 s["phi"], s["phi"] - phic, s["gammaHat"], len(p), s["pHat"], 100 * s["pHatErr"] / s["pHat"],
                 100 * spread, min(p) / mean, max(p) / mean, 100 * s["pError"], single, len(p)))
-        spreads = [statistics.stdev(packings(s["source"], cache)) / s["pHat"] for s in states]
         summary.append("| %s | %d | %d of %d | %d of %d | %.0f %% / %.0f %% |" % (
             mu, len(states), within_mean, len(states), within_single, total_single,
             100 * statistics.median(spreads), 100 * max(spreads)))
