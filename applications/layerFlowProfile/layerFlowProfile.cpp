@@ -128,6 +128,17 @@ int main(int argc, char** argv)
         ->check(CLI::IsMember({"local", "perturbation"}))
         ->capture_default_str();
 
+    double weakening = 0.0, weakeningI = 1.0;
+    for (CLI::App* sub : {nonLocal})
+    {
+        sub->add_option("--weakening", weakening,
+                        "rate weakening of the fluidity law near rest, Delta = mu_start - mu_s in [0, 1] (0: off): "
+                        "etaG = max(eta, mu_s) + Delta exp(-I / I_w)")
+            ->capture_default_str();
+        sub->add_option("--weakening-inertial-number", weakeningI, "I_w of --weakening, (0, 1]")
+            ->capture_default_str();
+    }
+
     CLI::App* stopping = app.add_subcommand(
         "stopping", "the non-local law's stopping height of a layer on a rough base (g = l_b dg/dz there, g = 0 "
                     "by default): h_stop [m] at each --angle, and the stopping angle at each --layer-height");
@@ -139,6 +150,19 @@ int main(int argc, char** argv)
                          "gradient)")
         ->capture_default_str();
     stopping->add_option("--angle", stoppingAngles, "inclinations [degrees] (comma separated)")->delimiter(',');
+    stopping->add_option("--weakening", weakening,
+                         "rate weakening, as non-local-chute's: then h_stop is the saddle-node of the flowing branch "
+                         "(bisection of 1-D layers of --points nodes at --rho, --gravity), and hStart the linear "
+                         "threshold")
+        ->capture_default_str();
+    stopping->add_option("--weakening-inertial-number", weakeningI, "I_w of --weakening, (0, 1]")->capture_default_str();
+    double searchLower = 0.5, searchUpper = 80.0, searchTolerance = 1e-3;
+    stopping->add_option("--search-lower", searchLower, "with --weakening: lowest h_stop searched [d], > 0")
+        ->capture_default_str();
+    stopping->add_option("--search-upper", searchUpper, "with --weakening: highest h_stop searched [d]")
+        ->capture_default_str();
+    stopping->add_option("--search-tolerance", searchTolerance, "with --weakening: relative tolerance of h_stop")
+        ->capture_default_str();
     stopping->add_option("--layer-height", stoppingHeights, "layer heights [m], > 0 (comma separated)")
         ->delimiter(',');
 
@@ -220,6 +244,42 @@ int main(int argc, char** argv)
                         "base g = l_b dg/dz with l_b = %.12g d\n",
                         nonLocalYieldRatio(constants), stoppingAmplitude, material.diameter,
                         continuumPressure.normalStressRatio, stoppingBaseLength);
+            layer.weakening = {weakening, weakeningI};
+            try
+            {
+                validate(layer.weakening);
+            }
+            catch (const InvalidParameter& e)
+            {
+                throw InvalidParameter(e.name() == "weakening" ? "--weakening" : "--weakening-inertial-number",
+                                       e.value(), e.allowedRange());
+            }
+            if (weakening > 0.0)
+            {
+                if (!stoppingHeights.empty())
+                    throw InvalidParameter("--layer-height", stoppingHeights.front(),
+                                           "not with --weakening (no stopping angle computed)");
+                requirePositive("--search-lower", searchLower);
+                if (!(searchUpper > searchLower))
+                    throw InvalidParameter("--search-upper", searchUpper, "(--search-lower, inf)");
+                requirePositive("--search-tolerance", searchTolerance);
+                std::printf("# rate weakening Delta = %.12g, I_w = %.12g: hStop = saddle-node of the flowing branch "
+                            "(%d nodes), hStart = linear threshold at mu_s + Delta\n",
+                            weakening, weakeningI, points);
+                std::printf("theta,hStop,hStart\n");
+                for (double angle : stoppingAngles)
+                {
+                    requireInRange("--angle", angle, 0.0, 90.0);
+                    layer.angle = angle * M_PI / 180.0;
+                    const double hs = layerFlow::nonLocalChuteStoppingHeight(
+                        layer, points, material, constants, wellPosed, searchLower * material.diameter,
+                        searchUpper * material.diameter, searchTolerance);
+                    std::printf("%.12g,%.12g,%.12g\n", angle, hs,
+                                layerFlow::chuteStartingHeight(layer, material, constants));
+                }
+                std::printf("height,thetaStop\n");
+                return 0;
+            }
             std::printf("theta,hStop\n");
             for (double angle : stoppingAngles)
             {
@@ -248,6 +308,20 @@ int main(int argc, char** argv)
             if (layer.base == layerFlow::BaseFluidity::robin ? !(baseLength > 0.0) : baseLength != 0.0)
                 throw InvalidParameter("--base-length", baseLength,
                                        "(0, inf] grain diameters with --base-fluidity robin, else not given");
+            layer.weakening = {weakening, weakeningI};
+            try
+            {
+                validate(layer.weakening);
+            }
+            catch (const InvalidParameter& e)
+            {
+                throw InvalidParameter(e.name() == "weakening" ? "--weakening" : "--weakening-inertial-number",
+                                       e.value(), e.allowedRange());
+            }
+            if (weakening > 0.0)
+                std::printf("# rate weakening Delta = %.12g, I_w = %.12g: h_start = %.12g m (the h_stop below is "
+                            "the linear threshold at mu_s; the branch's own: layerFlowProfile stopping --weakening)\n",
+                            weakening, weakeningI, layerFlow::chuteStartingHeight(layer, material, constants));
             const double hStop = layerFlow::chuteStoppingHeight(layer, material, constants);
             std::printf("# mu = r tan theta = %.12g, mu_s = %.12g, h_stop = %.12g m (base fluidity %s",
                         layerFlow::chuteStressRatio(layer), nonLocalYieldRatio(constants), hStop,

@@ -36,17 +36,25 @@ struct FluidityLaw
 };
 
 FluidityLaw fluidityLaw(double g, double mu, double pMean, const Material& material, const ModelConstants& c,
-                        const WellPosedForm* wellPosed)
+                        const WellPosedForm* wellPosed, const RateWeakening& weakening)
 {
     const double muS = nonLocalYieldRatio(c);
     const double gammaDot = mu * g;
-    if (!(gammaDot > 0.0)) return {muS, 0.0};  // at rest the law is at (or above) its yield ratio
+    if (!(gammaDot > 0.0)) return {muS + weakening.excess, 0.0};  // at rest: the yield ratio (+ the static excess)
     const double I = inertialNumber(gammaDot, pMean, material);
+    FluidityLaw law{muS, 0.0};
     const double gammaHat = dimensionlessShearRate(gammaDot, material);
     const double pHat = dimensionlessPressure(pMean, material);
     const double eta = stressRatio(I, gammaHat, pHat, c, wellPosed);
-    if (!(eta > muS)) return {muS, 0.0};
-    return {eta, stressRatioRateSlope(I, gammaHat, pHat, c, wellPosed)};
+    if (eta > muS) law = {eta, stressRatioRateSlope(I, gammaHat, pHat, c, wellPosed)};
+    if (weakening.excess > 0.0 && !std::isinf(I))  // at I = inf (p = 0) the term has faded
+    {
+        // Delta exp(-x), x = I / I_w; its slope in ln(gammaDot) = ln I + const is -Delta x exp(-x).
+        const double x = I / weakening.inertialNumber, term = weakening.excess * std::exp(-x);
+        law.eta += term;
+        law.rateSlope -= x * term;
+    }
+    return law;
 }
 }  // namespace
 
@@ -58,6 +66,27 @@ void validate(const NonLocalConstants& nonLocal)
 double nonLocalYieldRatio(const ModelConstants& constants)
 {
     return constants.etaS;
+}
+
+void validate(const RateWeakening& weakening)
+{
+    requireInRange("weakening", weakening.excess, 0.0, 1.0);
+    if (weakening.excess > 0.0 && !(weakening.inertialNumber > 0.0 && weakening.inertialNumber <= 1.0))
+        throw InvalidParameter("weakeningInertialNumber", weakening.inertialNumber, "(0, 1] with weakening > 0");
+}
+
+double rateWeakeningTerm(double inertialNumber, const RateWeakening& weakening)
+{
+    validate(weakening);
+    if (!(inertialNumber >= 0.0)) throw InvalidParameter("inertialNumber", inertialNumber, "[0, inf]");
+    if (weakening.excess == 0.0) return 0.0;
+    return weakening.excess * std::exp(-inertialNumber / weakening.inertialNumber);
+}
+
+double restingYieldRatio(const ModelConstants& constants, const RateWeakening& weakening)
+{
+    validate(weakening);
+    return nonLocalYieldRatio(constants) + weakening.excess;
 }
 
 double localFluidity(double stressRatio, double pressure, const Material& material, const ModelConstants& constants,
@@ -92,21 +121,24 @@ double fluidityDiffusivity(const NonLocalConstants& nonLocal, const Material& ma
 
 double fluidityStressRatio(double fluidity, double stressRatio, double pressure, const Material& material,
                            const ModelConstants& constants, const WellPosedForm* wellPosed,
-                           const ContinuumPressure& continuumPressure)
+                           const ContinuumPressure& continuumPressure, const RateWeakening& weakening)
 {
     requireFluidityInput(fluidity, stressRatio);
+    validate(weakening);
     return fluidityLaw(std::max(fluidity, 0.0), stressRatio, lawPressure(pressure, continuumPressure), material,
-                       constants, wellPosed)
+                       constants, wellPosed, weakening)
         .eta;
 }
 
 FluiditySource fluiditySource(double fluidity, double stressRatio, double pressure, const Material& material,
                               const ModelConstants& constants, const WellPosedForm* wellPosed,
-                              const ContinuumPressure& continuumPressure)
+                              const ContinuumPressure& continuumPressure, const RateWeakening& weakening)
 {
     requireFluidityInput(fluidity, stressRatio);
+    validate(weakening);
     const double g = std::max(fluidity, 0.0), mu = stressRatio;
-    const FluidityLaw law = fluidityLaw(g, mu, lawPressure(pressure, continuumPressure), material, constants, wellPosed);
+    const FluidityLaw law =
+        fluidityLaw(g, mu, lawPressure(pressure, continuumPressure), material, constants, wellPosed, weakening);
     FluiditySource source;
     source.value = g * (mu - law.eta);
     // d/dg [g (mu - etaG(mu g))] = mu - etaG - g detaG/dg, and g detaG/dg is
@@ -132,17 +164,33 @@ void validateBaseLength(double baseLength)
                                "[0, inf] grain diameters (0: g = 0 at the base, inf: zero gradient)");
 }
 
-double stoppingHeight(double stressRatio, const NonLocalConstants& nonLocal, const Material& material,
-                      const ModelConstants& constants, double baseLength)
+namespace
+{
+// The linear threshold (3) of g = 0 whose source slope at rest is mu - yield.
+double linearThreshold(double stressRatio, double yield, const NonLocalConstants& nonLocal, const Material& material,
+                       double baseLength)
 {
     validate(nonLocal);
     validateBaseLength(baseLength);
     requireFluidityInput(0.0, stressRatio);
-    const double excess = stressRatio - nonLocalYieldRatio(constants);
+    const double excess = stressRatio - yield;
     if (!(excess > 0.0)) return std::numeric_limits<double>::infinity();
     const double xi = nonLocal.amplitude * material.diameter / std::sqrt(excess);
     // atan2(xi, l_b) = atan(xi / l_b): pi/2 at l_b = 0, 0 at l_b = inf, no division.
     return xi * std::atan2(xi, baseLength * material.diameter);
+}
+}  // namespace
+
+double stoppingHeight(double stressRatio, const NonLocalConstants& nonLocal, const Material& material,
+                      const ModelConstants& constants, double baseLength)
+{
+    return linearThreshold(stressRatio, nonLocalYieldRatio(constants), nonLocal, material, baseLength);
+}
+
+double startingHeight(double stressRatio, const NonLocalConstants& nonLocal, const Material& material,
+                      const ModelConstants& constants, const RateWeakening& weakening, double baseLength)
+{
+    return linearThreshold(stressRatio, restingYieldRatio(constants, weakening), nonLocal, material, baseLength);
 }
 
 double stoppingStressRatio(double height, const NonLocalConstants& nonLocal, const Material& material,

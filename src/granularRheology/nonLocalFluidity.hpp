@@ -73,6 +73,36 @@ void validate(const NonLocalConstants& nonLocal);
 // mu_s: etaS (see above).
 double nonLocalYieldRatio(const ModelConstants& constants);
 
+// Optional: a rate-weakening fluidity law near rest (off by default). The
+// stress ratio the fluidity carries becomes
+//
+//     etaG(I) = max(eta(I), mu_s) + excess exp(-I / inertialNumber),        (4)
+//
+// I = mu g d sqrt(rho_s / p_mean): at rest the layer holds mu_s + excess (the
+// static friction, mu_start), its flowing branch needs less (the minimum of
+// (4), mu_min), as in the non-monotonic mu(I) of DeGiuli & Wyart (PNAS 114,
+// 9284, 2017) and the frictional hysteresis of Edwards, Russell, Johnson &
+// Gray (JFM 875, 2019). s(g) of (1) is then bistable for mu_min < mu < mu_s
+// + excess (g = 0 and the flowing branch both stable, an unstable state in
+// between): a layer at rest starts only above h_start (the linear threshold
+// (3) with mu_s + excess in place of mu_s: startingHeight), a flowing one
+// stops below h_stop < h_start, the saddle-node of the flowing branch (no
+// closed form: layerFlow's nonLocalChuteStoppingHeight). The transition is
+// abrupt: the flowing branch ends at a finite velocity. excess = 0 is (1)
+// exactly, whatever inertialNumber. The local law (localFluidity, the
+// OpenFOAM model's viscosity) is not changed: the term enters s(g) only.
+struct RateWeakening
+{
+    double excess;          // Delta = mu_start - mu_s, [0, 1]; 0: off
+    double inertialNumber;  // I_w, the inertial number over which it fades, (0, 1] (any value when off)
+};
+// Throws InvalidParameter("weakening", ...) or ("weakeningInertialNumber", ...).
+void validate(const RateWeakening& weakening);
+// The term Delta exp(-I / I_w) of (4) at inertial number I >= 0 (0 at I = inf).
+double rateWeakeningTerm(double inertialNumber, const RateWeakening& weakening);
+// mu_s + excess: the stress ratio above which g = 0 is linearly unstable.
+double restingYieldRatio(const ModelConstants& constants, const RateWeakening& weakening);
+
 // The local fluidity g_loc = gammaDot_loc / mu [1/s] at stress ratio mu =
 // |tau| / p_mean >= 0 and continuum pressure p [Pa] (the law's pressure is
 // meanPressure(max(p, 0))): gammaDot_loc from the core's inverse of the law
@@ -119,13 +149,15 @@ struct FluiditySource
 };
 FluiditySource fluiditySource(double fluidity, double stressRatio, double pressure, const Material& material,
                               const ModelConstants& constants, const WellPosedForm* wellPosed = nullptr,
-                              const ContinuumPressure& continuumPressure = {});
+                              const ContinuumPressure& continuumPressure = {},
+                              const RateWeakening& weakening = RateWeakening{0.0, 1.0});
 
 // The stress ratio the fluidity g implies for the law, etaG(mu g) of (1)
-// (>= mu_s; g and p as for fluiditySource).
+// (>= mu_s; (4) with a rate weakening; g and p as for fluiditySource).
 double fluidityStressRatio(double fluidity, double stressRatio, double pressure, const Material& material,
                            const ModelConstants& constants, const WellPosedForm* wellPosed = nullptr,
-                           const ContinuumPressure& continuumPressure = {});
+                           const ContinuumPressure& continuumPressure = {},
+                           const RateWeakening& weakening = RateWeakening{0.0, 1.0});
 
 // A base that is a partial sink of fluidity: the Robin condition
 //
@@ -156,6 +188,13 @@ double stoppingHeight(double stressRatio, const NonLocalConstants& nonLocal, con
 // at l_b = 0); mu_s itself at baseLength = inf.
 double stoppingStressRatio(double height, const NonLocalConstants& nonLocal, const Material& material,
                            const ModelConstants& constants, double baseLength = 0.0);
+
+// With a rate weakening (4): the height above which a layer at rest starts
+// to flow, the linear threshold (3) with mu_s + excess in place of mu_s
+// (+inf for mu <= mu_s + excess: such a layer never starts); stoppingHeight
+// itself at excess = 0.
+double startingHeight(double stressRatio, const NonLocalConstants& nonLocal, const Material& material,
+                      const ModelConstants& constants, const RateWeakening& weakening, double baseLength = 0.0);
 
 // The kinematic viscosity of the fluidity, nu = p_mean / (rho g) [m^2/s]
 // (tau = rho nu gammaDot = mu p_mean), with the Regularisation's floor

@@ -38,6 +38,7 @@ void validate(const NonLocalChute& chute, int points)
     requirePositive("bulk density", chute.bulkDensity);
     granular::validate(chute.nonLocal);
     granular::validate(chute.continuumPressure);
+    granular::validate(chute.weakening);
     if (chute.base == BaseFluidity::robin && !(chute.baseLength > 0.0))
         throw InvalidParameter("base length", chute.baseLength,
                                "(0, inf] grain diameters with a robin base (g = l_b dg/dz, l_b = base length x d)");
@@ -158,8 +159,56 @@ double chuteStoppingAngle(const NonLocalChute& chute, const Material& material, 
                      / chute.continuumPressure.normalStressRatio);
 }
 
+namespace
+{
+// The number of eigenvalues >= 0 of the tridiagonal Jacobian (sub a, diagonal
+// d, super c, a[k+1] c[k] > 0: similar to a symmetric matrix), by the signs
+// of the pivots of its LDL^T factorisation (Sylvester's law of inertia).
+int nonNegativeEigenvalues(const std::vector<double>& a, const std::vector<double>& d, const std::vector<double>& c)
+{
+    int count = 0;
+    double q = 0.0;
+    for (std::size_t k = 0; k < d.size(); ++k)
+    {
+        q = k == 0 ? d[0] : d[k] - a[k] * c[k - 1] / q;
+        if (q >= 0.0)
+        {
+            ++count;
+            if (q == 0.0) q = 1e-300;  // a zero eigenvalue: counted; perturbed to go on
+        }
+    }
+    return count;
+}
+
+NonLocalProfile solveSteady(const NonLocalChute& chute, int points, const Material& material,
+                            const ModelConstants& constants, const WellPosedForm* wellPosed, double stepCap);
+}  // namespace
+
 NonLocalProfile nonLocalChute(const NonLocalChute& chute, int points, const Material& material,
                               const ModelConstants& constants, const WellPosedForm* wellPosed)
+{
+    if (chute.weakening.excess == 0.0) return solveSteady(chute, points, material, constants, wellPosed, 1e12);
+    // A bistable (rate-weakening) source: Newton may end on an unstable state or wander where the flowing
+    // branch has just vanished; then follow the pseudo-time dynamics with a bounded step.
+    NonLocalProfile out;
+    out.stable = false;
+    try
+    {
+        out = solveSteady(chute, points, material, constants, wellPosed, 1e12);
+    }
+    catch (const std::runtime_error&)
+    {
+    }
+    for (double cap = 10.0; !out.stable && cap >= 1e-2; cap *= 0.1)
+        out = solveSteady(chute, points, material, constants, wellPosed, cap);
+    if (!out.stable) throw std::runtime_error("non-local chute: the steady solve ended on an unstable state");
+    return out;
+}
+
+namespace
+{
+NonLocalProfile solveSteady(const NonLocalChute& chute, int points, const Material& material,
+                            const ModelConstants& constants, const WellPosedForm* wellPosed, double stepCap)
 {
     const Layer l = layer(chute, points, material, constants, wellPosed);
     std::vector<double> g = l.localFluidity;
@@ -175,10 +224,13 @@ NonLocalProfile nonLocalChute(const NonLocalChute& chute, int points, const Mate
     // with the residual's fall (switched evolution relaxation), so that the
     // iteration follows the time dynamics towards the stable branch and ends
     // as Newton's method.
+    // stepCap (in units of 1 / max|ds/dg|) bounds dtau where the dynamics must be followed.
+    double sourceRate = 0.0;
     double dtau = 1.0, previousNorm = 0.0;
     int iteration = 0;
+    const int maxIterations = stepCap < 1e12 ? 20000 : 2000;
     std::vector<double> a(n), b(n), c(n), r(n), diagonal(n);
-    for (; iteration < 2000; ++iteration)
+    for (; iteration < maxIterations; ++iteration)
     {
         double norm = 0.0;
         for (int k = 0; k < n; ++k)
@@ -188,27 +240,29 @@ NonLocalProfile nonLocalChute(const NonLocalChute& chute, int points, const Mate
             neighbours(l, i, lower, upper, self);
             const double left = i > 0 ? g[i - 1] : 0.0, right = i + 1 < points ? g[i + 1] : 0.0;
             const FluiditySource s = fluiditySource(g[i], l.mu, l.sourcePressure[i], material, constants, wellPosed,
-                                                    chute.continuumPressure);
+                                                    chute.continuumPressure, chute.weakening);
             r[k] = l.diffusion * (lower * left - self * g[i] + upper * right) + s.value;
             a[k] = -l.diffusion * lower;
             diagonal[k] = self * l.diffusion - s.derivative;
             c[k] = -l.diffusion * upper;
             norm = std::max(norm, std::fabs(r[k]));
+            sourceRate = std::max(sourceRate, std::fabs(s.derivative));
         }
         // Converged, to rounding: the second difference of g carries an error ~ diffusion eps g.
         const double largest = *std::max_element(g.begin(), g.end());
         if (norm < std::max(1e-12 * scale, 64.0 * 2.2e-16 * l.diffusion * largest)) break;
         if (iteration > 0) dtau = std::min(dtau * std::min(previousNorm / norm, 2.0), 1e12);
+        if (stepCap < 1e12) dtau = std::min(dtau, stepCap / std::max(sourceRate, 1e-12));
         previousNorm = norm;
         for (int k = 0; k < n; ++k) b[k] = 1.0 / dtau + diagonal[k];
         solveTridiagonal(a, b, c, r);
         for (int k = 0; k < n; ++k) g[k + l.first] = std::max(g[k + l.first] + r[k], 0.0);
     }
-    if (iteration == 2000)
+    if (iteration == maxIterations)
     {
         std::ostringstream os;
         os << "non-local chute: the steady fluidity did not converge (max residual / scale "
-           << previousNorm / scale << " after 2000 iterations)";
+           << previousNorm / scale << " after " << maxIterations << " iterations)";
         throw std::runtime_error(os.str());
     }
     // The rest state is reached only asymptotically: a fluidity below 1e-9 of
@@ -223,7 +277,63 @@ NonLocalProfile nonLocalChute(const NonLocalChute& chute, int points, const Mate
     if (largest < 1e-9 * largestLocal) std::fill(g.begin(), g.end(), 0.0);
     NonLocalProfile out = profileOf(l, g, material, chute.continuumPressure);
     out.iterations = iteration;
+    // Stability of the end state: the Jacobian at it (diagonal -diagonal[k], off-diagonals -a, -c).
+    for (int k = 0; k < n; ++k)
+    {
+        const int i = k + l.first;
+        double lower, upper, self;
+        neighbours(l, i, lower, upper, self);
+        const FluiditySource s = fluiditySource(g[i], l.mu, l.sourcePressure[i], material, constants, wellPosed,
+                                                chute.continuumPressure, chute.weakening);
+        a[k] = l.diffusion * lower;
+        diagonal[k] = s.derivative - self * l.diffusion;
+        c[k] = l.diffusion * upper;
+    }
+    out.stable = nonNegativeEigenvalues(a, diagonal, c) == 0;
     return out;
+}
+}  // namespace
+
+double chuteStartingHeight(const NonLocalChute& chute, const Material& material, const ModelConstants& constants)
+{
+    return startingHeight(chuteStressRatio(chute), chute.nonLocal, material, constants, chute.weakening,
+                          chuteBaseLength(chute));
+}
+
+double nonLocalChuteStoppingHeight(const NonLocalChute& chute, int points, const Material& material,
+                                   const ModelConstants& constants, const WellPosedForm* wellPosed, double lower,
+                                   double upper, double tolerance)
+{
+    requirePositive("lower", lower);
+    if (!(upper > lower)) throw InvalidParameter("upper", upper, "(lower, inf)");
+    requirePositive("tolerance", tolerance);
+    NonLocalChute c = chute;
+    // A layer whose steady solve does not converge (a stopping front creeping through a thick layer, or the
+    // slow passage by a branch that has just vanished) is counted as stopping: no steady flowing state found.
+    auto flows = [&](double h)
+    {
+        c.height = h;
+        try
+        {
+            // At rest but unstable: Newton ended on the rest state above its threshold, where it is a
+            // (repelling) steady state too; a flowing state exists there.
+            const NonLocalProfile p = nonLocalChute(c, points, material, constants, wellPosed);
+            return p.flowing || !p.stable;
+        }
+        catch (const std::runtime_error&)
+        {
+            if (c.weakening.excess == 0.0) throw;
+            return false;
+        }
+    };
+    if (!flows(upper)) return std::numeric_limits<double>::infinity();
+    if (flows(lower)) return lower;
+    while (upper - lower > tolerance * lower)
+    {
+        const double mid = std::sqrt(lower * upper);
+        (flows(mid) ? upper : lower) = mid;
+    }
+    return std::sqrt(lower * upper);
 }
 
 FluidityEvolution evolveNonLocalChute(const NonLocalChute& chute, const std::vector<double>& initialFluidity,
@@ -263,7 +373,7 @@ FluidityEvolution evolveNonLocalChute(const NonLocalChute& chute, const std::vec
             double lower, upper, self;
             neighbours(l, i, lower, upper, self);
             const FluiditySource s = fluiditySource(g[i], l.mu, l.sourcePressure[i], material, constants, wellPosed,
-                                                    chute.continuumPressure);
+                                                    chute.continuumPressure, chute.weakening);
             a[k] = -l.diffusion * lower;
             b[k] = rate + self * l.diffusion - s.implicitCoefficient;
             c[k] = -l.diffusion * upper;

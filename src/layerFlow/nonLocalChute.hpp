@@ -38,6 +38,8 @@ struct NonLocalChute
     ContinuumPressure continuumPressure{};
     BaseFluidity base = BaseFluidity::zero;
     double baseLength = 0.0;  // l_b / d of the robin base, (0, inf] (InvalidParameter "base length")
+    // The optional rate weakening of s(g) near rest ((4) of nonLocalFluidity.hpp); {0, 1}: off.
+    RateWeakening weakening{0.0, 1.0};
 };
 
 // The base's l_b / d as the core's closed form takes it: 0 (zero), inf
@@ -51,6 +53,9 @@ struct NonLocalProfile
     std::vector<double> localFluidity;   // g_loc [1/s] (the local law: A = 0)
     bool flowing = false;                // g > 0 somewhere (h > h_stop)
     int iterations = 0;                  // Newton (pseudo-transient) iterations of the steady solve
+    // Linearly stable (every eigenvalue of the steady equation's Jacobian < 0, by a Sturm count):
+    // with a rate weakening the bistable source has unstable steady states too.
+    bool stable = true;
 };
 
 // The steady layer, by Newton's method with pseudo-transient continuation
@@ -61,6 +66,24 @@ struct NonLocalProfile
 // largest stress ratio the law can carry, InvalidParameter for bad settings.
 NonLocalProfile nonLocalChute(const NonLocalChute& chute, int points, const Material& material,
                               const ModelConstants& constants, const WellPosedForm* wellPosed = nullptr);
+
+// With a rate weakening: the steady solve starts from the local fluidity
+// (above the flowing branch) and follows the pseudo-time dynamics down to the
+// flowing branch, the lowering protocol; if it ends on an unstable state it is
+// repeated with the pseudo-time step held at most 1 / max|ds/dg| (t0 = 1 s)
+// until it reaches a stable one. h_stop is then the height below which that
+// flowing branch does not exist (the saddle-node of the branch), found by
+// bisection in h to relative tolerance `tolerance` on [lower, upper] [m]
+// (flowing at upper, else +inf; at rest at lower, else lower); with a
+// weakening, a layer whose steady solve does not converge counts as stopping
+// (no steady flowing state found). Without a
+// weakening this is the closed form's h_stop (to the tolerance and the grid).
+double nonLocalChuteStoppingHeight(const NonLocalChute& chute, int points, const Material& material,
+                                   const ModelConstants& constants, const WellPosedForm* wellPosed, double lower,
+                                   double upper, double tolerance = 1e-4);
+// The height above which a layer at rest starts (the linear threshold of g =
+// 0: startingHeight of the core) [m]; +inf at mu <= mu_s + excess.
+double chuteStartingHeight(const NonLocalChute& chute, const Material& material, const ModelConstants& constants);
 
 // The time-dependent fluidity at the steady stresses (the layer's momentum
 // balance taken as quasi-static, as in the linear stability analysis):

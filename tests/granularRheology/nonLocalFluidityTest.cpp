@@ -510,3 +510,111 @@ TEST(NonLocalFluidity, BadInputNamesTheArgument)
     expectInvalid([&] { cooperativityLength(0.5, {0.5}, glass, c, 0.0); }, "stressRatioFloor");
     expectInvalid([&] { fluidityViscosity(1.0, 100.0, 0.0, Regularisation{1e-6, 0.0, 10.0}); }, "bulkDensity");
 }
+
+// The optional rate weakening (4): off (excess 0, whatever I_w) is today's
+// law bit for bit; on, etaG gains exactly Delta exp(-I / I_w) with I worked by
+// hand, the slope at rest drops by Delta, ds/dg matches central differences,
+// the linearisation stays bounded, and h_start is the closed form at mu_s +
+// Delta.
+TEST(NonLocalFluidity, WeakeningOffIsTodaysLaw)
+{
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (const Form& f : forms())
+    {
+        const Law l = law(f);
+        for (int i = 0; i < 300; ++i)
+        {
+            const double g = std::pow(10.0, -4.0 + 7.0 * unit(random)), mu = 0.8 * unit(random);
+            const double p = i % 10 == 0 ? 0.0 : std::pow(10.0, 6.0 * unit(random));
+            const FluiditySource a = fluiditySource(g, mu, p, softGrains, l.constants, l.pointer());
+            for (double Iw : {1e-3, 0.5})
+            {
+                const FluiditySource b = fluiditySource(g, mu, p, softGrains, l.constants, l.pointer(), {},
+                                                        RateWeakening{0.0, Iw});
+                EXPECT_NEAR(b.value, a.value, 1e-12 * std::fabs(a.value));
+                EXPECT_NEAR(b.derivative, a.derivative, 1e-12 * std::fabs(a.derivative));
+                EXPECT_NEAR(b.explicitPart, a.explicitPart, 1e-12 * std::fabs(a.explicitPart));
+                EXPECT_NEAR(b.implicitCoefficient, a.implicitCoefficient, 1e-12 * std::fabs(a.implicitCoefficient));
+            }
+        }
+    }
+}
+
+TEST(NonLocalFluidity, WeakeningTermByHand)
+{
+    const RateWeakening w{0.08, 0.004};
+    EXPECT_DOUBLE_EQ(rateWeakeningTerm(0.0, w), 0.08);
+    EXPECT_NEAR(rateWeakeningTerm(0.004, w), 0.08 / std::exp(1.0), 1e-15);
+    EXPECT_EQ(rateWeakeningTerm(std::numeric_limits<double>::infinity(), w), 0.0);
+    EXPECT_EQ(rateWeakeningTerm(0.3, RateWeakening{0.0, 0.004}), 0.0);
+    for (const Form& f : forms())
+    {
+        const Law l = law(f);
+        EXPECT_DOUBLE_EQ(restingYieldRatio(l.constants, w), l.constants.etaS + 0.08);
+        for (double p : {10.0, 1e3})
+            for (double g : {1e-2, 0.3, 3.0})
+            {
+                const double mu = 0.45;
+                // I = mu g d sqrt(rho_s / p), by hand.
+                const double I = mu * g * 1e-3 * std::sqrt(2500.0 / p);
+                const double off = fluidityStressRatio(g, mu, p, softGrains, l.constants, l.pointer());
+                const double on = fluidityStressRatio(g, mu, p, softGrains, l.constants, l.pointer(), {}, w);
+                EXPECT_NEAR(on - off, 0.08 * std::exp(-I / 0.004), 1e-14) << f.name << " p " << p << " g " << g;
+                EXPECT_NEAR(fluiditySource(g, mu, p, softGrains, l.constants, l.pointer(), {}, w).value,
+                            g * (mu - on), 1e-14 * g);
+            }
+        // At rest: etaG = mu_s + Delta, and the slope of s there is mu - mu_s - Delta at every pressure.
+        for (double p : {0.0, 1.0, 1e3})
+        {
+            EXPECT_DOUBLE_EQ(fluidityStressRatio(0.0, 0.45, p, softGrains, l.constants, l.pointer(), {}, w),
+                             l.constants.etaS + 0.08);
+            EXPECT_NEAR(fluiditySource(0.0, 0.45, p, softGrains, l.constants, l.pointer(), {}, w).derivative,
+                        0.45 - l.constants.etaS - 0.08, 1e-12);
+        }
+    }
+}
+
+TEST(NonLocalFluidity, WeakeningDerivativeAndBoundedLinearisation)
+{
+    const RateWeakening w{0.1, 0.003};
+    for (const Form& f : forms())
+    {
+        const Law l = law(f);
+        for (double p : {10.0, 1e3})
+            for (double mu : {0.39, 0.42, 0.5})
+                for (double g : {1e-3, 0.1, 1.0, 3.0, 30.0})
+                {
+                    const double h = 1e-6 * g;
+                    const auto value = [&](double x)
+                    { return fluiditySource(x, mu, p, softGrains, l.constants, l.pointer(), {}, w).value; };
+                    const FluiditySource s = fluiditySource(g, mu, p, softGrains, l.constants, l.pointer(), {}, w);
+                    const double eta = fluidityStressRatio(g, mu, p, softGrains, l.constants, l.pointer());
+                    EXPECT_GE(s.explicitPart, 0.0);
+                    EXPECT_LE(s.implicitCoefficient, 0.0);
+                    EXPECT_NEAR(s.explicitPart + s.implicitCoefficient * g, s.value, 1e-13 * (mu * g));
+                    if (std::fabs(eta - l.constants.etaS) < 1e-6) continue;  // the kink of max(eta, mu_s)
+                    EXPECT_NEAR(s.derivative, (value(g + h) - value(g - h)) / (2.0 * h),
+                                1e-6 * (std::fabs(s.derivative) + mu))
+                        << f.name << " p " << p << " mu " << mu << " g " << g;
+                }
+    }
+}
+
+TEST(NonLocalFluidity, StartingHeightByHand)
+{
+    const ModelConstants c = tableII(0.5);  // etaS = 0.382
+    const NonLocalConstants a{0.5};
+    // mu = 0.5, Delta = 0.05: (pi/2) 0.5 mm / sqrt(0.5 - 0.432) = 0.7853982 / 0.2607681 mm = 3.011864 mm.
+    EXPECT_NEAR(startingHeight(0.5, a, glass, c, RateWeakening{0.05, 0.01}), 0.5 * pi * 0.5e-3 / std::sqrt(0.068),
+                1e-15);
+    EXPECT_NEAR(0.5 * pi * 0.5e-3 / std::sqrt(0.068), 3.011864e-3, 1e-9);
+    EXPECT_EQ(startingHeight(0.5, a, glass, c, RateWeakening{0.0, 0.01}), stoppingHeight(0.5, a, glass, c));
+    EXPECT_TRUE(std::isinf(startingHeight(0.43, a, glass, c, RateWeakening{0.05, 0.01})));
+    expectInvalid([&] { validate(RateWeakening{-0.01, 0.01}); }, "weakening");
+    expectInvalid([&] { validate(RateWeakening{1.5, 0.01}); }, "weakening");
+    expectInvalid([&] { validate(RateWeakening{0.1, 0.0}); }, "weakeningInertialNumber");
+    expectInvalid([&] { validate(RateWeakening{0.1, 2.0}); }, "weakeningInertialNumber");
+    expectInvalid([&] { fluiditySource(1.0, 0.4, 1e3, glass, c, nullptr, {}, RateWeakening{0.1, -1.0}); },
+                  "weakeningInertialNumber");
+}

@@ -303,3 +303,92 @@ TEST(NonLocalChute, BadSettingsNameTheEntry)
     named(robin(0.01, 25.0, 0.5, std::nan("")), 101, "base length");
     EXPECT_THROW(nonLocalChute(layer(0.01, 40.0, 0.5), 101, beads, c), std::domain_error);  // tan 40 > etaS + alpha1
 }
+
+// The rate weakening ((4) of nonLocalFluidity.hpp) in the layer.
+namespace
+{
+NonLocalChute weakened(double height, double angleDegrees, double amplitude, double excess, double Iw)
+{
+    NonLocalChute c = layer(height, angleDegrees, amplitude);
+    c.weakening = {excess, Iw};
+    return c;
+}
+}  // namespace
+
+// Off, the bisection of the steady solver finds the closed form's h_stop (the
+// bisection's code path against the closed form).
+TEST(NonLocalChute, BisectedStoppingHeightWithoutWeakeningIsTheClosedForm)
+{
+    const ModelConstants c = tableII(0.5);
+    for (double angle : {23.0, 26.0})
+    {
+        const double closed = chuteStoppingHeight(layer(1.0, angle, 0.6), beads, c);
+        const double bisected =
+            nonLocalChuteStoppingHeight(layer(1.0, angle, 0.6), 401, beads, c, nullptr, 0.3 * closed, 3.0 * closed, 1e-4);
+        // 3e-3: within 0.22 % below the continuous threshold the decay to rest is so slow that the steady
+        // solve's residual criterion is met before g falls below its 1e-9 g_loc cut (as in
+        // SteadyLayerStopsBelowTheStoppingHeight, which allows 2e-3); independent of the grid (401, 1601).
+        EXPECT_NEAR(bisected, closed, 3e-3 * closed) << angle;
+    }
+}
+
+// On: the saddle-node h_stop of the steady branch against the dynamics
+// (implicit Euler, independent of the steady solver and its bisection): a
+// flowing layer (started from the local profile) 3 % below h_stop comes to
+// rest, 3 % above it keeps flowing. Hysteresis: h_start > h_stop, and between
+// them a small perturbation of the rest state decays while the flowing state
+// persists. Abrupt: just above h_stop the layer flows at a finite fraction of
+// its speed at 1.5 h_stop; without the weakening that fraction vanishes with
+// (h - h_stop).
+TEST(NonLocalChute, WeakeningGivesASaddleNodeAndHysteresis)
+{
+    const ModelConstants c = tableII(0.5);  // etaS = 0.382; 24 deg: mu = 0.4452 < mu_s + Delta = 0.482
+    const int points = 201;
+    const NonLocalChute base = weakened(1.0, 24.0, 0.5, 0.1, 0.003);
+    const double hStop = nonLocalChuteStoppingHeight(base, points, beads, c, nullptr, 0.5e-3, 0.1, 1e-4);
+    ASSERT_TRUE(std::isfinite(hStop));
+    EXPECT_TRUE(std::isinf(chuteStartingHeight(base, beads, c)));  // mu < mu_s + Delta: never starts
+    const double hStopOff = chuteStoppingHeight(layer(1.0, 24.0, 0.5), beads, c);
+    EXPECT_GT(hStop, hStopOff);  // etaG >= eta: the weakening only removes flowing states
+    for (double ratio : {0.97, 1.03})
+    {
+        NonLocalChute nl = base;
+        nl.height = ratio * hStop;
+        const NonLocalProfile local = nonLocalChute(layer(nl.height, 24.0, 0.0), points, beads, c);
+        // t0 = 1 s; the slowest rate near the saddle-node is small: 2e5 s, steps of 20 s.
+        const FluidityEvolution e = evolveNonLocalChute(nl, local.fluidity, 1.0, 2e5, 10000, beads, c);
+        if (ratio < 1.0)
+            EXPECT_LT(e.maximumFluidity.back(), 1e-3 * e.maximumFluidity.front()) << ratio;
+        else
+        {
+            const NonLocalProfile steady = nonLocalChute(nl, points, beads, c);
+            ASSERT_TRUE(steady.flowing && steady.stable);
+            EXPECT_NEAR(e.surfaceVelocity.back(), surfaceVelocity(steady), 1e-3 * surfaceVelocity(steady));
+        }
+    }
+    // Hysteresis at 26 deg (mu = 0.4877, mu_s + Delta = 0.482 < mu: h_start finite) between h_stop and h_start.
+    const NonLocalChute steep = weakened(1.0, 26.0, 0.5, 0.1, 0.003);
+    const double hStart = chuteStartingHeight(steep, beads, c);
+    EXPECT_NEAR(hStart, 0.5 * pi * 0.5e-3 / std::sqrt(0.5 * std::tan(26.0 * pi / 180.0) * 0 + std::tan(26.0 * pi / 180.0) - 0.482),
+                1e-12);
+    const double hStopSteep = nonLocalChuteStoppingHeight(steep, points, beads, c, nullptr, 0.5e-3, 0.1, 1e-4);
+    ASSERT_LT(hStopSteep, 0.8 * hStart);
+    NonLocalChute between = steep;
+    between.height = std::sqrt(hStopSteep * hStart);
+    std::vector<double> start(points);
+    for (int i = 0; i < points; ++i) start[i] = 1e-3 * std::sin(0.5 * pi * i / (points - 1));
+    const FluidityEvolution rest = evolveNonLocalChute(between, start, 1.0, 3000.0, 3000, beads, c);
+    EXPECT_LT(rest.maximumFluidity.back(), 1e-2 * rest.maximumFluidity.front());
+    EXPECT_TRUE(nonLocalChute(between, points, beads, c).flowing);
+    // Abrupt: u_s at 1.002 h_stop over u_s at 1.02 h_stop. A saddle-node has u_s = u* + O(sqrt(h - h_stop)),
+    // u* > 0: the ratio is near 1; the continuous branch without weakening has u_s ~ (h - h_stop): 0.1.
+    const auto us = [&](NonLocalChute nl, double h)
+    {
+        nl.height = h;
+        return surfaceVelocity(nonLocalChute(nl, points, beads, c));
+    };
+    const double ratioOn = us(base, 1.002 * hStop) / us(base, 1.02 * hStop);
+    const double ratioOff = us(layer(1.0, 24.0, 0.5), 1.002 * hStopOff) / us(layer(1.0, 24.0, 0.5), 1.02 * hStopOff);
+    EXPECT_GT(ratioOn, 0.6) << ratioOn;
+    EXPECT_LT(ratioOff, 0.3) << ratioOff;
+}
