@@ -88,7 +88,9 @@ double nonLocalYieldRatio(const ModelConstants& constants);
 // (3) with mu_s + excess in place of mu_s: startingHeight), a flowing one
 // stops below h_stop < h_start, the saddle-node of the flowing branch (no
 // closed form: layerFlow's nonLocalChuteStoppingHeight). The transition is
-// abrupt: the flowing branch ends at a finite velocity. excess = 0 is (1)
+// discontinuous: the flowing branch ends at a finite velocity, set by where
+// the term acts (I ~ inertialNumber; validation/nonLocal measures it against
+// the DEM's chutes). excess = 0 is (1)
 // exactly, whatever inertialNumber. The local law (localFluidity, the
 // OpenFOAM model's viscosity) is not changed: the term enters s(g) only.
 struct RateWeakening

@@ -70,3 +70,20 @@ if(TARGET layerFlowProfile)
              --gamma-dot 10 --stress-ratio 0.45)
     set_tests_properties(layerFlow.cli.localFluidity PROPERTIES PASS_REGULAR_EXPRESSION ",0.45,52.638[0-9]*\n")
 endif()
+
+# layerFlowProfile stopping --weakening: h_start = (pi/2) A d / sqrt(tan theta - etaS - Delta) by hand at
+# 26 deg, A = 0.5, d = 1 mm, etaS = 0.382, Delta = 0.05: pi 0.5e-3 / 2 / sqrt(0.4877326 - 0.432) =
+# 3.326866e-3 m; h_stop (the saddle-node, no closed form) is printed before it. Bad values are named errors.
+if(TARGET layerFlowProfile)
+    add_test(NAME layerFlow.cli.stoppingWeakening COMMAND layerFlowProfile --mu 0.5 --points 201 stopping
+             --amplitude 0.5 --weakening 0.05 --weakening-inertial-number 0.003 --angle 26)
+    set_tests_properties(layerFlow.cli.stoppingWeakening PROPERTIES PASS_REGULAR_EXPRESSION
+        "theta,hStop,hStart\n26,0\\.00[0-9]+,0\\.0033268[67][0-9]*\nheight,thetaStop")
+    add_test(NAME layerFlow.cli.weakeningRange COMMAND layerFlowProfile non-local-chute --weakening 2)
+    set_tests_properties(layerFlow.cli.weakeningRange PROPERTIES PASS_REGULAR_EXPRESSION
+        "invalid --weakening = 2: allowed range is \\[0, 1\\]")
+    add_test(NAME layerFlow.cli.weakeningInertialNumberRange COMMAND layerFlowProfile stopping --weakening 0.1
+             --weakening-inertial-number 0 --angle 25)
+    set_tests_properties(layerFlow.cli.weakeningInertialNumberRange PROPERTIES PASS_REGULAR_EXPRESSION
+        "invalid --weakening-inertial-number = 0: allowed range is \\(0, 1\\] with weakening > 0")
+endif()

@@ -16,7 +16,9 @@
      the 1-D model;
   6. the robin base g = l_b dg/dz: (A, l_b) and (A, l_b, mu_s) fitted jointly to
      the brackets and the chain's steady surface velocities, the trade-off between
-     the two at fixed l_b, and the DEM's lowest flowing layers against the model.
+     the two at fixed l_b, and the DEM's lowest flowing layers against the model;
+  7. a rate-weakening fluidity law near rest (weakening.py): (A, Delta, I_w) fitted
+     likewise, h_stop as the saddle-node of the flowing branch, h_start, the abrupt stop.
 Model numbers come from layerFlowProfile (the core), never from here.
 """
 
@@ -424,12 +426,18 @@ def main():
         x["branch"] = [layer(dict(J["consts"], _rho=x["rho"]), rMean, f * x["model"][1]["hStop"], x["angle"], J["A"],
                              baseLength=J["lb"])["surface"] / V for f in (1.02, 1.15)]
 
+    # A rate-weakening fluidity law near rest (weakening.py): joint fits, the abrupt stop, weakening.png.
+    import weakening
+    W = weakening.run(consts, rMean, closed, b, rows, states, inputs, F, chainDir, demDir)
+    R["weakening"] = W
+
     p = json.load(open(os.path.join(demDir, "protocol.json")))
     protocol = dict(lowering=p["lowering"], prep=p["prep_time"], trial=p["trial_time"], rest=p["rest_energy"],
                     restTime=p["rest_time"], maxTime=p["max_time"], flowEnergy=p["flow_energy"],
                     flowRatio=p["flow_ratio"])
     write_report(b, closed, P, F, rMean, states, hModel, rows, consts, protocol, R)
     plots(b, P, F, rMean, states, consts, R)
+    weakening.plot(W, rows, states, here, F)
     print(f"analysis: done in {time.time() - started:.0f} s; {here}/results.md", file=sys.stderr)
 
 
@@ -573,6 +581,8 @@ def write_report(b, closed, P, F, rMean, states, hModel, rows, consts, args, R):
     w(f"\nbeta (least squares through the origin): DEM {betaD:.3f}, 1-D non-local {betaM:.3f} "
       f"(Pouliquen 1999, glass beads: 0.136).\n")
     write_robin(w, R, closed, states, rMean)
+    import weakening
+    weakening.write(w, R["weakening"], closed, b, state_inputs(chain_ratios()), F, rMean, consts["etaS"])
     w("![h_stop and the flow rule](hstop.png)\n\n![profiles](profiles.png)\n\n![fluidity](fluidity.png)\n")
     with open(os.path.join(here, "results.md.tmp"), "w") as f:
         f.write("\n".join(lines) + "\n")
