@@ -77,6 +77,11 @@ endforeach()
 # only (eulerSiloMesh checks that).
 add_case_test(parallelMatchesSerial.twoPhaseEulerFoam.silo parallelMatchesSerial.sh twoPhaseEulerFoam/silo 0.002)
 set_tests_properties(openfoam.parallelMatchesSerial.twoPhaseEulerFoam.silo PROPERTIES PROCESSORS 2)
+# The Euler-Euler shear cell through its start-up to steady shear (0.1 s, strain 3):
+# there the ranks agree cell by cell (measured 4.9e-7 of max |U| at 0.1 s, 1.0e-6 at
+# 0.5 s: no growth like the silo's).
+add_case_test(parallelMatchesSerial.twoPhaseEulerFoam.shearCell parallelMatchesSerial.sh twoPhaseEulerFoam/shearCell 0.1)
+set_tests_properties(openfoam.parallelMatchesSerial.twoPhaseEulerFoam.shearCell PROPERTIES PROCESSORS 2)
 # The silo with the predictor on and diffusionCorrectors counting the faces that shear
 # (shearRateFraction): the same fields and corrector counts on 2 ranks.
 add_case_test(parallelMatchesSerial.siloCorrectors parallelMatchesSerial.sh silo 0.02 1e-3)

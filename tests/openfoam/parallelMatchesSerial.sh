@@ -30,6 +30,8 @@ for mode in serial parallel; do
             runApplication blockMesh
         fi
         [ -f system/setFieldsDict ] && runApplication setFields
+        [ -f system/setExprFieldsDict ] && runApplication setExprFields
+        [ -x setSteadyLayer ] && runApplication ./setSteadyLayer
         if [ "$mode" = serial ]; then
             runApplication "$(getApplication)"
         else
