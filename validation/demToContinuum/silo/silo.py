@@ -398,7 +398,8 @@ def main():
                              "higher, see the time-step table)")
     parser.add_argument("--time-step-check", type=float, nargs=2, action="append", metavar=("D", "MAXCO"),
                         help="Euler-Euler: also run orifice D (d) at this maxCo; repeatable; default: every "
-                             "orifice at the tutorial's maxCo and D = 12 at 0.05; D = 0: none")
+                             "orifice at the tutorial's maxCo, D = 6, 12 and 16 at 0.05 and D = 12 at 0.025; "
+                             "D = 0: none")
     args = parser.parse_args()
     if not 0 < args.ee_max_co <= 1:
         sys.exit(f"silo: --ee-max-co {args.ee_max_co:g}: the allowed range is (0, 1]")
@@ -412,7 +413,10 @@ def main():
             sys.exit(f"silo: --orifices {unknown}: no DEM silo at these; the DEM's orifices are {sorted(dem)}")
         dem = {D: s for D, s in dem.items() if D in args.orifices}
     interFoam, eulerEuler = args.model in ("interFoam", "both"), args.model in ("eulerEuler", "both")
-    default = [(D, tutorial_max_co()) for D in sorted(dem)] + ([(12.0, 0.05)] if 12.0 in dem else [])
+    # every orifice at the tutorial's maxCo; the smallest, a middle and the largest at half the
+    # runs' (the middle one also at a quarter): the extrapolation to maxCo -> 0
+    default = [(D, tutorial_max_co()) for D in sorted(dem)] + \
+        [(D, m) for D, m in ((6.0, 0.05), (12.0, 0.05), (12.0, 0.025), (16.0, 0.05)) if D in dem]
     args.time_step_check = [tuple(c) for c in (args.time_step_check or default) if c[0]]
     variants = [args.coeffs] + ([] if args.no_paper else [None])
     for D in args.mesh_check + args.ee_mesh_check + [D for D, _ in args.time_step_check] + \
@@ -596,7 +600,7 @@ def write_report(args, dem, results, meshCheck, eeChecks):
         f.write("\n".join(lines) + "\n")
     os.replace(os.path.join(args.report_dir, "results.md.tmp"), os.path.join(args.report_dir, "results.md"))
     print("\n".join(lines))
-    plots(args, dem, results, fits, rhoMean, velocity)
+    plots(args, dem, results, fits, rhoMean, velocity, eeChecks)
 
 
 def euler_goal(D):
@@ -701,10 +705,55 @@ def euler_checks(results, eeChecks):
         change = "—" if "error" in r or "error" in base else f"{100 * (r['W'] / base['W'] - 1):+.1f} %"
         lines.append(f"| {D:g} | {labels[kind](r)} | {W(r)} | {error} | {labels[kind](base)} | {W(base)} | {change} | "
                      f"{r['cpu']:.0f}, {base['cpu']:.0f} | {r['timeStep']['steps']}, {base['timeStep']['steps']} |")
+    return lines + time_step_convergence(results, eeChecks)
+
+
+def time_step_series(results, eeChecks):
+    """{D: [(maxCo, summary)] by falling maxCo}: the runs against the DEM and the time-step checks."""
+    series = {}
+    for (D, kind), r in results.items():
+        if kind == "ee" and "error" not in r:
+            series.setdefault(D, {})[r["maxCo"]] = r
+    for (kind, D, *rest), r in eeChecks.items():
+        if kind == "maxCo" and "error" not in r and D in series:
+            series[D][r["maxCo"]] = r
+    return {D: sorted(s.items(), reverse=True) for D, s in series.items() if len(s) >= 2}
+
+
+def richardson(series):
+    """First-order extrapolation to maxCo -> 0 from the two smallest maxCo (W0 = W2 + (W2 - W1) m2 / (m1 - m2)),
+    and the observed order from the three smallest, if they halve."""
+    (m1, r1), (m2, r2) = series[-2:]
+    W0 = r2["W"] + (r2["W"] - r1["W"]) * m2 / (m1 - m2)
+    order = None
+    if len(series) >= 3:
+        (m0, r0) = series[-3]
+        d1, d2 = r0["W"] - r1["W"], r1["W"] - r2["W"]
+        if abs(m0 / m1 - 2) < 1e-9 and abs(m1 / m2 - 2) < 1e-9 and d1 * d2 > 0:
+            order = math.log2(d1 / d2)
+    return W0, order
+
+
+def time_step_convergence(results, eeChecks):
+    series = time_step_series(results, eeChecks)
+    if not series:
+        return []
+    lines = ["", "**Convergence in the time step.** W at every maxCo run (the rate's error against the DEM in "
+             "brackets); W0 the first-order (Richardson) extrapolation to maxCo -> 0 from the two smallest, "
+             "W0 = W2 + (W2 - W1) m2 / (m1 - m2); p the observed order where three maxCo halve "
+             "(log2 of the ratio of successive changes; 1 for a first-order error). `timeStep.png`.", "",
+             "| D [d] | W at maxCo (error) | W0 | W0 error against the DEM | observed order p | W at the smallest "
+             "maxCo over W0 |", "|---:|---|---:|---:|---:|---:|"]
+    for D, s in sorted(series.items()):
+        W0, order = richardson(s)
+        demW = s[0][1]["demW"]
+        runs = ", ".join(f"{m:g}: {r['W']:.4g} ({100 * (r['W'] / demW - 1):+.1f} %)" for m, r in s)
+        lines.append(f"| {D:g} | {runs} | {W0:.4g} | {100 * (W0 / demW - 1):+.1f} % | "
+                     f"{'—' if order is None else f'{order:.2f}'} | {100 * (s[-1][1]['W'] / W0 - 1):+.1f} % |")
     return lines
 
 
-def plots(args, dem, results, fits, rhoMean, velocity):
+def plots(args, dem, results, fits, rhoMean, velocity, eeChecks):
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -731,6 +780,22 @@ def plots(args, dem, results, fits, rhoMean, velocity):
     ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(args.report_dir, "W.png"), dpi=120)
+    series = time_step_series(results, eeChecks)
+    if series:
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        for D, s in sorted(series.items()):
+            line, = ax.plot([m for m, _ in s], [r["W"] / r["demW"] for _, r in s], "o-", label=f"D = {D:g} d")
+            W0, _ = richardson(s)
+            ax.plot([0, s[-1][0]], [W0 / s[-1][1]["demW"], s[-1][1]["W"] / s[-1][1]["demW"]], ":",
+                    color=line.get_color())
+        ax.axhline(1, color="k", ls="--", lw=0.8, label="DEM")
+        ax.set_xlim(left=0)
+        ax.set_xlabel("maxCo (the Ur Courant number sets the step)")
+        ax.set_ylabel("Euler-Euler W / DEM W")
+        ax.set_title("the silo's rate against the time step (dotted: to maxCo -> 0)", fontsize=9)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(os.path.join(args.report_dir, "timeStep.png"), dpi=120)
     ee = [D for D in Ds if (D, "ee") in results and "series" in results[(D, "ee")]]
     if ee:
         fig, ax = plt.subplots(figsize=(6.5, 4))
