@@ -234,4 +234,31 @@ double fluidityViscosity(double fluidity, double pressure, double bulkDensity, c
     return std::max(pMean / resistance, r.nuMin);
 }
 
+double viscousStressRatio(double viscosity, double shearRate, double pressure, double bulkDensity,
+                          double maxStressRatio, const ContinuumPressure& continuumPressure)
+{
+    if (!(viscosity >= 0.0) || std::isinf(viscosity)) throw InvalidParameter("viscosity", viscosity, "[0, inf)");
+    if (std::isnan(shearRate) || std::isinf(shearRate))
+        throw InvalidParameter("shearRate", shearRate, "a finite number (< 0 is taken as 0)");
+    requirePositive("bulkDensity", bulkDensity);
+    if (!(maxStressRatio > 0.0) || std::isinf(maxStressRatio))
+        throw InvalidParameter("maxStressRatio", maxStressRatio, "(0, inf)");
+    const double pMean = lawPressure(pressure, continuumPressure);
+    if (!(pMean > 0.0)) return 0.0;
+    const double stress = bulkDensity * viscosity * std::max(shearRate, 0.0);
+    if (stress >= maxStressRatio * pMean) return maxStressRatio;  // compare before dividing
+    return stress / pMean;
+}
+
+double viscosityFluidity(double viscosity, double pressure, double bulkDensity,
+                         const ContinuumPressure& continuumPressure)
+{
+    requirePositive("bulkDensity", bulkDensity);
+    const double pMean = lawPressure(pressure, continuumPressure);
+    if (!(pMean > 0.0)) return 0.0;
+    if (!(viscosity > 0.0) || std::isinf(viscosity))
+        throw InvalidParameter("viscosity", viscosity, "(0, inf) where there is contact pressure");
+    return pMean / (bulkDensity * viscosity);
+}
+
 }  // namespace granular

@@ -206,6 +206,22 @@ double startingHeight(double stressRatio, const NonLocalConstants& nonLocal, con
 double fluidityViscosity(double fluidity, double pressure, double bulkDensity, const Regularisation& regularisation,
                          const ContinuumPressure& continuumPressure = {});
 
+// What a solver that knows the viscosity nu [m^2/s] and the shear rate
+// gammaDot [1/s] of its momentum equation (not tau) hands to (1): the stress
+// ratio mu = |tau| / p_mean = rho nu gammaDot / p_mean of that stress, at
+// most maxStressRatio (finite, > 0: the bound keeps mu finite where p_mean
+// is tiny), and 0 where p_mean <= 0 (no contact pressure: no ratio).
+// gammaDot < 0 is taken as 0; p_mean = meanPressure(max(p, 0)).
+double viscousStressRatio(double viscosity, double shearRate, double pressure, double bulkDensity,
+                          double maxStressRatio, const ContinuumPressure& continuumPressure = {});
+
+// The fluidity of a viscosity: g = p_mean / (rho nu) [1/s], gammaDot / mu of
+// a material of viscosity nu (the inverse of fluidityViscosity without its
+// floor and cap), e.g. to start (1) from a local model's viscosity. 0 where
+// p_mean <= 0; nu > 0 (InvalidParameter "viscosity") where p_mean > 0.
+double viscosityFluidity(double viscosity, double pressure, double bulkDensity,
+                         const ContinuumPressure& continuumPressure = {});
+
 }  // namespace granular
 
 #endif

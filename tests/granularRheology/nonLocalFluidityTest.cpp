@@ -496,6 +496,40 @@ TEST(NonLocalFluidity, ViscosityOfTheFluidity)
     EXPECT_NEAR(fluidityViscosity(2.0, 0.0, 1500.0, r), 1.0 / (1.0 / 0.01 + 1.0 / 10.0), 1e-15);
 }
 
+TEST(NonLocalFluidity, StressRatioAndFluidityOfAViscosity)
+{
+    // Hand values: rho nu gammaDot / p = 1500 * 0.01 * 4 / 300 = 0.2;
+    // p / (rho nu) = 300 / (1500 * 0.01) = 20 1/s.
+    EXPECT_NEAR(viscousStressRatio(0.01, 4.0, 300.0, 1500.0, 2.0), 0.2, 1e-15);
+    EXPECT_EQ(viscousStressRatio(0.01, 4.0, 300.0, 1500.0, 0.15), 0.15);     // bounded
+    EXPECT_EQ(viscousStressRatio(0.01, 4.0, 0.0, 1500.0, 2.0), 0.0);         // no contact pressure
+    EXPECT_EQ(viscousStressRatio(0.01, 4.0, -5.0, 1500.0, 2.0), 0.0);
+    EXPECT_EQ(viscousStressRatio(0.01, -4.0, 300.0, 1500.0, 2.0), 0.0);      // gammaDot < 0 as 0
+    EXPECT_EQ(viscousStressRatio(10.0, 1e3, 1e-300, 1500.0, 2.0), 2.0);      // no overflow
+    EXPECT_NEAR(viscosityFluidity(0.01, 300.0, 1500.0), 20.0, 1e-13);
+    EXPECT_EQ(viscosityFluidity(0.0, 0.0, 1500.0), 0.0);
+    ContinuumPressure r;
+    r.normalStressRatio = 1.25;  // p_mean = 240 Pa
+    EXPECT_NEAR(viscousStressRatio(0.01, 4.0, 300.0, 1500.0, 2.0, r), 0.25, 1e-15);
+    EXPECT_NEAR(viscosityFluidity(0.01, 300.0, 1500.0, r), 16.0, 1e-13);
+    // Round trip: the fluidity of the viscosity of a fluidity, inside the cap.
+    const Regularisation cap{1e-6, 0.0, 10.0};
+    for (double g : {1e-1, 1.0, 37.0, 1e3})
+        EXPECT_NEAR(viscosityFluidity(fluidityViscosity(g, 250.0, 1500.0, cap), 250.0, 1500.0), g, 1e-12 * g);
+    // gammaDot / mu of the local law at its own viscosity is its local fluidity.
+    const ModelConstants c = tableII(0.5);
+    const double gammaDot = 20.0, p = 150.0, rho = 1500.0;
+    const Regularisation noCap{1e-9, 0.0, 1e9};
+    const double nu = kinematicViscosity(gammaDot, p, rho, glass, c, noCap);
+    const double mu = viscousStressRatio(nu, gammaDot, p, rho, 5.0);
+    EXPECT_NEAR(viscosityFluidity(nu, p, rho), gammaDot / mu, 1e-12 * gammaDot / mu);
+    EXPECT_NEAR(localFluidity(mu, p, glass, c), gammaDot / mu, 1e-8 * gammaDot / mu);
+    expectInvalid([&] { viscousStressRatio(-1.0, 1.0, 1.0, 1.0, 1.0); }, "viscosity");
+    expectInvalid([&] { viscousStressRatio(1.0, 1.0, 1.0, 1.0, std::numeric_limits<double>::infinity()); },
+                  "maxStressRatio");
+    expectInvalid([&] { viscosityFluidity(0.0, 100.0, 1500.0); }, "viscosity");
+}
+
 TEST(NonLocalFluidity, BadInputNamesTheArgument)
 {
     const ModelConstants c = tableII(0.5);

@@ -64,6 +64,13 @@ foreach(hardCase shearCellInterFoam chuteFromRestSoft pileAtRest columnCollapse 
     add_case_test(hard.${hardCase} hardCase.sh ${hardCase})
 endforeach()
 
+# The model's nonLocal option on an inclined layer (nonLocalChute.sh): a layer
+# above h_stop against the 1-D reference of the same equations, one below it
+# stops, amplitude 0 and the option absent give the local law.
+foreach(mode flowing stopping local)
+    add_case_test(nonLocalChute.${mode} nonLocalChute.sh ${mode})
+endforeach()
+
 # Decomposed on 2 ranks, a short run matches the serial one (1e-6 of max |U|).
 foreach(tutorial_endTime shearCell:50 chute:0.05 silo:0.02)
     string(REPLACE ":" ";" pair ${tutorial_endTime})
@@ -72,6 +79,9 @@ foreach(tutorial_endTime shearCell:50 chute:0.05 silo:0.02)
     add_case_test(parallelMatchesSerial.${tutorial} parallelMatchesSerial.sh ${tutorial} ${endTime})
     set_tests_properties(openfoam.parallelMatchesSerial.${tutorial} PROPERTIES PROCESSORS 2)
 endforeach()
+# The non-local layer (its fluidity solved across the processor faces).
+add_case_test(parallelMatchesSerial.nonLocalChute parallelMatchesSerial.sh ../tests/openfoam/cases/nonLocalChute 0.2)
+set_tests_properties(openfoam.parallelMatchesSerial.nonLocalChute PROPERTIES PROCESSORS 2)
 # The Euler-Euler silo's first 20 steps: round-off differences between the ranks
 # grow by ~45 % per step in its static zones, so a longer run agrees in its rate
 # only (eulerSiloMesh checks that).

@@ -57,6 +57,28 @@ expectError "normal-stress ratio above 2" "Entry 'normalStressRatio' = 2.5" "(0.
 foamDictionary -entry ChialvoSunSundaresanCoeffs/etaS -set 0 "$coeffs" > /dev/null
 expectError "no well-posed joint" "Entry 'etaS' = 0" "inside its well-posed"
 
+# The non-local option (nonLocal sub-dictionary): each entry named with its range.
+nonLocal="ChialvoSunSundaresanCoeffs/nonLocal"
+setNonLocal() { foamDictionary -entry "$nonLocal" -set "{ $1 }" "$coeffs" > /dev/null; }
+setNonLocal "amplitude 20; timeScale 5e-3;"
+expectError "non-local amplitude above 10" "Entry 'amplitude' = 20" "\[0, 10\]" "transportProperties"
+setNonLocal "amplitude -0.5; timeScale 5e-3;"
+expectError "negative non-local amplitude" "Entry 'amplitude' = -0.5" "\[0, 10\]"
+setNonLocal "amplitude 0.5; timeScale 0;"
+expectError "fluidity time scale of 0" "Entry 'timeScale' = 0" "(0, inf)" "transportProperties"
+setNonLocal "amplitude 0.5; timeScale 5e-3; baseLength -1;"
+expectError "negative base length" "Entry 'baseLength' = -1" "\[0, inf)"
+setNonLocal "timeScale 5e-3;"
+expectError "missing amplitude" "Missing entry 'amplitude'" "non-local amplitude"
+setNonLocal "amplitude 0.5;"
+expectError "missing time scale" "Missing entry 'timeScale'" "fluidity time scale"
+setNonLocal "amplitude 0.5; timeScale 5e-3; amplitud 1;"
+expectError "unknown entry in nonLocal" "Unknown entry 'amplitud' in nonLocal" "baseLength"
+setNonLocal "amplitude 0.5; timeScale 5e-3; initialFluidity file;"
+expectError "unknown initial fluidity" "Entry 'initialFluidity' = file" "local" "read"
+foamDictionary -entry "$nonLocal" -set "on" "$coeffs" > /dev/null
+expectError "nonLocal not a dictionary" "Entry 'nonLocal' must be a sub-dictionary"
+
 # A fitted set given explicitly runs (one SIMPLE iteration is enough to know).
 foamDictionary -entry ChialvoSunSundaresanCoeffs/phiC -set 0.59 "$coeffs" > /dev/null
 foamDictionary -entry endTime -set 1 system/controlDict > /dev/null

@@ -6,6 +6,11 @@
 #include "ChialvoSunSundaresan.H"
 #include "addToRunTimeSelectionTable.H"
 #include "fvcGrad.H"
+#include "fvm.H"
+#include "fvcSnGrad.H"
+#include "surfaceInterpolate.H"
+#include "mixedFvPatchFields.H"
+#include "zeroGradientFvPatchFields.H"
 #include "granularEntries.H"
 #include "granularFields.H"
 
@@ -83,6 +88,478 @@ void Foam::viscosityModels::ChialvoSunSundaresan::readCoeffs()
             << " is out of range: the allowed range is (0, 1]" << nl
             << exit(FatalIOError);
     }
+
+    readNonLocal(dict);
+}
+
+
+void Foam::viscosityModels::ChialvoSunSundaresan::readNonLocal
+(
+    const dictionary& coeffs
+)
+{
+    nonLocal_ = coeffs.isDict("nonLocal");
+    if (!nonLocal_)
+    {
+        if (coeffs.found("nonLocal"))
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "Entry 'nonLocal' must be a sub-dictionary"
+                << " { amplitude ...; timeScale ...; }" << nl
+                << exit(FatalIOError);
+        }
+        return;
+    }
+    const dictionary& dict = coeffs.subDict("nonLocal");
+    const wordList known{"amplitude", "timeScale", "baseLength", "initialFluidity"};
+    for (const entry& e : dict)
+    {
+        if (!known.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown entry '" << e.keyword() << "' in nonLocal: the"
+                << " entries of nonLocal are " << known << nl
+                << exit(FatalIOError);
+        }
+    }
+    nonLocalConstants_.amplitude = granularEntries::required
+    (
+        dict, "amplitude", dimless,
+        "non-local amplitude A, in [0, 10] (0.3-0.9 for glass beads)"
+    );
+    granularEntries::check(dict, [&]{ granular::validate(nonLocalConstants_); });
+    timeScale_ = granularEntries::required
+    (
+        dict, "timeScale", dimTime,
+        "fluidity time scale t0 [s], > 0 (a few d/sqrt(p/rhoS))"
+    );
+    granularEntries::check
+    (
+        dict, [&]{ granular::requirePositive("timeScale", timeScale_); }
+    );
+    baseLength_ = granularEntries::optional(dict, "baseLength", dimless, 0);
+    if (!(baseLength_ >= 0) || std::isinf(baseLength_))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'baseLength' = " << baseLength_
+            << " is out of range: the allowed range is [0, inf)"
+            << " (grain diameters; 0: g = 0 on the mixed patches)" << nl
+            << exit(FatalIOError);
+    }
+    initialFluiditySet_ = dict.found("initialFluidity");
+    const word start = dict.getOrDefault<word>("initialFluidity", "local");
+    if (start != "local" && start != "read")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'initialFluidity' = " << start << " is not allowed: the"
+            << " allowed values are local (g = p/(rho nu) of the local model)"
+            << " and read (the field file's values); without the entry: read"
+            << " if the field file exists, else local" << nl
+            << exit(FatalIOError);
+    }
+    initialFluidityLocal_ = start == "local";
+    // The bound of mu: the hard law at the edge of dense flow.
+    maxStressRatio_ = granular::etaHard(1.0, constants_);
+}
+
+
+Foam::word Foam::viscosityModels::ChialvoSunSundaresan::fluidityName() const
+{
+    return IOobject::groupName("fluidity", name_);
+}
+
+
+void Foam::viscosityModels::ChialvoSunSundaresan::createFluidity
+(
+    const volScalarField& nuLocal,
+    const volScalarField& p
+)
+{
+    const fvMesh& mesh = U_.mesh();
+    // The start time's file: in interFoam the model sees its pressure, and
+    // creates the fluidity, only in the first time step.
+    const Time& time = U_.time();
+    IOobject io
+    (
+        fluidityName(),
+        time.timeName(time.startTime().value()),
+        U_.db(),
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    );
+    const bool present = io.typeHeaderOk<volScalarField>(true);
+    const bool local = initialFluiditySet_ ? initialFluidityLocal_ : !present;
+    if (!local && !present)
+    {
+        FatalIOErrorInFunction(ChialvoSunSundaresanCoeffs_)
+            << "Entry 'initialFluidity' = read: no field file "
+            << fluidityName() << " in " << io.instance() << nl
+            << exit(FatalIOError);
+    }
+    if (present)
+    {
+        fluidity_.reset(new volScalarField(io, mesh));
+        if (fluidity_->dimensions() != dimless/dimTime)
+        {
+            FatalErrorInFunction
+                << "Field " << fluidityName() << " has dimensions "
+                << fluidity_->dimensions() << ": expected "
+                << dimless/dimTime << exit(FatalError);
+        }
+    }
+    else
+    {
+        io.readOpt() = IOobject::NO_READ;
+        fluidity_.reset
+        (
+            new volScalarField
+            (
+                io, mesh, dimensionedScalar(dimless/dimTime, Zero),
+                zeroGradientFvPatchScalarField::typeName
+            )
+        );
+    }
+    volScalarField& g = fluidity_.ref();
+    g.oldTime();  // store the old time from now on
+    started_ = boolList(g.size(), !local);
+    allStarted_ = !local;
+    if (local)
+    {
+        g.primitiveFieldRef() = 0;
+        startFluidity(nuLocal, p);
+    }
+    g.correctBoundaryConditions();
+
+    label robin = 0;
+    forAll(g.boundaryField(), patchi)
+    {
+        if (isA<mixedFvPatchScalarField>(g.boundaryField()[patchi]))
+        {
+            ++robin;
+        }
+    }
+    Info<< "ChialvoSunSundaresan: non-local fluidity " << fluidityName()
+        << ": A " << nonLocalConstants_.amplitude << ", t0 " << timeScale_
+        << " s, diffusivity A^2 d^2 "
+        << granular::fluidityDiffusivity(nonLocalConstants_, material_)
+        << " m2, yield ratio mu_s "
+        << granular::nonLocalYieldRatio(constants_) << ", mu bounded by "
+        << maxStressRatio_ << nl
+        << "    boundary conditions "
+        << (present ? "from the field file" : "zeroGradient everywhere (no field file: no wall is a sink of fluidity)")
+        << ", " << robin << " mixed (Robin) patches g = l_b dg/dn, l_b "
+        << baseLength_*material_.diameter << " m" << nl
+        << "    initial fluidity "
+        << (local ? "from the local model's viscosity, g = p/(rho nu)" : "read")
+        << endl;
+    if (writeFields_)
+    {
+        cooperativityLength_.reset
+        (
+            new volScalarField
+            (
+                IOobject
+                (
+                    IOobject::groupName("xi", name_),
+                    U_.time().timeName(),
+                    U_.db(),
+                    IOobject::NO_READ,
+                    IOobject::AUTO_WRITE
+                ),
+                mesh,
+                dimensionedScalar(dimLength, Zero)
+            )
+        );
+    }
+}
+
+
+void Foam::viscosityModels::ChialvoSunSundaresan::startFluidity
+(
+    const volScalarField& nuLocal,
+    const volScalarField& p
+)
+{
+    volScalarField& g = fluidity_.ref();
+    scalarField& g0 = g.oldTime().primitiveFieldRef();
+    const volScalarField* alpha = U_.mesh().findObject<volScalarField>
+    (
+        IOobject::groupName("alpha", viscosityProperties_.dictName())
+    );
+    bool all = true;
+    forAll(g, celli)
+    {
+        if (started_[celli])
+        {
+            continue;
+        }
+        const scalar pLaw = max(p[celli], regularisation_.pressureMin);
+        if (granular::meanPressure(max(pLaw, 0.0), continuumPressure_) > 0)
+        {
+            g[celli] = granular::viscosityFluidity
+            (
+                nuLocal[celli], pLaw, rho_, continuumPressure_
+            );
+            g0[celli] = g[celli];
+            started_[celli] = true;
+        }
+        else if (!alpha || (*alpha)[celli] > 0)
+        {
+            all = false;  // material still without pressure: later
+        }
+    }
+    reduce(all, andOp<bool>());
+    allStarted_ = all;
+}
+
+
+Foam::tmp<Foam::scalarField>
+Foam::viscosityModels::ChialvoSunSundaresan::stressRatio
+(
+    const volScalarField& p
+) const
+{
+    // The stress the momentum equation carries: the viscous traction
+    // nu_f snGrad(U) of every face, with nu interpolated to the faces as the
+    // solver's laplacian does, averaged into the cell by
+    //     G = (1/V) sum_f (x_f - x_c) (nu_f snGrad(U)_f |S_f|),
+    // which is nu grad(U) for a uniform stress (sum_f (x_f - x_c) S_f = V I)
+    // and the mean of the two face stresses of a layer. Then |tau|/rho =
+    // 2|symm G| (the core's shear rate of the tensor G). The cell's own
+    // rho nu 2|D| would not do: where g -> 0 at a base nu varies like 1/g
+    // and the cell values misjudge the stress (the chute of
+    // tests/openfoam/cases/nonLocalChute: mu 13 % low in the second cell,
+    // u_s 7.8 % below the reference on 32 cells, first order in the mesh).
+    const fvMesh& mesh = U_.mesh();
+    const surfaceScalarField nuf(fvc::interpolate(nu_));
+    const surfaceVectorField traction(nuf*fvc::snGrad(U_)*mesh.magSf());
+    const labelUList& owner = mesh.owner();
+    const labelUList& neighbour = mesh.neighbour();
+    const vectorField& C = mesh.C();
+    const vectorField& Cf = mesh.Cf();
+    volTensorField Gfield
+    (
+        IOobject("nuGradU", U_.time().timeName(), mesh),
+        mesh,
+        dimensionedTensor(dimViscosity/dimTime, Zero)
+    );
+    tensorField& G = Gfield.primitiveFieldRef();
+    forAll(owner, facei)
+    {
+        const vector& t = traction[facei];
+        G[owner[facei]] += (Cf[facei] - C[owner[facei]])*t;
+        G[neighbour[facei]] -= (Cf[facei] - C[neighbour[facei]])*t;
+    }
+    forAll(mesh.boundary(), patchi)
+    {
+        const fvPatch& patch = mesh.boundary()[patchi];
+        const vectorField& tp = traction.boundaryField()[patchi];
+        const vectorField& Cfp = patch.Cf();
+        const labelUList& cells = patch.faceCells();
+        forAll(tp, facei)
+        {
+            G[cells[facei]] += (Cfp[facei] - C[cells[facei]])*tp[facei];
+        }
+    }
+    G /= mesh.V();
+    const tmp<volScalarField> tstress = granularFields::shearRate
+    (
+        Gfield, IOobject::groupName("kinematicShearStress", name_), false
+    );
+    const scalarField& stress = tstress();
+
+    tmp<scalarField> tmu(new scalarField(mesh.nCells()));
+    scalarField& mu = tmu.ref();
+    forAll(mu, celli)
+    {
+        // |tau|/rho as nu = 1 m2/s times a rate: mu = rho |tau/rho|/p_mean.
+        mu[celli] = granular::viscousStressRatio
+        (
+            1.0, stress[celli],
+            max(p[celli], regularisation_.pressureMin), rho_,
+            maxStressRatio_, continuumPressure_
+        );
+    }
+    return tmu;
+}
+
+
+void Foam::viscosityModels::ChialvoSunSundaresan::solveFluidity
+(
+    const scalarField& mu,
+    const volScalarField& p
+)
+{
+    volScalarField& g = fluidity_.ref();
+    const fvMesh& mesh = U_.mesh();
+
+    // The Robin patches: g_b = (1 - f) g_c with f = 1/(1 + l_b deltaCoeffs)
+    // is g_b = l_b (g_c - g_b) deltaCoeffs, g = l_b dg/dn into the domain.
+    const scalar lb = baseLength_*material_.diameter;
+    forAll(g.boundaryField(), patchi)
+    {
+        fvPatchScalarField& gp = g.boundaryFieldRef()[patchi];
+        if (isA<mixedFvPatchScalarField>(gp))
+        {
+            mixedFvPatchScalarField& m = refCast<mixedFvPatchScalarField>(gp);
+            m.refValue() = 0;
+            m.refGrad() = 0;
+            m.valueFraction() = 1/(1 + lb*mesh.boundary()[patchi].deltaCoeffs());
+        }
+    }
+
+    volScalarField::Internal Su
+    (
+        IOobject("fluiditySu", U_.time().timeName(), mesh),
+        mesh, dimensionedScalar(dimless/dimTime, Zero)
+    );
+    volScalarField::Internal Sp
+    (
+        IOobject("fluiditySp", U_.time().timeName(), mesh),
+        mesh, dimensionedScalar(dimless, Zero)
+    );
+    // The phase's fraction (interFoam): the source is the phase's, so it
+    // is weighted by alpha in [0, 1]; the other phase (air) has none.
+    const volScalarField* alpha = mesh.findObject<volScalarField>
+    (
+        IOobject::groupName("alpha", viscosityProperties_.dictName())
+    );
+    scalar muSum = 0, volume = 0;
+    forAll(Su, celli)
+    {
+        const scalar pLaw = max(p[celli], regularisation_.pressureMin);
+        const scalar w = alpha ? min(max((*alpha)[celli], 0.0), 1.0) : 1.0;
+        if
+        (
+            !(w > 0)
+         || !(granular::meanPressure(max(pLaw, 0.0), continuumPressure_) > 0)
+        )
+        {
+            continue;  // no material or no contact pressure: g only diffuses
+        }
+        const granular::FluiditySource s = granular::fluiditySource
+        (
+            g[celli], mu[celli], pLaw, material_, constants_, wellPosedForm(),
+            continuumPressure_
+        );
+        Su[celli] = w*s.explicitPart;
+        Sp[celli] = w*s.implicitCoefficient;
+        muSum += w*mu[celli]*mesh.V()[celli];
+        volume += w*mesh.V()[celli];
+    }
+    reduce(muSum, sumOp<scalar>());
+    reduce(volume, sumOp<scalar>());
+    meanStressRatio_ = volume > 0 ? muSum/volume : 0;
+
+    const dimensionedScalar t0("timeScale", dimTime, timeScale_);
+    const dimensionedScalar D
+    (
+        "fluidityDiffusivity", dimArea,
+        granular::fluidityDiffusivity(nonLocalConstants_, material_)
+    );
+    fvScalarMatrix gEqn
+    (
+        t0*fvm::ddt(g) - fvm::laplacian(D, g)
+     ==
+        Su + fvm::Sp(Sp, g)
+    );
+    gEqn.solve();
+
+    // Bounded: an M-matrix keeps g >= 0; clip what a scheme that is not
+    // one left below 0.
+    label negative = 0;
+    scalar least = 0;
+    forAll(g, celli)
+    {
+        if (g[celli] < 0)
+        {
+            ++negative;
+            least = min(least, g[celli]);
+            g[celli] = 0;
+        }
+    }
+    g.correctBoundaryConditions();
+    if (U_.time().writeTime())
+    {
+        reduce(negative, sumOp<label>());
+        reduce(least, minOp<scalar>());
+        if (negative > 0)
+        {
+            Info<< "ChialvoSunSundaresan: fluidity below 0 in " << negative
+                << " cells (least " << least << " 1/s), clipped to 0" << endl;
+        }
+    }
+
+    if (cooperativityLength_.valid())
+    {
+        scalarField& xi = cooperativityLength_.ref();
+        forAll(xi, celli)
+        {
+            xi[celli] = granular::cooperativityLength
+            (
+                mu[celli], nonLocalConstants_, material_, constants_
+            );
+        }
+        cooperativityLength_->correctBoundaryConditions();
+    }
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::viscosityModels::ChialvoSunSundaresan::fluidityNu
+(
+    const volScalarField& p
+) const
+{
+    const volScalarField& g = fluidity_();
+    tmp<volScalarField> tnu
+    (
+        volScalarField::New
+        (
+            IOobject::groupName("nuCalc", name_),
+            U_.mesh(),
+            dimensionedScalar(dimViscosity, Zero)
+        )
+    );
+    volScalarField& nu = tnu.ref();
+    auto viscosity = [&](scalar fluidity, scalar pressure)
+    {
+        return granular::fluidityViscosity
+        (
+            fluidity, pressure, rho_, regularisation_, continuumPressure_
+        );
+    };
+    forAll(nu, celli)
+    {
+        nu[celli] = viscosity(g[celli], p[celli]);
+    }
+    // Without diffusion (A = 0) the fluidity has no boundary condition:
+    // the faces take their cell's g (a base's g = 0 would make nu = nuMax
+    // on the wall and stop the first half cell, 1.9 % of the chute's u_s
+    // on 32 cells).
+    const bool diffusion =
+        granular::fluidityDiffusivity(nonLocalConstants_, material_) > 0;
+    volScalarField::Boundary& nuBf = nu.boundaryFieldRef();
+    forAll(nuBf, patchi)
+    {
+        if (nuBf[patchi].coupled())
+        {
+            continue;
+        }
+        const scalarField gp
+        (
+            diffusion
+          ? scalarField(g.boundaryField()[patchi])
+          : g.boundaryField()[patchi].patchInternalField()()
+        );
+        const scalarField& pp = p.boundaryField()[patchi];
+        scalarField& nup = nuBf[patchi];
+        forAll(nup, facei)
+        {
+            nup[facei] = viscosity(gp[facei], pp[facei]);
+        }
+    }
+    return tnu;
 }
 
 
@@ -98,7 +575,7 @@ void Foam::viscosityModels::ChialvoSunSundaresan::checkCoeffsEntries() const
             {
                 "rho", "softness", "regularisation", "p", "nuMax", "nuMin",
                 "gammaDotMin", "pMin", "capForm", "pressureRelaxation",
-                "normalStressRatio", "writeFields"
+                "normalStressRatio", "writeFields", "nonLocal"
             }
         );
     }
@@ -198,14 +675,36 @@ Foam::scalar Foam::viscosityModels::ChialvoSunSundaresan::capInertialNumber
 Foam::viscosityModels::setUpCheck::law
 Foam::viscosityModels::ChialvoSunSundaresan::setUpLaw() const
 {
-    return setUpCheck::law
+    setUpCheck::law model
     {
         !wellPosed_,
         regularisation_.nuMax,
         rho_,
         pName_,
-        [this](const scalar p){ return capInertialNumber(p); }
+        [this](const scalar p){ return capInertialNumber(p); },
+        nullptr,
+        nullptr,
+        nullptr
     };
+    if (nonLocal_)
+    {
+        model.cooperativityLength = [this](const scalar mu)
+        {
+            return granular::cooperativityLength
+            (
+                mu, nonLocalConstants_, material_, constants_
+            );
+        };
+        model.stoppingHeight = [this](const scalar mu)
+        {
+            return granular::stoppingHeight
+            (
+                mu, nonLocalConstants_, material_, constants_, baseLength_
+            );
+        };
+        model.meanStressRatio = [this](){ return meanStressRatio_; };
+    }
+    return model;
 }
 
 
@@ -474,7 +973,19 @@ Foam::viscosityModels::ChialvoSunSundaresan::ChialvoSunSundaresan
         dimensionedScalar(dimViscosity, Zero)
     ),
     diagnostics_(),
-    setUpCheck_(U_, viscosityProperties.dictName())
+    setUpCheck_(U_, viscosityProperties.dictName()),
+    nonLocal_(false),
+    nonLocalConstants_{0},
+    timeScale_(1),
+    baseLength_(0),
+    initialFluidityLocal_(true),
+    initialFluiditySet_(false),
+    maxStressRatio_(1),
+    fluidity_(),
+    started_(),
+    allStarted_(true),
+    cooperativityLength_(),
+    meanStressRatio_(0)
 {
     checkCoeffsEntries();
     readCoeffs();
@@ -537,7 +1048,36 @@ void Foam::viscosityModels::ChialvoSunSundaresan::correct()
     setUpCheck_.check(setUpLaw(), tp());
     const volScalarField& p = lawPressure(tp());
     const tmp<volScalarField> tshearRate = shearRate();
-    nu_ = calcNu(tshearRate(), p);
+    if (!nonLocal_)
+    {
+        nu_ = calcNu(tshearRate(), p);
+    }
+    else
+    {
+        // The stress the momentum equation carries is the last viscosity's;
+        // at the start the initial fluidity's (initialFluidity local: the
+        // local model's viscosity).
+        if (!fluidity_.valid())
+        {
+            createFluidity(calcNu(tshearRate(), p)(), p);
+            nu_ = fluidityNu(p);
+            nu_.correctBoundaryConditions();
+        }
+        else if (!allStarted_)
+        {
+            // interFoam's first pressure is not hydrostatic (p < 0 in the
+            // grains until p_rgh is solved and the law's relaxed pressure
+            // follows): each cell takes the local model's fluidity when its
+            // pressure first turns positive.
+            startFluidity(calcNu(tshearRate(), p)(), p);
+        }
+        // Before the time loop (the model's construction) nothing to solve.
+        if (U_.time().timeIndex() > U_.time().startTimeIndex())
+        {
+            solveFluidity(stressRatio(p), p);
+        }
+        nu_ = fluidityNu(p);
+    }
     nu_.correctBoundaryConditions();
     updateDiagnostics(tshearRate(), p);
 }

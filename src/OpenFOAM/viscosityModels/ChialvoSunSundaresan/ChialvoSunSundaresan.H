@@ -95,7 +95,8 @@ Usage
         capForm        | hard: min(nu_law, nuMax); harmonic: 1/(1/nu_law + 1/nuMax) | no | hard | hard, harmonic
         pMin           | floor of the pressure the law sees [Pa]  | no       | 0             | [0, inf)
         normalStressRatio | r: the law at p_mean = p/r            | no       | 1             | (0.5, 2]
-        writeFields    | write I, gammaHat, eta, solidFraction, regime | no  | off           | on, off
+        writeFields    | write I, gammaHat, eta, solidFraction, regime (and xi with nonLocal) | no | off | on, off
+        nonLocal       | the non-local fluidity option (sub-dictionary, below) | no | absent: the local law | a sub-dictionary
     \endtable
     (etaS = 0 with regularisation wellPosed is refused as well: its hard law
     has no well-posed joint; denseBlend > 0 needs blendExponent 1.)
@@ -131,6 +132,98 @@ Usage
       shear (a chute's momentum balance fixes tau/sigma_zz).
     - writeFields on: to look at the law's state (costs 2.4 times the
       viscosity update); the fields are named <field>.<nu name>.
+
+    The non-local option (granular fluidity; Kamrin & Koval 2012, dynamic
+    form of Kamrin & Henann 2015; the equations and their derivation in
+    src/granularRheology/nonLocalFluidity.hpp). Off unless the
+    sub-dictionary is there:
+    \verbatim
+    ChialvoSunSundaresanCoeffs
+    {
+        ...
+        nonLocal
+        {
+            amplitude   0.5;    // A: diffusion coefficient A^2 d^2 of the fluidity
+            timeScale   5e-3;   // t0 [s]: how fast g relaxes (not where to)
+            baseLength  0;      // l_b/d of the mixed (Robin) patches of the fluidity
+            initialFluidity local; // local: from the local model's viscosity; read: the field file's values
+        }
+    }
+    \endverbatim
+    \table
+        Property       | Description                              | Required | Default value | Range
+        amplitude      | non-local amplitude A (0: the local law's steady states) | yes | | [0, 10]
+        timeScale      | t0 of the fluidity equation [s]          | yes      |               | (0, inf)
+        baseLength     | l_b/d: g = l_b dg/dn on the fluidity's mixed patches | no | 0 | [0, inf)
+        initialFluidity | local: g = p/(rho nu_local) at the start; read: the file's field | no | read if the file exists, else local | local, read
+    \endtable
+    What it solves. The fluidity g = gammaDot/mu [1/s] (mu = |tau|/p_mean)
+    is a volScalarField, fluidity.<nu name> (fluidity.nu in single-phase
+    solvers, fluidity.nu1 for interFoam's first phase), solved at every
+    correct() from the old time's value:
+
+        t0 ddt(g) - laplacian(A^2 d^2, g) = Su + Sp g,
+
+    Su >= 0 and Sp <= 0 the core's linearisation of s(g) = g (mu -
+    etaG(mu g)) at the current g (fluiditySource), with mu = |tau|/p_mean
+    from the current velocity and the last viscosity: the stress the
+    momentum equation carries, its faces' viscous tractions nu_f snGrad(U)
+    averaged into the cell (ChialvoSunSundaresan.C, stressRatio; the
+    cell's own rho nu 2|D| misjudges it where nu ~ 1/g varies steeply, at a
+    base where g -> 0). Then
+
+        nu = p_mean/(rho g),
+
+    since tau = mu p_mean and gammaDot = mu g give tau/(rho gammaDot) =
+    p_mean/(rho g), with the model's floor and cap (nuMin, nuMax, capForm;
+    g = 0 gives nuMax). Face values on non-coupled patches from the face's g
+    and p. The matrix is an M-matrix (Euler ddt, orthogonal mesh), so g >= 0;
+    any g < 0 (a non-orthogonal correction or another ddt scheme) is clipped
+    to 0 and counted at write times.
+    - Why the lag is stable: mu is the stress ratio the momentum equation
+      has just transmitted, not a function of the viscosity's own update;
+      where the momentum balance fixes the stress (layer flows, shear cells)
+      mu does not depend on the lag at all, and g then relaxes towards its
+      state at the rate 1/t0 of an implicit update. mu is bounded by
+      eta_hard(I = 1) of the law (the edge of dense flow; the hard law never
+      exceeds etaS + alpha1), so a transient spike of tau/p where p is
+      small cannot make g grow without bound.
+    - The source is the material's: in interFoam it is weighted by the
+      phase fraction alpha.<phase> (clipped to [0, 1]), and cells without
+      contact pressure (p_mean <= 0) carry none. In the air g only
+      diffuses, so an atmosphere closed by a zeroGradient patch takes no
+      fluidity from the grains in the steady state: the free surface is
+      the condition dg/dn = 0 (the air's small positive pressure would
+      otherwise make it a sink of fluidity).
+    - A = 0 gives the local law's steady states (s(g) = 0 at g = g_loc),
+      but g still relaxes over t0: the option absent is the local model.
+    - timeScale: only the transient; Kamrin & Henann take t0 ~ d/sqrt(p/rhoS)
+      (4e-3 s for glass beads of 1 mm under 150 Pa). A few of that is a
+      sensible value; much larger slows every start and stop by t0/(mu -
+      mu_s).
+    The fluidity's boundary conditions come from its field file in the
+    start time's directory (0/fluidity.nu1); without the file every
+    non-coupled patch is zeroGradient (no sink anywhere: walls do not stop
+    a layer) and the start-up report says so:
+    - a rough base: fixedValue 0 (a perfect sink of fluidity; h_stop =
+      (pi/2) A d/sqrt(mu - mu_s), stoppingHeight of the core);
+    - a partial sink g = l_b dg/dn: type mixed; the model sets its
+      refValue 0, refGradient 0 and valueFraction 1/(1 + l_b deltaCoeffs)
+      from baseLength (l_b = baseLength d); the file's values are ignored;
+    - a free surface, a smooth wall, the top of the atmosphere:
+      zeroGradient.
+    g = 0 everywhere is a steady state (unstable above h_stop), so a layer
+    released from rest with g = 0 never starts: initialFluidity local gives
+    g = p_mean/(rho nu_local) > 0 (the capped local model's gammaDot/mu; the
+    first nu is the local model's), in each cell when its pressure is first
+    positive (interFoam's first pressure is negative in the grains until
+    p_rgh is solved and the law's relaxed pressure has followed it). fvSolution needs a solver for
+    "fluidity.*" (symmetric: PCG with DIC). writeFields on adds xi.<nu
+    name>, the cooperativity length A d/sqrt|mu - mu_s| (capped) at the
+    cells' mu. At every write time the model prints the
+    loaded region's extent along g (else its largest extent) over xi at the
+    mean stress ratio, and whether the non-local term matters there (L/xi
+    < 40: a layer's surface velocity changes by ~1.8 xi/L > 5 %).
 
     Solver set-ups known to fail, each warned at run time (setUpCheck.C
     gives the measurements; validation/stability/setUpWarnings reruns them):
@@ -170,6 +263,7 @@ SourceFiles
 #include "setUpCheck.H"
 
 #include "localRheology.hpp"
+#include "nonLocalFluidity.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -228,6 +322,29 @@ class ChialvoSunSundaresan
         //- Warnings for solver set-ups known to fail
         setUpCheck setUpCheck_;
 
+        //- The non-local option (entry nonLocal): on, A, t0 [s], l_b/d,
+        //  initialFluidity local, the bound of mu
+        bool nonLocal_;
+        granular::NonLocalConstants nonLocalConstants_;
+        scalar timeScale_;
+        scalar baseLength_;
+        bool initialFluidityLocal_;
+        bool initialFluiditySet_;
+        scalar maxStressRatio_;
+
+        //- The fluidity g [1/s] and, with writeFields, xi [m]
+        autoPtr<volScalarField> fluidity_;
+
+        //- initialFluidity local: the cells whose fluidity has started
+        //  from the local model's (once their pressure is positive)
+        boolList started_;
+        bool allStarted_;
+
+        autoPtr<volScalarField> cooperativityLength_;
+
+        //- The mean stress ratio over the loaded cells at the last solve
+        scalar meanStressRatio_;
+
 
     // Private Member Functions
 
@@ -270,6 +387,38 @@ class ChialvoSunSundaresan
             const volScalarField& shearRate,
             const volScalarField& p
         ) const;
+
+        //- Read the nonLocal sub-dictionary (if there)
+        void readNonLocal(const dictionary& dict);
+
+        //- The fluidity's name, fluidity.<nu name>
+        word fluidityName() const;
+
+        //- Create the fluidity (first correct() with a pressure): read
+        //  or from the local model's viscosity nuLocal
+        void createFluidity
+        (
+            const volScalarField& nuLocal,
+            const volScalarField& p
+        );
+
+        //- initialFluidity local: g = p_mean/(rho nuLocal) in the cells
+        //  of the material whose pressure is positive for the first time
+        void startFluidity
+        (
+            const volScalarField& nuLocal,
+            const volScalarField& p
+        );
+
+        //- mu = |tau|/p_mean in the cells, tau from the faces' viscous
+        //  tractions with the current nu_ and U
+        tmp<scalarField> stressRatio(const volScalarField& p) const;
+
+        //- One implicit update of the fluidity at stress ratio mu
+        void solveFluidity(const scalarField& mu, const volScalarField& p);
+
+        //- nu = p_mean/(rho g), capped, cells and non-coupled patches
+        tmp<volScalarField> fluidityNu(const volScalarField& p) const;
 
         //- Update the diagnostic fields (writeFields on) and report the
         //  cells on the rate-weakening branch (at write times)

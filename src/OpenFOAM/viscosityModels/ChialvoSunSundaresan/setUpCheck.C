@@ -161,6 +161,97 @@ Foam::scalar Foam::viscosityModels::setUpCheck::representativePressure
 }
 
 
+Foam::scalar Foam::viscosityModels::setUpCheck::sceneLength
+(
+    const volScalarField& p,
+    word& along
+) const
+{
+    const fvMesh& mesh = U_.mesh();
+    const volVectorField& C = mesh.C();
+    const uniformDimensionedVectorField* g =
+        U_.time().findObject<uniformDimensionedVectorField>("g");
+    List<vector> directions;
+    if (g && mag(g->value()) > 0)
+    {
+        directions = List<vector>(1, g->value()/mag(g->value()));
+        along = "along g";
+    }
+    else
+    {
+        const Vector<label>& solutionD = mesh.solutionD();
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (solutionD[d] > 0)
+            {
+                vector e(Zero);
+                e[d] = 1;
+                directions.append(e);
+            }
+        }
+        along = "largest extent";
+    }
+    const volScalarField* alpha = mesh.findObject<volScalarField>(alphaName_);
+    scalar length = 0;
+    for (const vector& e : directions)
+    {
+        scalar lowest = GREAT, highest = -GREAT;
+        forAll(C, celli)
+        {
+            if (p[celli] > 0 && (!alpha || (*alpha)[celli] >= 0.5))
+            {
+                lowest = min(lowest, C[celli] & e);
+                highest = max(highest, C[celli] & e);
+            }
+        }
+        reduce(lowest, minOp<scalar>());
+        reduce(highest, maxOp<scalar>());
+        length = max(length, highest - lowest);
+    }
+    return length;
+}
+
+
+void Foam::viscosityModels::setUpCheck::reportNonLocal
+(
+    const law& model,
+    const volScalarField& p
+) const
+{
+    // Where the non-local term matters. The steady 1-D reference
+    // (layerFlowProfile non-local-chute against chute, A = 0.5, glass beads,
+    // mu 0.5, 25 degrees: xi = 1.72 d) puts the surface velocity below the
+    // local law's by 31 % at h = 10 d (L/xi 5.8), 15 % at 20 d (11.6), 10 %
+    // at 30 d (17.4), 7.7 % at 40 d (23), 5.1 % at 60 d (35), 3.1 % at 100 d
+    // (58): about 1.8 xi/h. So below L/xi = 40 it changes u_s by more than
+    // ~5 %.
+    const scalar mattersBelow = 40;
+    word along;
+    const scalar L = sceneLength(p, along);
+    const scalar mu = model.meanStressRatio();
+    const scalar xi = model.cooperativityLength(mu);
+    if (!(L > 0) || !(xi > 0))
+    {
+        return;
+    }
+    const scalar hStop = model.stoppingHeight(mu);
+    Info<< "ChialvoSunSundaresan: non-local at t = " << U_.time().timeName()
+        << ": the scene's length L = " << L
+        << " m (" << along.c_str() << " of the loaded cells) is L/xi = "
+        << L/xi << " cooperativity lengths (xi = " << xi
+        << " m at the mean stress ratio " << mu << "; h_stop "
+        << hStop << " m): "
+        << (
+               L/xi < mattersBelow
+             ? "the non-local term matters (L/xi < 40: a layer's surface"
+               " velocity changes by more than ~5 %, ~1.8 xi/L)"
+             : "the non-local term changes little (L/xi >= 40: a layer's"
+               " surface velocity by ~1.8 xi/L < 5 %); the local law may do"
+           )
+        << endl;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::viscosityModels::setUpCheck::setUpCheck
@@ -174,7 +265,8 @@ Foam::viscosityModels::setUpCheck::setUpCheck
     last_(),
     checked_(false),
     meanPressure_(0),
-    applying_()
+    applying_(),
+    nonLocalReportIndex_(-1)
 {}
 
 
@@ -202,6 +294,19 @@ void Foam::viscosityModels::setUpCheck::check
     if (meanPressure_ <= 0 && time.timeIndex() > time.startTimeIndex() + 1)
     {
         meanPressure_ = representativePressure(p, model.rho);
+    }
+    // At every write time (the state's stress ratio: at the first steps
+    // interFoam's grains carry no pressure yet and a released layer is far
+    // from its steady state), once per time step.
+    if
+    (
+        model.cooperativityLength && time.writeTime()
+     && time.timeIndex() > time.startTimeIndex() + 1
+     && time.timeIndex() != nonLocalReportIndex_
+    )
+    {
+        reportNonLocal(model, p);
+        nonLocalReportIndex_ = time.timeIndex();
     }
     settings now = current(model.pName);
     now.pressureKnown = meanPressure_ > 0;

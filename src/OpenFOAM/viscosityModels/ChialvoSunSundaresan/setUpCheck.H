@@ -16,7 +16,11 @@ Description
     of controlDict (diffusionCorrectors and its shearRateFraction,
     diffusionNumberLimit), and nuMax against the law at the pressure of the
     material (I_cap). Each rule, its condition and its evidence is in
-    setUpCheck.C.
+    setUpCheck.C. With the model's nonLocal option it prints at every write
+    time the scene's length L (the loaded region's extent along g, else
+    its largest extent) over the cooperativity length xi at
+    the mean stress ratio, and whether the non-local term matters (L/xi <
+    40; setUpCheck.C).
 
     When: from the first time step on (the fvOptions and function objects
     exist then), at every call of the model's correct(). Comparing the
@@ -72,6 +76,13 @@ public:
         //- The inertial number below which nuMax caps the law, at a
         //  pressure [Pa]
         std::function<scalar(scalar)> capInertialNumber;
+
+        //- The non-local option (empty functions when off): the
+        //  cooperativity length [m] and the stopping height [m] at a stress
+        //  ratio, the mean stress ratio of the loaded cells
+        std::function<scalar(scalar)> cooperativityLength;
+        std::function<scalar(scalar)> stoppingHeight;
+        std::function<scalar()> meanStressRatio;
     };
 
 
@@ -112,6 +123,10 @@ private:
         //- Keys of the warnings that applied at the last check
         wordHashSet applying_;
 
+        //- The time index of the last report of the scene's length over
+        //  xi (non-local option)
+        label nonLocalReportIndex_;
+
 
     // Private Member Functions
 
@@ -126,6 +141,14 @@ private:
             const volScalarField& p,
             const scalar rho
         ) const;
+
+        //- The extent of the loaded cells (p > 0, alpha >= 0.5 if the
+        //  phase has a fraction) along g, else their
+        //  largest extent over the mesh's solution directions [m]
+        scalar sceneLength(const volScalarField& p, word& along) const;
+
+        //- Print the scene's length over the cooperativity length
+        void reportNonLocal(const law& model, const volScalarField& p) const;
 
 
 public:

@@ -1,0 +1,92 @@
+#!/bin/bash
+# The model's nonLocal option on the inclined layer of
+# tests/openfoam/cases/nonLocalChute (the chute tutorial's column: interFoam,
+# periodic along the slope, air above; glass beads, mu 0.5, 25 degrees, A = 1,
+# t0 = 5 ms; released from the local law's steady profile). Usage:
+#   nonLocalChute.sh <work> flowing   h = 10 d > h_stop = 5.41 d (the core's
+#       closed form): the steady surface velocity within 3 % of the 1-D
+#       reference layerFlowProfile non-local-chute (an independent finite-
+#       difference solution of the same equations on 4001 nodes; 3 %: the
+#       32-cell mesh, the lagged stress ratio and the free surface smeared
+#       over a cell, as the chute tutorial's 3 % against the local law)
+#   nonLocalChute.sh <work> stopping  h = 4 d < h_stop: the layer stops,
+#       max |U| over the grains < 1e-3 m/s at t = 1 s (from 0.22 m/s)
+#   nonLocalChute.sh <work> local     amplitude 0, and the option absent: each
+#       within 3 % of the local law's surface velocity (layerFlowProfile
+#       chute; the chute tutorial's tolerance), and the two velocity fields
+#       within 0.5 % of each other (A = 0 has the local law's steady states;
+#       measured 0.30 %: its stress ratio from the face tractions, the local
+#       model's nu from the cell's shear rate)
+# Every run: fluidity >= 0 in every cell.
+. "$(dirname "$0")/caseTestFunctions.sh"
+work=$1 mode=$2
+
+runCase()  # runCase <folder> <checkProfile arguments>...
+(
+    cd "$1"; shift
+    ./Allrun.pre > log.Allrun.pre 2>&1 || { cat log.Allrun.pre; fail "Allrun.pre"; }
+    interFoam > log.interFoam 2>&1 || { tail -30 log.interFoam; fail "interFoam stopped"; }
+    grep -q "ChialvoSunSundaresan: warning" log.interFoam && { grep "warning" log.interFoam; fail "set-up warning"; }
+    ./checkProfile "$@"
+)
+
+case "$mode" in
+flowing)
+    copyCase "$GRANULAR_PROJECT_DIR/tests/openfoam/cases/nonLocalChute" "$work"
+    runCase "$work" --expect flowing --tolerance 0.03
+    # The report at the last write time: the stress ratio tan(25 deg) =
+    # 0.46631 of the steady layer, L = h - dz = 9.6875 mm (the loaded cells'
+    # centres), xi = A d/sqrt(0.46631 - 0.382) = 3.444 mm: L/xi = 2.813, matters.
+    line=$(grep "non-local at t = 2:" "$work/log.interFoam" | tail -1)
+    [ -n "$line" ] || fail "no L/xi line at t = 2 in the log"
+    echo "$line"
+    /usr/bin/python3 - "$line" <<'PY' || fail "L/xi report"
+import re, sys
+line = sys.argv[1]
+ratio = float(re.search(r"L/xi = (\S+)", line).group(1))
+mu = float(re.search(r"mean stress ratio (\S+);", line).group(1))
+ok = abs(mu - 0.46631) < 0.005 and abs(ratio - 2.813) < 0.05 and "the non-local term matters" in line
+print(f"report: mu {mu:.4f} (0.4663 +- 0.005), L/xi {ratio:.3f} (2.813 +- 0.05): {'PASS' if ok else 'FAIL'}")
+sys.exit(0 if ok else 1)
+PY
+    ;;
+stopping)
+    copyCase "$GRANULAR_PROJECT_DIR/tests/openfoam/cases/nonLocalChute" "$work"
+    for entry in "height 0.004" "airHeight 0.001" "nCells 16" "nAirCells 4"; do
+        foamDictionary -entry ${entry% *} -set ${entry#* } "$work/constant/caseParameters" > /dev/null
+    done
+    runCase "$work" --expect stopped
+    ;;
+local)
+    for variant in zeroAmplitude absent; do
+        copyCase "$GRANULAR_PROJECT_DIR/tests/openfoam/cases/nonLocalChute" "$work/$variant"
+        tp="$work/$variant/constant/transportProperties"
+        if [ $variant = zeroAmplitude ]; then
+            foamDictionary -entry amplitude -set 0 "$work/$variant/constant/caseParameters" > /dev/null
+        else
+            foamDictionary -entry grains/ChialvoSunSundaresanCoeffs/nonLocal -remove "$tp" > /dev/null
+        fi
+        echo "$variant:"
+        runCase "$work/$variant" --expect local --tolerance 0.03
+    done
+    /usr/bin/python3 - "$work" <<'PY' || fail "amplitude 0 against the option absent"
+import os, sys
+sys.path.insert(0, os.path.join(os.environ["GRANULAR_PROJECT_DIR"], "tutorials", "tools"))
+import foamCase
+work = sys.argv[1]
+(t0, a), (t1, b) = (foamCase.latest_time(os.path.join(work, v)) for v in ("zeroAmplitude", "absent"))
+alpha = foamCase.read_internal_field(os.path.join(b, "alpha.grains"))
+ua, ub = (foamCase.read_internal_field(os.path.join(d, "U"), len(alpha)) for d in (a, b))
+grains = [i for i, x in enumerate(alpha) if x > 0.5]
+diff = max(abs(ua[i][0] - ub[i][0]) for i in grains) / max(abs(ub[i][0]) for i in grains)
+ok = t0 == t1 and diff <= 5e-3
+print(f"amplitude 0 against the option absent at t = {t1:g}: max |dU_x| over the grains {100 * diff:.3f} % "
+      f"of max U_x: {'PASS' if ok else 'FAIL'} (0.5 %)")
+sys.exit(0 if ok else 1)
+PY
+    ;;
+*)
+    fail "unknown mode '$mode' (flowing, stopping, local)"
+    ;;
+esac
+echo "nonLocalChute $mode: all passed"
