@@ -16,6 +16,8 @@
 
 #include "granularRheology.hpp"
 
+#include <ctime>
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
@@ -303,13 +305,49 @@ void Foam::viscosityModels::ChialvoSunSundaresan::startFluidity
             g0[celli] = g[celli];
             started_[celli] = true;
         }
-        else if (!alpha || (*alpha)[celli] > 0)
+        else if (!alpha || (*alpha)[celli] >= 0.5)
         {
-            all = false;  // material still without pressure: later
+            // material still without pressure: later (not the other
+            // phase's cells, where alpha is 0 to round-off and p may stay
+            // below 0: the local model would be evaluated every step)
+            all = false;
         }
     }
     reduce(all, andOp<bool>());
     allStarted_ = all;
+}
+
+
+bool Foam::viscosityModels::ChialvoSunSundaresan::changedSinceSolve
+(
+    const volScalarField& p
+)
+{
+    const label timeIndex = U_.time().timeIndex();
+    bool changed =
+        timeIndex != solveTimeIndex_
+     || solveU_.size() != U_.size() || solveP_.size() != p.size();
+    if (!changed)
+    {
+        const vectorField& U = U_.primitiveField();
+        forAll(U, celli)
+        {
+            if (U[celli] != solveU_[celli] || p[celli] != solveP_[celli])
+            {
+                changed = true;
+                break;
+            }
+        }
+    }
+    // All ranks solve, or none: the solver's reductions are collective.
+    reduce(changed, orOp<bool>());
+    if (changed)
+    {
+        solveTimeIndex_ = timeIndex;
+        solveU_ = U_.primitiveField();
+        solveP_ = p.primitiveField();
+    }
+    return changed;
 }
 
 
@@ -533,10 +571,14 @@ Foam::viscosityModels::ChialvoSunSundaresan::fluidityNu
     {
         nu[celli] = viscosity(g[celli], p[celli]);
     }
-    // Without diffusion (A = 0) the fluidity has no boundary condition:
-    // the faces take their cell's g (a base's g = 0 would make nu = nuMax
-    // on the wall and stop the first half cell, 1.9 % of the chute's u_s
-    // on 32 cells).
+    // A face of a non-coupled patch carries the stress of the half cell
+    // next to it: its viscosity is that of the half cell's mean fluidity,
+    // (g_b + g_c)/2 for g linear across it (the exact wall stress of g
+    // rising linearly from g_b = 0 at a rough base; the face's own g_b = 0
+    // would put nuMax on the wall: the first cell at rest, u_s 1.9 % low at
+    // A = 0 on 32 cells, and the pressure solver's iterations 4.3 times the
+    // local model's in validation/nonLocal/openFoamCost). Without diffusion
+    // (A = 0) g has no boundary condition: the cell's g.
     const bool diffusion =
         granular::fluidityDiffusivity(nonLocalConstants_, material_) > 0;
     volScalarField::Boundary& nuBf = nu.boundaryFieldRef();
@@ -546,11 +588,10 @@ Foam::viscosityModels::ChialvoSunSundaresan::fluidityNu
         {
             continue;
         }
+        const scalarField gc(g.boundaryField()[patchi].patchInternalField());
         const scalarField gp
         (
-            diffusion
-          ? scalarField(g.boundaryField()[patchi])
-          : g.boundaryField()[patchi].patchInternalField()()
+            diffusion ? scalarField(0.5*(g.boundaryField()[patchi] + gc)) : gc
         );
         const scalarField& pp = p.boundaryField()[patchi];
         scalarField& nup = nuBf[patchi];
@@ -982,6 +1023,11 @@ Foam::viscosityModels::ChialvoSunSundaresan::ChialvoSunSundaresan
     initialFluiditySet_(false),
     maxStressRatio_(1),
     fluidity_(),
+    correctCpuTime_(0),
+    correctCalls_(0),
+    solveTimeIndex_(-1),
+    solveU_(),
+    solveP_(),
     started_(),
     allStarted_(true),
     cooperativityLength_(),
@@ -1022,6 +1068,27 @@ Foam::viscosityModels::ChialvoSunSundaresan::ChialvoSunSundaresan
 // * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * * //
 
 void Foam::viscosityModels::ChialvoSunSundaresan::correct()
+{
+    // DebugSwitches { ChialvoSunSundaresan 1; }: the CPU time of correct()
+    // summed and printed at write times (validation/nonLocal/openFoamCost).
+    const std::clock_t start = debug ? std::clock() : 0;
+    correctViscosity();
+    if (debug)
+    {
+        correctCpuTime_ += double(std::clock() - start)/CLOCKS_PER_SEC;
+        ++correctCalls_;
+        if (U_.time().writeTime())
+        {
+            Info<< "ChialvoSunSundaresan: correct() CPU time " << correctCpuTime_
+                << " s in " << correctCalls_ << " calls, "
+                << U_.time().timeIndex() - U_.time().startTimeIndex()
+                << " time steps" << endl;
+        }
+    }
+}
+
+
+void Foam::viscosityModels::ChialvoSunSundaresan::correctViscosity()
 {
     const tmp<volScalarField> tp = dynamicPressure();
     if (!tp.valid())
@@ -1072,11 +1139,24 @@ void Foam::viscosityModels::ChialvoSunSundaresan::correct()
             startFluidity(calcNu(tshearRate(), p)(), p);
         }
         // Before the time loop (the model's construction) nothing to solve.
-        if (U_.time().timeIndex() > U_.time().startTimeIndex())
+        // Within a time step only when U or p changed: interFoam corrects
+        // the viscosity three times per step, twice with the U and p of the
+        // first (its alpha sub-steps), which would triple the cost (the
+        // alpha weighting of the source changes only through MULES's
+        // correction).
+        if
+        (
+            U_.time().timeIndex() > U_.time().startTimeIndex()
+         && changedSinceSolve(p)
+        )
         {
             solveFluidity(stressRatio(p), p);
+            nu_ = fluidityNu(p);
         }
-        nu_ = fluidityNu(p);
+        else if (U_.time().timeIndex() == U_.time().startTimeIndex())
+        {
+            nu_ = fluidityNu(p);
+        }
     }
     nu_.correctBoundaryConditions();
     updateDiagnostics(tshearRate(), p);

@@ -176,8 +176,10 @@ Usage
 
     since tau = mu p_mean and gammaDot = mu g give tau/(rho gammaDot) =
     p_mean/(rho g), with the model's floor and cap (nuMin, nuMax, capForm;
-    g = 0 gives nuMax). Face values on non-coupled patches from the face's g
-    and p. The matrix is an M-matrix (Euler ddt, orthogonal mesh), so g >= 0;
+    g = 0 gives nuMax). On the faces of non-coupled patches nu is that of
+    the mean fluidity of the half cell next to the face, (g_b + g_c)/2, and
+    the face's p: the wall stress of g rising linearly from g_b = 0 at a
+    rough base (g_b alone would put nuMax on the wall). The matrix is an M-matrix (Euler ddt, orthogonal mesh), so g >= 0;
     any g < 0 (a non-orthogonal correction or another ddt scheme) is clipped
     to 0 and counted at write times.
     - Why the lag is stable: mu is the stress ratio the momentum equation
@@ -335,6 +337,15 @@ class ChialvoSunSundaresan
         //- The fluidity g [1/s] and, with writeFields, xi [m]
         autoPtr<volScalarField> fluidity_;
 
+        //- CPU time [s] and count of correct() (debug switch on)
+        scalar correctCpuTime_;
+        label correctCalls_;
+
+        //- The time index, U and law's pressure of the last fluidity solve
+        label solveTimeIndex_;
+        vectorField solveU_;
+        scalarField solveP_;
+
         //- initialFluidity local: the cells whose fluidity has started
         //  from the local model's (once their pressure is positive)
         boolList started_;
@@ -401,6 +412,13 @@ class ChialvoSunSundaresan
             const volScalarField& nuLocal,
             const volScalarField& p
         );
+
+        //- The work of correct()
+        void correctViscosity();
+
+        //- Whether the time step, U or p changed since the last fluidity
+        //  solve (and then remember them), the same on every rank
+        bool changedSinceSolve(const volScalarField& p);
 
         //- initialFluidity local: g = p_mean/(rho nuLocal) in the cells
         //  of the material whose pressure is positive for the first time
