@@ -9,8 +9,14 @@
 #       difference solution of the same equations on 4001 nodes; 3 %: the
 #       32-cell mesh, the lagged stress ratio and the free surface smeared
 #       over a cell, as the chute tutorial's 3 % against the local law)
+#   nonLocalChute.sh <work> robin     as flowing with a Robin base g = l_b dg/dn,
+#       l_b = 1 d (the fluidity's bottom patch of type mixed, baseLength 1):
+#       against the reference with --base-fluidity robin --base-length 1
+#       (h_stop = xi atan(xi/l_b) = 4.44 d)
 #   nonLocalChute.sh <work> stopping  h = 4 d < h_stop: the layer stops,
-#       max |U| over the grains < 1e-3 m/s at t = 1 s (from 0.22 m/s)
+#       max |U| over the grains < 1e-3 m/s at t = 2 s (from the local law's
+#       0.055 m/s), and still flows at t = 0.05 s (it stops by the
+#       fluidity's decay)
 #   nonLocalChute.sh <work> local     amplitude 0, and the option absent: each
 #       within 3 % of the local law's surface velocity (layerFlowProfile
 #       chute; the chute tutorial's tolerance), and the two velocity fields
@@ -50,12 +56,38 @@ print(f"report: mu {mu:.4f} (0.4663 +- 0.005), L/xi {ratio:.3f} (2.813 +- 0.05):
 sys.exit(0 if ok else 1)
 PY
     ;;
+robin)
+    copyCase "$GRANULAR_PROJECT_DIR/tests/openfoam/cases/nonLocalChute" "$work"
+    foamDictionary -entry baseLength -set 1 "$work/constant/caseParameters" > /dev/null
+    foamDictionary -entry boundaryField/bottom -set "{ type mixed; refValue uniform 0; refGradient uniform 0; valueFraction uniform 1; value uniform 0; }" \
+        "$work/0.orig/fluidity.nu1" > /dev/null
+    runCase "$work" --expect flowing --tolerance 0.03
+    grep -q "1 mixed (Robin) patches g = l_b dg/dn, l_b 0.001 m" "$work/log.interFoam" || fail "the Robin patch not reported"
+    ;;
 stopping)
     copyCase "$GRANULAR_PROJECT_DIR/tests/openfoam/cases/nonLocalChute" "$work"
     for entry in "height 0.004" "airHeight 0.001" "nCells 16" "nAirCells 4"; do
         foamDictionary -entry ${entry% *} -set ${entry#* } "$work/constant/caseParameters" > /dev/null
     done
+    foamDictionary -entry writeInterval -set 0.05 "$work/system/controlDict" > /dev/null
     runCase "$work" --expect stopped
+    # It stops by the fluidity's decay, not because g started at 0 (then nu =
+    # nuMax and the layer would stop within h^2/nuMax = 2e-6 s): at t = 0.05 s
+    # (10 t0) the grains still flow and g is still of the local law's order.
+    /usr/bin/python3 - "$work" <<'PY' || fail "the layer did not flow before it stopped"
+import os, sys
+sys.path.insert(0, os.path.join(os.environ["GRANULAR_PROJECT_DIR"], "tutorials", "tools"))
+import foamCase
+t, first = foamCase.time_directories(sys.argv[1])[1]
+alpha = foamCase.read_internal_field(os.path.join(first, "alpha.grains"))
+U = foamCase.read_internal_field(os.path.join(first, "U"), len(alpha))
+g = foamCase.read_internal_field(os.path.join(first, "fluidity.nu1"), len(alpha))
+u = max(abs(v[0]) for v, a in zip(U, alpha) if a > 0.5)
+gMax = max(x for x, a in zip(g, alpha) if a > 0.5)
+ok = u > 5e-3 and gMax > 1
+print(f"at t = {t:g}: max u over the grains {u:.3g} m/s (> 5e-3), max g {gMax:.3g} 1/s (> 1): {'PASS' if ok else 'FAIL'}")
+sys.exit(0 if ok else 1)
+PY
     ;;
 local)
     for variant in zeroAmplitude absent; do
@@ -86,7 +118,7 @@ sys.exit(0 if ok else 1)
 PY
     ;;
 *)
-    fail "unknown mode '$mode' (flowing, stopping, local)"
+    fail "unknown mode '$mode' (flowing, robin, stopping, local)"
     ;;
 esac
 echo "nonLocalChute $mode: all passed"

@@ -159,8 +159,9 @@ Usage
     \endtable
     What it solves. The fluidity g = gammaDot/mu [1/s] (mu = |tau|/p_mean)
     is a volScalarField, fluidity.<nu name> (fluidity.nu in single-phase
-    solvers, fluidity.nu1 for interFoam's first phase), solved at every
-    correct() from the old time's value:
+    solvers, fluidity.nu1 for interFoam's first phase), solved from the old
+    time's value whenever correct() sees a new U or p (interFoam corrects
+    the viscosity three times per step, twice with the same U and p):
 
         t0 ddt(g) - laplacian(A^2 d^2, g) = Su + Sp g,
 
@@ -169,27 +170,29 @@ Usage
     from the current velocity and the last viscosity: the stress the
     momentum equation carries, its faces' viscous tractions nu_f snGrad(U)
     averaged into the cell (ChialvoSunSundaresan.C, stressRatio; the
-    cell's own rho nu 2|D| misjudges it where nu ~ 1/g varies steeply, at a
-    base where g -> 0). Then
+    cell's own rho nu 2|D| misjudges it where nu ~ 1/g varies steeply, at
+    a base where g -> 0: 7.8 % low in u_s on 32 cells, first order). Then
 
         nu = p_mean/(rho g),
 
     since tau = mu p_mean and gammaDot = mu g give tau/(rho gammaDot) =
     p_mean/(rho g), with the model's floor and cap (nuMin, nuMax, capForm;
     g = 0 gives nuMax). On the faces of non-coupled patches nu is that of
-    the mean fluidity of the half cell next to the face, (g_b + g_c)/2, and
-    the face's p: the wall stress of g rising linearly from g_b = 0 at a
-    rough base (g_b alone would put nuMax on the wall). The matrix is an M-matrix (Euler ddt, orthogonal mesh), so g >= 0;
-    any g < 0 (a non-orthogonal correction or another ddt scheme) is clipped
-    to 0 and counted at write times.
+    the mean fluidity of the half cell next to the face, (g_b + g_c)/2,
+    and the face's p: the wall stress of g rising linearly from g_b = 0 at
+    a rough base (g_b alone would put nuMax on the wall). The matrix is an
+    M-matrix (Euler ddt, orthogonal mesh), so g >= 0; a g < 0 (from a
+    non-orthogonal correction or another ddt scheme) is clipped to 0 and
+    counted at write times.
     - Why the lag is stable: mu is the stress ratio the momentum equation
       has just transmitted, not a function of the viscosity's own update;
-      where the momentum balance fixes the stress (layer flows, shear cells)
-      mu does not depend on the lag at all, and g then relaxes towards its
-      state at the rate 1/t0 of an implicit update. mu is bounded by
-      eta_hard(I = 1) of the law (the edge of dense flow; the hard law never
-      exceeds etaS + alpha1), so a transient spike of tau/p where p is
-      small cannot make g grow without bound.
+      where the momentum balance fixes the stress (layer flows, shear
+      cells) mu does not depend on the lag at all, and g then relaxes
+      towards its state at the rate 1/t0 of an implicit update. mu is
+      bounded by eta_hard(I = 1) of the law (the edge of dense flow; the
+      hard law never exceeds etaS + alpha1), so a spike of tau/p where p
+      is small cannot make g grow without bound. (But see the 2-D layer
+      with the predictor on, below.)
     - The source is the material's: in interFoam it is weighted by the
       phase fraction alpha.<phase> (clipped to [0, 1]), and cells without
       contact pressure (p_mean <= 0) carry none. In the air g only
@@ -197,12 +200,14 @@ Usage
       fluidity from the grains in the steady state: the free surface is
       the condition dg/dn = 0 (the air's small positive pressure would
       otherwise make it a sink of fluidity).
-    - A = 0 gives the local law's steady states (s(g) = 0 at g = g_loc),
-      but g still relaxes over t0: the option absent is the local model.
-    - timeScale: only the transient; Kamrin & Henann take t0 ~ d/sqrt(p/rhoS)
-      (4e-3 s for glass beads of 1 mm under 150 Pa). A few of that is a
-      sensible value; much larger slows every start and stop by t0/(mu -
-      mu_s).
+    - A = 0 gives the local law's steady states (s(g) = 0 at g = g_loc;
+      the faces then take the cell's g), but g still relaxes over t0.
+      Small A converges to it only once the mesh resolves xi: a base's
+      g = 0 acts over at least half a cell.
+    - timeScale: only the transient; Kamrin & Henann take t0 ~
+      d/sqrt(p/rhoS) (4e-3 s for glass beads of 1 mm under 150 Pa). A few
+      of that is a sensible value; much larger slows every start and stop
+      by t0/(mu - mu_s).
     The fluidity's boundary conditions come from its field file in the
     start time's directory (0/fluidity.nu1); without the file every
     non-coupled patch is zeroGradient (no sink anywhere: walls do not stop
@@ -211,21 +216,28 @@ Usage
       (pi/2) A d/sqrt(mu - mu_s), stoppingHeight of the core);
     - a partial sink g = l_b dg/dn: type mixed; the model sets its
       refValue 0, refGradient 0 and valueFraction 1/(1 + l_b deltaCoeffs)
-      from baseLength (l_b = baseLength d); the file's values are ignored;
+      from baseLength (l_b = baseLength d; h_stop = xi atan(xi/l_b)); the
+      file's values of these are ignored;
     - a free surface, a smooth wall, the top of the atmosphere:
       zeroGradient.
     g = 0 everywhere is a steady state (unstable above h_stop), so a layer
-    released from rest with g = 0 never starts: initialFluidity local gives
-    g = p_mean/(rho nu_local) > 0 (the capped local model's gammaDot/mu; the
-    first nu is the local model's), in each cell when its pressure is first
-    positive (interFoam's first pressure is negative in the grains until
-    p_rgh is solved and the law's relaxed pressure has followed it). fvSolution needs a solver for
-    "fluidity.*" (symmetric: PCG with DIC). writeFields on adds xi.<nu
-    name>, the cooperativity length A d/sqrt|mu - mu_s| (capped) at the
-    cells' mu. At every write time the model prints the
-    loaded region's extent along g (else its largest extent) over xi at the
-    mean stress ratio, and whether the non-local term matters there (L/xi
-    < 40: a layer's surface velocity changes by ~1.8 xi/L > 5 %).
+    released from rest with g = 0 never starts: initialFluidity local
+    gives g = p_mean/(rho nu_local) > 0 (the capped local model's
+    gammaDot/mu; the first nu is the local model's), in each cell when its
+    pressure is first positive (interFoam's first pressure is negative in
+    the grains until p_rgh is solved and the law's relaxed pressure has
+    followed it). fvSolution needs a solver for "fluidity.*" (symmetric:
+    PCG with DIC). writeFields on adds xi.<nu name>, the cooperativity
+    length A d/sqrt|mu - mu_s| (capped) at the cells' mu. At every write
+    time the model prints the loaded region's extent L along g (else its
+    largest extent) over xi at the mean stress ratio, and whether the
+    non-local term matters there (L/xi < 40: a layer's surface velocity
+    changes by ~1.8 xi/L > 5 %).
+    Tested (tests/openfoam/nonLocalChute.sh, interFoam, h = 10 d at 25
+    degrees, A = 1): u_s within 1.1 % of the 1-D reference on 32 cells
+    (0.5 % on 64), with a Robin base as well; h = 4 d < h_stop stops; A = 0
+    within 0.3 % of the option absent; 2 ranks = serial. Cost: correct()
+    1.4 times the local one's (validation/nonLocal/openFoamCost).
 
     Solver set-ups known to fail, each warned at run time (setUpCheck.C
     gives the measurements; validation/stability/setUpWarnings reruns them):
@@ -245,7 +257,11 @@ Usage
     - diffusionCorrectors with shearRateFraction > 0 and the paper's law, or
       with shearRateFraction >= 1e-2: too few correctors (silo rate spread
       7-12 %).
-    Not detected, so not warned: with the predictor on, a silo or a collapse
+    Not detected, so not warned: the nonLocal option on a 2-D layer with
+    the predictor on and fluxVelocity blew up (a 200 mm periodic strip at
+    dt 1e-4 s, after ~40 steps; stable at 5e-5 s, on 100 mm, in 1-D, and
+    with the predictor off: validation/nonLocal/openFoamCost); with the
+    predictor on, a silo or a collapse
     needs diffusionCorrectors (or, at large caps, the deposit set-up above)
     rather than fluxVelocity alone; with the predictor off, a layer flow
     driven through its viscosity reaches its steady state very slowly.
