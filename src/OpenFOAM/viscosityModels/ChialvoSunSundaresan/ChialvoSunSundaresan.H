@@ -258,9 +258,11 @@ Usage
       with shearRateFraction >= 1e-2: too few correctors (silo rate spread
       7-12 %).
     Not detected, so not warned: the nonLocal option on a 2-D layer with
-    the predictor on and fluxVelocity blew up (a 200 mm periodic strip at
-    dt 1e-4 s, after ~40 steps; stable at 5e-5 s, on 100 mm, in 1-D, and
-    with the predictor off: validation/nonLocal/openFoamCost); with the
+    the predictor on and fluxVelocity blew up (a 200 mm periodic strip
+    started from its steady state, dt 1e-4 s, after ~40 steps; stable at
+    5e-5 s, with g frozen, on 100 mm, released from the local profile, in
+    1-D, and with the predictor off: validation/nonLocal/openFoamCost, so
+    run 2-D layers with the option with the predictor off); with the
     predictor on, a silo or a collapse
     needs diffusionCorrectors (or, at large caps, the deposit set-up above)
     rather than fluxVelocity alone; with the predictor off, a layer flow
