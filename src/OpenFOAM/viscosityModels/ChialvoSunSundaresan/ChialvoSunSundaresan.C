@@ -501,7 +501,12 @@ void Foam::viscosityModels::ChialvoSunSundaresan::solveFluidity
      ==
         Su + fvm::Sp(Sp, g)
     );
+    // Steady solvers (ddtSchemes steadyState): relaxationFactors of
+    // fvSolution, equations "fluidity.*" and fields "fluidity.*", as for
+    // any other field (none given: none applied).
+    gEqn.relax();
     gEqn.solve();
+    g.relax();
 
     // Bounded: an M-matrix keeps g >= 0; clip what a scheme that is not
     // one left below 0.

@@ -204,6 +204,12 @@ Usage
       the faces then take the cell's g), but g still relaxes over t0.
       Small A converges to it only once the mesh resolves xi: a base's
       g = 0 acts over at least half a cell.
+    - Steady solvers (simpleFoam: ddtSchemes steadyState) drop t0 ddt(g),
+      so g jumps to the fluidity of the lagged mu at every iteration: the
+      shear cell blew up at its 112th SIMPLE iteration; with
+      relaxationFactors { fields { "fluidity.*" 0.3; } } (gEqn.relax() and
+      g.relax() take the usual entries) it ran its 40000 iterations. Not
+      checked against a reference: prefer a transient solver.
     - timeScale: only the transient; Kamrin & Henann take t0 ~
       d/sqrt(p/rhoS) (4e-3 s for glass beads of 1 mm under 150 Pa). A few
       of that is a sensible value; much larger slows every start and stop
