@@ -23,6 +23,23 @@
 
 using namespace granular;
 
+// The rate weakening of --weakening and --weakening-inertial-number, checked:
+// a bad value is named by its option.
+static RateWeakening validatedWeakening(double excess, double inertialNumber)
+{
+    const RateWeakening weakening{excess, inertialNumber};
+    try
+    {
+        validate(weakening);
+    }
+    catch (const InvalidParameter& e)
+    {
+        throw InvalidParameter(e.name() == "weakening" ? "--weakening" : "--weakening-inertial-number", e.value(),
+                               e.allowedRange());
+    }
+    return weakening;
+}
+
 int main(int argc, char** argv)
 {
     CLI::App app{"Steady velocity profile of a granular layer from the Chialvo-Sun-Sundaresan law.\n"
@@ -244,16 +261,7 @@ int main(int argc, char** argv)
                         "base g = l_b dg/dz with l_b = %.12g d\n",
                         nonLocalYieldRatio(constants), stoppingAmplitude, material.diameter,
                         continuumPressure.normalStressRatio, stoppingBaseLength);
-            layer.weakening = {weakening, weakeningI};
-            try
-            {
-                validate(layer.weakening);
-            }
-            catch (const InvalidParameter& e)
-            {
-                throw InvalidParameter(e.name() == "weakening" ? "--weakening" : "--weakening-inertial-number",
-                                       e.value(), e.allowedRange());
-            }
+            layer.weakening = validatedWeakening(weakening, weakeningI);
             if (weakening > 0.0)
             {
                 if (!stoppingHeights.empty())
@@ -308,16 +316,7 @@ int main(int argc, char** argv)
             if (layer.base == layerFlow::BaseFluidity::robin ? !(baseLength > 0.0) : baseLength != 0.0)
                 throw InvalidParameter("--base-length", baseLength,
                                        "(0, inf] grain diameters with --base-fluidity robin, else not given");
-            layer.weakening = {weakening, weakeningI};
-            try
-            {
-                validate(layer.weakening);
-            }
-            catch (const InvalidParameter& e)
-            {
-                throw InvalidParameter(e.name() == "weakening" ? "--weakening" : "--weakening-inertial-number",
-                                       e.value(), e.allowedRange());
-            }
+            layer.weakening = validatedWeakening(weakening, weakeningI);
             if (weakening > 0.0)
                 std::printf("# rate weakening Delta = %.12g, I_w = %.12g: h_start = %.12g m (the h_stop below is "
                             "the linear threshold at mu_s; the branch's own: layerFlowProfile stopping --weakening)\n",
