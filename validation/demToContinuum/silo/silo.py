@@ -720,11 +720,17 @@ def time_step_series(results, eeChecks):
     return {D: sorted(s.items(), reverse=True) for D, s in series.items() if len(s) >= 2}
 
 
+def extrapolated(pair):
+    """First-order extrapolation to maxCo -> 0 from two runs: W0 = W2 + (W2 - W1) m2 / (m1 - m2)."""
+    (m1, r1), (m2, r2) = pair
+    return r2["W"] + (r2["W"] - r1["W"]) * m2 / (m1 - m2)
+
+
 def richardson(series):
-    """First-order extrapolation to maxCo -> 0 from the two smallest maxCo (W0 = W2 + (W2 - W1) m2 / (m1 - m2)),
-    and the observed order from the three smallest, if they halve."""
+    """The extrapolation to maxCo -> 0 from the two smallest maxCo and the observed order from the three
+    smallest, if they halve."""
     (m1, r1), (m2, r2) = series[-2:]
-    W0 = r2["W"] + (r2["W"] - r1["W"]) * m2 / (m1 - m2)
+    W0 = extrapolated(series[-2:])
     order = None
     if len(series) >= 3:
         (m0, r0) = series[-3]
@@ -741,16 +747,23 @@ def time_step_convergence(results, eeChecks):
     lines = ["", "**Convergence in the time step.** W at every maxCo run (the rate's error against the DEM in "
              "brackets); W0 the first-order (Richardson) extrapolation to maxCo -> 0 from the two smallest, "
              "W0 = W2 + (W2 - W1) m2 / (m1 - m2); p the observed order where three maxCo halve "
-             "(log2 of the ratio of successive changes; 1 for a first-order error). `timeStep.png`.", "",
+             "(log2 of the ratio of successive changes; 1 for a first-order error); where more than two runs "
+             "exist, W0 also from the two largest (outside the first-order range where p < 1: it shows how far "
+             "off an estimate from maxCo 0.2 and 0.1 alone is). `timeStep.png`.", "",
              "| D [d] | W at maxCo (error) | W0 | W0 error against the DEM | observed order p | W at the smallest "
-             "maxCo over W0 |", "|---:|---|---:|---:|---:|---:|"]
+             "maxCo over W0 | W0 from the two largest maxCo |", "|---:|---|---:|---:|---:|---:|---:|"]
+    verdicts = []
     for D, s in sorted(series.items()):
         W0, order = richardson(s)
         demW = s[0][1]["demW"]
+        verdicts.append(abs(W0 / demW - 1) <= euler_goal(D))
         runs = ", ".join(f"{m:g}: {r['W']:.4g} ({100 * (r['W'] / demW - 1):+.1f} %)" for m, r in s)
         lines.append(f"| {D:g} | {runs} | {W0:.4g} | {100 * (W0 / demW - 1):+.1f} % | "
-                     f"{'—' if order is None else f'{order:.2f}'} | {100 * (s[-1][1]['W'] / W0 - 1):+.1f} % |")
-    return lines
+                     f"{'—' if order is None else f'{order:.2f}'} | {100 * (s[-1][1]['W'] / W0 - 1):+.1f} % | "
+                     f"{'—' if len(s) < 3 else f'{extrapolated(s[:2]):.4g}'} |")
+    return lines + ["", f"The goal (10 % at D >= 10 d, 15 % below) at W0: met at {sum(verdicts)} of {len(verdicts)} "
+                        f"orifices" + ("" if all(verdicts) else " (NOT met at " + ", ".join(
+                            f"{D:g} d" for (D, _), ok in zip(sorted(series.items()), verdicts) if not ok) + ")") + "."]
 
 
 def plots(args, dem, results, fits, rhoMean, velocity, eeChecks):
