@@ -398,7 +398,7 @@ def main():
                              "higher, see the time-step table)")
     parser.add_argument("--time-step-check", type=float, nargs=2, action="append", metavar=("D", "MAXCO"),
                         help="Euler-Euler: also run orifice D (d) at this maxCo; repeatable; default: every "
-                             "orifice at the tutorial's maxCo, D = 6, 12 and 16 at 0.05 and D = 12 at 0.025; "
+                             "orifice at the tutorial's maxCo, D = 6, 12 and 16 at 0.05 and D = 6 and 12 at 0.025; "
                              "D = 0: none")
     args = parser.parse_args()
     if not 0 < args.ee_max_co <= 1:
@@ -414,9 +414,9 @@ def main():
         dem = {D: s for D, s in dem.items() if D in args.orifices}
     interFoam, eulerEuler = args.model in ("interFoam", "both"), args.model in ("eulerEuler", "both")
     # every orifice at the tutorial's maxCo; the smallest, a middle and the largest at half the
-    # runs' (the middle one also at a quarter): the extrapolation to maxCo -> 0
+    # runs' (the smallest and the middle one also at a quarter): the extrapolation to maxCo -> 0
     default = [(D, tutorial_max_co()) for D in sorted(dem)] + \
-        [(D, m) for D, m in ((6.0, 0.05), (12.0, 0.05), (12.0, 0.025), (16.0, 0.05)) if D in dem]
+        [(D, m) for D, m in ((6.0, 0.05), (6.0, 0.025), (12.0, 0.05), (12.0, 0.025), (16.0, 0.05)) if D in dem]
     args.time_step_check = [tuple(c) for c in (args.time_step_check or default) if c[0]]
     variants = [args.coeffs] + ([] if args.no_paper else [None])
     for D in args.mesh_check + args.ee_mesh_check + [D for D, _ in args.time_step_check] + \
