@@ -152,13 +152,24 @@ void Foam::granularEntries::checkKnown
         known.append(name);
     }
     known.append(others);
+    checkOnly(dict, known);
+}
+
+
+void Foam::granularEntries::checkOnly
+(
+    const dictionary& dict,
+    const wordList& known
+)
+{
     for (const entry& e : dict)
     {
         if (!known.found(e.keyword()))
         {
             FatalIOErrorInFunction(dict)
-                << "Unknown entry '" << e.keyword() << "': the entries of "
-                << dict.dictName() << " are";
+                << "Unknown entry '" << e.keyword() << "' in "
+                << dict.dictName() << ": the entries of " << dict.dictName()
+                << " are";
             for (const word& name : known)
             {
                 FatalIOError<< ' ' << name;

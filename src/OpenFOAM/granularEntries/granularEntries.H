@@ -101,6 +101,11 @@ bool wellPosed
 //  be ignored without a word
 void checkKnown(const dictionary& dict, const wordList& others);
 
+//- Stop with an error listing the allowed entries if the dictionary has
+//  an entry that is not one of 'known' (a sub-dictionary of its own
+//  entries, such as the model's nonLocal)
+void checkOnly(const dictionary& dict, const wordList& known);
+
 //- Print the law's constants and its pressure blend (start-up report)
 void reportConstants(Ostream& os, const granular::ModelConstants& constants);
 

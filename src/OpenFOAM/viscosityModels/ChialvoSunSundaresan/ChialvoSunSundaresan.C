@@ -113,17 +113,10 @@ void Foam::viscosityModels::ChialvoSunSundaresan::readNonLocal
         return;
     }
     const dictionary& dict = coeffs.subDict("nonLocal");
-    const wordList known{"amplitude", "timeScale", "baseLength", "initialFluidity"};
-    for (const entry& e : dict)
-    {
-        if (!known.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Unknown entry '" << e.keyword() << "' in nonLocal: the"
-                << " entries of nonLocal are " << known << nl
-                << exit(FatalIOError);
-        }
-    }
+    granularEntries::checkOnly
+    (
+        dict, {"amplitude", "timeScale", "baseLength", "initialFluidity"}
+    );
     nonLocalConstants_.amplitude = granularEntries::required
     (
         dict, "amplitude", dimless,
