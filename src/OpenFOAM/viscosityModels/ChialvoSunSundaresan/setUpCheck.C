@@ -139,25 +139,37 @@ Foam::scalar Foam::viscosityModels::setUpCheck::representativePressure
         U_.time().findObject<uniformDimensionedVectorField>("g");
     if (g && mag(g->value()) > 0)
     {
-        const vector gHat = g->value()/mag(g->value());
-        const volVectorField& C = mesh.C();
-        scalar lowest = GREAT, highest = -GREAT;
-        forAll(C, celli)
+        const scalar height = materialExtent(g->value()/mag(g->value()), nullptr);
+        if (height > 0)
         {
-            if (!alpha || (*alpha)[celli] >= 0.5)
-            {
-                lowest = min(lowest, C[celli] & gHat);
-                highest = max(highest, C[celli] & gHat);
-            }
-        }
-        reduce(lowest, minOp<scalar>());
-        reduce(highest, maxOp<scalar>());
-        if (highest > lowest)
-        {
-            hydrostatic = 0.5*rho*mag(g->value())*(highest - lowest);
+            hydrostatic = 0.5*rho*mag(g->value())*height;
         }
     }
     return max(mean, hydrostatic);
+}
+
+
+Foam::scalar Foam::viscosityModels::setUpCheck::materialExtent
+(
+    const vector& e,
+    const volScalarField* p
+) const
+{
+    const fvMesh& mesh = U_.mesh();
+    const volVectorField& C = mesh.C();
+    const volScalarField* alpha = mesh.findObject<volScalarField>(alphaName_);
+    scalar lowest = GREAT, highest = -GREAT;
+    forAll(C, celli)
+    {
+        if ((!p || (*p)[celli] > 0) && (!alpha || (*alpha)[celli] >= 0.5))
+        {
+            lowest = min(lowest, C[celli] & e);
+            highest = max(highest, C[celli] & e);
+        }
+    }
+    reduce(lowest, minOp<scalar>());
+    reduce(highest, maxOp<scalar>());
+    return highest - lowest;
 }
 
 
@@ -168,7 +180,6 @@ Foam::scalar Foam::viscosityModels::setUpCheck::sceneLength
 ) const
 {
     const fvMesh& mesh = U_.mesh();
-    const volVectorField& C = mesh.C();
     const uniformDimensionedVectorField* g =
         U_.time().findObject<uniformDimensionedVectorField>("g");
     List<vector> directions;
@@ -191,22 +202,10 @@ Foam::scalar Foam::viscosityModels::setUpCheck::sceneLength
         }
         along = "largest extent";
     }
-    const volScalarField* alpha = mesh.findObject<volScalarField>(alphaName_);
     scalar length = 0;
     for (const vector& e : directions)
     {
-        scalar lowest = GREAT, highest = -GREAT;
-        forAll(C, celli)
-        {
-            if (p[celli] > 0 && (!alpha || (*alpha)[celli] >= 0.5))
-            {
-                lowest = min(lowest, C[celli] & e);
-                highest = max(highest, C[celli] & e);
-            }
-        }
-        reduce(lowest, minOp<scalar>());
-        reduce(highest, maxOp<scalar>());
-        length = max(length, highest - lowest);
+        length = max(length, materialExtent(e, &p));
     }
     return length;
 }

@@ -147,6 +147,11 @@ private:
         //  largest extent over the mesh's solution directions [m]
         scalar sceneLength(const volScalarField& p, word& along) const;
 
+        //- The extent [m] along the unit vector e of the material's cells
+        //  (alpha >= 0.5 if the phase has a fraction), with p > 0 if p is
+        //  given; below 0 if there are none
+        scalar materialExtent(const vector& e, const volScalarField* p) const;
+
         //- Print the scene's length over the cooperativity length
         void reportNonLocal(const law& model, const volScalarField& p) const;
 
