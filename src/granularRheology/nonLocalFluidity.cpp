@@ -50,9 +50,9 @@ FluidityLaw fluidityLaw(double g, double mu, double pMean, const Material& mater
     if (weakening.excess > 0.0 && !std::isinf(I))  // at I = inf (p = 0) the term has faded
     {
         // Delta exp(-x), x = I / I_w; its slope in ln(gammaDot) = ln I + const is -Delta x exp(-x).
-        const double x = I / weakening.inertialNumber, term = weakening.excess * std::exp(-x);
+        const double term = rateWeakeningTerm(I, weakening);
         law.eta += term;
-        law.rateSlope -= x * term;
+        law.rateSlope -= I / weakening.inertialNumber * term;
     }
     return law;
 }
