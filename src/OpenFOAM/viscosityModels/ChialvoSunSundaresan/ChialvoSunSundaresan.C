@@ -9,6 +9,10 @@
 #include "fvm.H"
 #include "fvcSnGrad.H"
 #include "surfaceInterpolate.H"
+#include "localMin.H"
+#include "upwind.H"
+#include "gaussConvectionScheme.H"
+#include "fvcDiv.H"
 #include "mixedFvPatchFields.H"
 #include "zeroGradientFvPatchFields.H"
 #include "granularEntries.H"
@@ -183,7 +187,7 @@ void Foam::viscosityModels::ChialvoSunSundaresan::createFluidity
         IOobject::AUTO_WRITE
     );
     const bool present = io.typeHeaderOk<volScalarField>(true);
-    const bool local = initialFluiditySet_ ? initialFluidityLocal_ : !present;
+    bool local = initialFluiditySet_ ? initialFluidityLocal_ : !present;
     if (!local && !present)
     {
         FatalIOErrorInFunction(ChialvoSunSundaresanCoeffs_)
@@ -200,6 +204,20 @@ void Foam::viscosityModels::ChialvoSunSundaresan::createFluidity
                 << "Field " << fluidityName() << " has dimensions "
                 << fluidity_->dimensions() << ": expected "
                 << dimless/dimTime << exit(FatalError);
+        }
+        // A restart: the field a run wrote (non-uniform) is its state, which
+        // initialFluidity local would throw away (0.orig's template is
+        // uniform).
+        if
+        (
+            local
+         && gMax(fluidity_->primitiveField()) > gMin(fluidity_->primitiveField())
+        )
+        {
+            Info<< "    initialFluidity local: " << fluidityName() << " in "
+                << io.instance() << " is a written state (non-uniform):"
+                << " continued from it" << endl;
+            local = false;
         }
     }
     else
@@ -361,9 +379,16 @@ Foam::viscosityModels::ChialvoSunSundaresan::stressRatio
     // and the cell values misjudge the stress (the chute of
     // tests/openfoam/cases/nonLocalChute: mu 13 % low in the second cell,
     // u_s 7.8 % below the reference on 32 cells, first order in the mesh).
+    // Only the material's faces carry its stress: each face's traction is
+    // weighted by the smaller phase fraction of its two cells, so a free
+    // surface passes none (else the air's shear, times nu interpolated from
+    // the grains' side, puts mu at its bound in the surface cells).
     const fvMesh& mesh = U_.mesh();
     const surfaceScalarField nuf(fvc::interpolate(nu_));
-    const surfaceVectorField traction(nuf*fvc::snGrad(U_)*mesh.magSf());
+    const surfaceVectorField traction
+    (
+        materialFaceFraction()*nuf*fvc::snGrad(U_)*mesh.magSf()
+    );
     const labelUList& owner = mesh.owner();
     const labelUList& neighbour = mesh.neighbour();
     const vectorField& C = mesh.C();
@@ -412,6 +437,70 @@ Foam::viscosityModels::ChialvoSunSundaresan::stressRatio
         );
     }
     return tmu;
+}
+
+
+Foam::tmp<Foam::surfaceScalarField>
+Foam::viscosityModels::ChialvoSunSundaresan::materialFaceFraction() const
+{
+    const fvMesh& mesh = U_.mesh();
+    const volScalarField* alpha = mesh.findObject<volScalarField>
+    (
+        IOobject::groupName("alpha", viscosityProperties_.dictName())
+    );
+    if (!alpha)
+    {
+        return surfaceScalarField::New
+        (
+            "materialFaceFraction", mesh, dimensionedScalar("one", dimless, 1.0)
+        );
+    }
+    const volScalarField clipped(min(max(*alpha, scalar(0)), scalar(1)));
+    tmp<surfaceScalarField> tw(localMin<scalar>(mesh).interpolate(clipped));
+    tw.ref().rename("materialFaceFraction");
+    return tw;
+}
+
+
+Foam::tmp<Foam::surfaceScalarField>
+Foam::viscosityModels::ChialvoSunSundaresan::materialFlux() const
+{
+    // interFoam's flux of the phase (MULES), else alpha_f phi, else phi
+    // (single-phase solvers); none if the solver has no flux called phi.
+    const fvMesh& mesh = U_.mesh();
+    const word phase = viscosityProperties_.dictName();
+    const surfaceScalarField* alphaPhi = mesh.findObject<surfaceScalarField>
+    (
+        IOobject::groupName("alphaPhi0", phase)
+    );
+    if (alphaPhi && alphaPhi->dimensions() == dimVolume/dimTime)
+    {
+        return tmp<surfaceScalarField>(new surfaceScalarField
+        (
+            "materialFlux", *alphaPhi
+        ));
+    }
+    const surfaceScalarField* phi = mesh.findObject<surfaceScalarField>("phi");
+    if (!phi || phi->dimensions() != dimVolume/dimTime)
+    {
+        return tmp<surfaceScalarField>();
+    }
+    const volScalarField* alpha = mesh.findObject<volScalarField>
+    (
+        IOobject::groupName("alpha", phase)
+    );
+    if (!alpha)
+    {
+        return tmp<surfaceScalarField>(new surfaceScalarField
+        (
+            "materialFlux", *phi
+        ));
+    }
+    return tmp<surfaceScalarField>(new surfaceScalarField
+    (
+        "materialFlux",
+        fvc::interpolate(min(max(*alpha, scalar(0)), scalar(1)))*(*phi)
+    ));
 }
 
 
@@ -488,12 +577,45 @@ void Foam::viscosityModels::ChialvoSunSundaresan::solveFluidity
         "fluidityDiffusivity", dimArea,
         granular::fluidityDiffusivity(nonLocalConstants_, material_)
     );
+    // The fluidity is the material's: it moves with it and diffuses only
+    // through it. Per unit volume of the mixture, with w the phase fraction
+    // (1 without one) and F the material's volumetric flux,
+    //     t0 (w ddt(g) + div(F g) - g div(F)) - div(D w_f grad(g)) = w s(g),
+    // i.e. t0 w Dg/Dt: an emptied cell keeps no say, a filled one takes the
+    // fluidity of the grains that flow in, and the free surface (w_f =
+    // min(w_own, w_nei) = 0) passes no flux: dg/dn = 0, whatever the air
+    // holds. Upwind keeps the matrix an M-matrix (g >= 0). In layer flows
+    // (u normal to grad g) the transport term vanishes.
+    volScalarField::Internal weight
+    (
+        IOobject("fluidityWeight", U_.time().timeName(), mesh),
+        mesh, dimensionedScalar("one", dimless, 1.0)
+    );
+    if (alpha)
+    {
+        // a floor keeps the rows of empty cells (no flux, no source) regular
+        weight.field() = min(max(alpha->primitiveField(), 1e-6), 1.0);
+    }
     fvScalarMatrix gEqn
     (
-        t0*fvm::ddt(g) - fvm::laplacian(D, g)
+        t0*(weight*fvm::ddt(g))
+      - fvm::laplacian(D*materialFaceFraction(), g)
      ==
         Su + fvm::Sp(Sp, g)
     );
+    const tmp<surfaceScalarField> tflux = materialFlux();
+    if (tflux.valid())
+    {
+        const surfaceScalarField& F = tflux();
+        fv::gaussConvectionScheme<scalar> upwindTransport
+        (
+            mesh, F, tmp<surfaceInterpolationScheme<scalar>>
+            (
+                new upwind<scalar>(mesh, F)
+            )
+        );
+        gEqn += t0*(upwindTransport.fvmDiv(F, g) - fvm::Sp(fvc::div(F), g));
+    }
     // Steady solvers (ddtSchemes steadyState): relaxationFactors of
     // fvSolution, equations "fluidity.*" and fields "fluidity.*", as for
     // any other field (none given: none applied).

@@ -155,7 +155,7 @@ Usage
         amplitude      | non-local amplitude A (0: the local law's steady states) | yes | | [0, 10]
         timeScale      | t0 of the fluidity equation [s]          | yes      |               | (0, inf)
         baseLength     | l_b/d: g = l_b dg/dn on the fluidity's mixed patches | no | 0 | [0, inf)
-        initialFluidity | local: g = p/(rho nu_local) at the start; read: the file's field | no | read if the file exists, else local | local, read
+        initialFluidity | local: g = p/(rho nu_local) at the start (a written, non-uniform field is read: a restart); read: the file's field | no | read if the file exists, else local | local, read
     \endtable
     What it solves. The fluidity g = gammaDot/mu [1/s] (mu = |tau|/p_mean)
     is a volScalarField, fluidity.<nu name> (fluidity.nu in single-phase
@@ -163,13 +163,26 @@ Usage
     time's value whenever correct() sees a new U or p (interFoam corrects
     the viscosity three times per step, twice with the same U and p):
 
-        t0 ddt(g) - laplacian(A^2 d^2, g) = Su + Sp g,
+        t0 (w ddt(g) + div(F g) - g div(F)) - div(A^2 d^2 w_f grad g)
+            = w (Su + Sp g),
 
-    Su >= 0 and Sp <= 0 the core's linearisation of s(g) = g (mu -
-    etaG(mu g)) at the current g (fluiditySource), with mu = |tau|/p_mean
-    from the current velocity and the last viscosity: the stress the
-    momentum equation carries, its faces' viscous tractions nu_f snGrad(U)
-    averaged into the cell (ChialvoSunSundaresan.C, stressRatio; the
+    i.e. t0 w Dg/Dt: the fluidity is the material's, moved by its
+    volumetric flux F (interFoam: alphaPhi0.<phase>; else alpha_f phi, or
+    phi in single-phase solvers; upwind) and diffused only through it.
+    w is the phase fraction alpha.<phase> clipped to [0, 1] (1 without
+    one) and w_f = min(w_own, w_nei) on each face, so a free surface
+    passes no flux (dg/dn = 0 whatever the air holds) and a cell the
+    grains leave keeps no say. Without this the air kept the fluidity of
+    the grains that had left it and fed it back through the surface: a
+    spreading deposit 5 d thick at 23 degrees, below h_stop = 7.5 d, still
+    flowed at 0.015 m/s after 2 s (validation/nonLocal/deposit). Su >= 0
+    and Sp <= 0 the core's linearisation of s(g) = g (mu - etaG(mu g)) at
+    the current g (fluiditySource), with mu = |tau|/p_mean from the
+    current velocity and the last viscosity: the stress the momentum
+    equation carries, its faces' viscous tractions w_f nu_f snGrad(U)
+    averaged into the cell (a free surface carries none: otherwise the
+    air's shear, times the grains' nu interpolated to the face, put mu at
+    its bound in the surface cells; ChialvoSunSundaresan.C, stressRatio; the
     cell's own rho nu 2|D| misjudges it where nu ~ 1/g varies steeply, at
     a base where g -> 0: 7.8 % low in u_s on 32 cells, first order). Then
 
@@ -193,13 +206,9 @@ Usage
       hard law never exceeds etaS + alpha1), so a spike of tau/p where p
       is small cannot make g grow without bound. (But see the 2-D layer
       with the predictor on, below.)
-    - The source is the material's: in interFoam it is weighted by the
-      phase fraction alpha.<phase> (clipped to [0, 1]), and cells without
-      contact pressure (p_mean <= 0) carry none. In the air g only
-      diffuses, so an atmosphere closed by a zeroGradient patch takes no
-      fluidity from the grains in the steady state: the free surface is
-      the condition dg/dn = 0 (the air's small positive pressure would
-      otherwise make it a sink of fluidity).
+    - The source is the material's: weighted by w, and cells without
+      contact pressure (p_mean <= 0) carry none (the air's small positive
+      pressure would otherwise make it a sink of fluidity).
     - A = 0 gives the local law's steady states (s(g) = 0 at g = g_loc;
       the faces then take the cell's g), but g still relaxes over t0.
       Small A converges to it only once the mesh resolves xi: a base's
@@ -232,8 +241,9 @@ Usage
     gammaDot/mu; the first nu is the local model's), in each cell when its
     pressure is first positive (interFoam's first pressure is negative in
     the grains until p_rgh is solved and the law's relaxed pressure has
-    followed it). fvSolution needs a solver for "fluidity.*" (symmetric:
-    PCG with DIC). writeFields on adds xi.<nu name>, the cooperativity
+    followed it); a restart whose start time holds a written (non-uniform)
+    fluidity continues from it. fvSolution needs a solver for "fluidity.*"
+    (asymmetric, for the transport: PBiCGStab with DILU). writeFields on adds xi.<nu name>, the cooperativity
     length A d/sqrt|mu - mu_s| (capped) at the cells' mu. At every write
     time the model prints the loaded region's extent L along g (else its
     largest extent) over xi at the mean stress ratio, and whether the
@@ -455,6 +465,14 @@ class ChialvoSunSundaresan
         //- mu = |tau|/p_mean in the cells, tau from the faces' viscous
         //  tractions with the current nu_ and U
         tmp<scalarField> stressRatio(const volScalarField& p) const;
+
+        //- The material's share of each face: min(alpha_own, alpha_nei)
+        //  of the phase (clipped to [0, 1]); 1 without a phase fraction
+        tmp<surfaceScalarField> materialFaceFraction() const;
+
+        //- The material's volumetric flux (interFoam: alphaPhi0.<phase>;
+        //  else alpha_f phi, or phi); invalid if the solver has no phi
+        tmp<surfaceScalarField> materialFlux() const;
 
         //- One implicit update of the fluidity at stress ratio mu
         void solveFluidity(const scalarField& mu, const volScalarField& p);

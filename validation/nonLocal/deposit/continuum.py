@@ -1,0 +1,104 @@
+#!/usr/bin/python3
+"""The deposit of a finite mass on a rough slope in OpenFOAM (tests/openfoam/cases/slopeDeposit:
+interFoam, 2-D, predictor off), with the local law and with the nonLocal option; called by ./run.
+
+Each case is a copy of the test case with the chain's fitted constants
+(validation/demToContinuum/chute/fit/granularRheologyCoeffs), the DEM's grains (d = 1 mm,
+rhoS = 2500 kg/m3, k = K m g/d at K = 2e5), the normal-stress ratio r of the chain (eta against
+sigma_yy), and the DEM block's height and bulk density. A case whose deposit.json exists is not
+rerun; an interrupted one goes on from its last write (startFrom latestTime).
+"""
+
+import argparse
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+here = os.path.dirname(os.path.abspath(__file__))
+root = os.path.abspath(os.path.join(here, "..", "..", ".."))
+sys.path.insert(0, os.path.join(root, "validation", "demToContinuum"))
+from common import children_cpu, openfoam_environment, write_json  # noqa: E402
+
+D, RHO_S, G, K = 1e-3, 2500.0, 9.81, 2e5
+K_SI = K * RHO_S * math.pi * D ** 3 / 6 * G / D
+COEFFS = os.path.join(root, "validation", "demToContinuum", "chute", "fit", "granularRheologyCoeffs")
+SOURCE = os.path.join(root, "tests", "openfoam", "cases", "slopeDeposit")
+
+
+def set_parameters(path, values):
+    text = open(path).read()
+    for key, value in values.items():
+        text, n = re.subn(rf"^{key}(\s+)[^;]*;", rf"{key}\g<1>{value:.10g};", text, flags=re.M)
+        if n != 1:
+            raise SystemExit(f"{path}: entry {key} not found once")
+    open(path, "w").write(text)
+
+
+def prepare(case, angle, amplitude, block_height, block_length, rho_bulk, ratio, end_time, dx):
+    """A fresh copy of the test case at these parameters (amplitude None: the local law)."""
+    shutil.rmtree(case, ignore_errors=True)
+    shutil.copytree(SOURCE, case)
+    set_parameters(os.path.join(case, "constant", "caseParameters"),
+                   dict(d=D, rhoS=RHO_S, k=K_SI, angle=angle, rhoBulk=rho_bulk, normalStressRatio=ratio,
+                        H0=block_height * D, L0=block_length * D, dx=dx * D, amplitude=amplitude or 0))
+    shutil.copy(COEFFS, os.path.join(case, "constant", "granularRheologyCoeffs"))
+    tp = os.path.join(case, "constant", "transportProperties")
+    text = open(tp).read()
+    text, n = re.subn(r"^(\s*)mu\s+\$mu;", r'\1#include "granularRheologyCoeffs"', text, flags=re.M)
+    assert n == 1
+    if amplitude is None:
+        text, n = re.subn(r"\n\s*nonLocal\s*\{[^}]*\}", "", text)
+        assert n == 1
+        os.remove(os.path.join(case, "0.orig", "fluidity.nu1"))
+    open(tp, "w").write(text)
+    cd = os.path.join(case, "system", "controlDict")
+    text = open(cd).read()
+    text = re.sub(r"^endTime\s+[^;]*;", f"endTime         {end_time:g};", text, flags=re.M)
+    open(cd, "w").write(text)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--angle", type=float, default=23.0)
+    parser.add_argument("--amplitudes", default="local,1.231", help="comma-separated: 'local' or an amplitude A")
+    parser.add_argument("--block-height", type=float, required=True, help="the DEM block's mass height in d")
+    parser.add_argument("--block-length", type=float, default=40.0, help="in d")
+    parser.add_argument("--phi", type=float, required=True, help="the DEM block's bulk solid fraction")
+    parser.add_argument("--ratio", type=float, default=1.051, help="normal-stress ratio r (the chain's mean)")
+    parser.add_argument("--end-time", type=float, default=6.0, help="[s]")
+    parser.add_argument("--dx", type=float, default=1.0, help="cell size in d")
+    parser.add_argument("--work", default=os.path.join(here, "output"))
+    args = parser.parse_args()
+    env = openfoam_environment(root)
+    os.makedirs(args.work, exist_ok=True)
+    amplitudes = [None if a == "local" else float(a) for a in args.amplitudes.split(",")]
+    for n, amplitude in enumerate(amplitudes):
+        label = "local" if amplitude is None else f"A{amplitude:g}"
+        case = os.path.join(args.work, f"a{args.angle:g}-{label}-dx{args.dx:g}")
+        done = os.path.join(case, "summary.json")
+        if not os.path.exists(done):
+            if not os.path.exists(os.path.join(case, "constant", "polyMesh")):
+                prepare(case, args.angle, amplitude, args.block_height, args.block_length, RHO_S * args.phi,
+                        args.ratio, args.end_time, args.dx)
+            print(f"[{n + 1}/{len(amplitudes)}] OpenFOAM {label} at {args.angle:g} deg, to {args.end_time:g} s "
+                  f"(started {time.strftime('%H:%M')}; ~{60 * args.end_time / args.dx ** 3:.0f} s CPU at dx 1 d; log {case}/log.interFoam)",
+                  flush=True)
+            before = children_cpu()
+            subprocess.run(["nice", "-n", "10", "./Allrun", "--no-plot"], cwd=case, env=env,
+                           stdout=open(os.path.join(case, "log.Allrun"), "w"), stderr=subprocess.STDOUT)
+            cpu = children_cpu() - before
+            deposit = json.load(open(os.path.join(case, "deposit.json")))
+            deposit.update(cpu_s=cpu, amplitude=amplitude, angle=args.angle, dx=args.dx,
+                           check=open(os.path.join(case, "log.checkDeposit")).read().strip())
+            write_json(done, deposit)
+        summary = json.load(open(done))
+        print(summary["check"], f"(CPU {summary['cpu_s']:.0f} s)", flush=True)
+
+
+if __name__ == "__main__":
+    main()

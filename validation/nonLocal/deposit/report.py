@@ -1,0 +1,150 @@
+#!/usr/bin/python3
+"""results.md and deposit.png of validation/nonLocal/deposit from dem/*.json (dem.py) and the
+OpenFOAM cases' summary.json (continuum.py); called by ./run."""
+
+import argparse
+import csv
+import glob
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+here = os.path.dirname(os.path.abspath(__file__))
+root = os.path.abspath(os.path.join(here, "..", "..", ".."))
+sys.path.insert(0, os.path.join(root, "validation", "demToContinuum"))
+from common import platform_line, read_coefficients  # noqa: E402
+
+D = 1e-3
+COEFFS = os.path.join(root, "validation", "demToContinuum", "chute", "fit", "granularRheologyCoeffs")
+BRACKETS = os.path.join(root, "validation", "nonLocal", "dem", "hstop.csv")
+
+
+def model_hstop(angle, amplitude, ratio):
+    """The core's closed form through layerFlowProfile stopping (g = 0 base), in d."""
+    c = read_coefficients(COEFFS)
+    sets = ",".join(f"{k},{c[k]:.10g}" for k in ("phiC", "etaS", "alphaQS", "alphaInert", "alphaInt", "I0",
+                                                  "alpha1", "beta1"))
+    out = subprocess.run([os.path.join(root, "platforms", "bin", "layerFlowProfile"), "--k", "2568", "--set", sets,
+                          "--normal-stress-ratio", str(ratio), "stopping", "--amplitude", str(amplitude),
+                          "--angle", str(angle)], capture_output=True, text=True, check=True).stdout
+    rows = [line for line in out.splitlines() if line and line[0].isdigit()]
+    return float(rows[0].split(",")[1]) / D
+
+
+def dem_bracket(angle):
+    """The lowered-layer h_stop bracket (mass heights) at this angle, or None."""
+    rows = [r for r in csv.DictReader(open(BRACKETS)) if abs(float(r["angle"]) - angle) < 1e-9]
+    stops = [float(r["mass_height"]) for r in rows if r["verdict"] == "stops"]
+    flows = [float(r["mass_height"]) for r in rows if r["verdict"] == "flows"]
+    if not stops or not flows:
+        return None
+    return max(stops), min(flows)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--dem", default=os.path.join(here, "dem"))
+    parser.add_argument("--output", default=os.path.join(here, "output"))
+    parser.add_argument("--ratio", type=float, default=1.051)
+    args = parser.parse_args()
+
+    dem = {}
+    for path in sorted(glob.glob(os.path.join(args.dem, "a*-H*-L*.json"))):
+        s = json.load(open(path))
+        dem[float(os.path.basename(path)[1:].split("-")[0])] = s
+    runs = [json.load(open(p)) for p in sorted(glob.glob(os.path.join(args.output, "*", "summary.json")))]
+
+    lines = ["# The deposit of a finite mass on a rough slope: DEM against the continuum", "",
+             f"Written by `validation/nonLocal/deposit/run` on {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; "
+             f"{platform_line()}.", "",
+             "## Protocol", "",
+             "- **DEM** (`dem.py`): a layer poured and settled at theta = 0 in a 10 x 10 d box (the chain's contact law: "
+             "Hooke, mu = 0.5, e = 0.88313, k_t = 2/7 k_n, K = 2e5; packing base of seed 1) is tiled into a block of "
+             "length L0 at rest on a base tiled over a periodic box (long enough that the mass never meets its own "
+             "tail) and released at theta. At rest: kinetic energy per mobile sphere below 1e-5 m g d for "
+             "10 sqrt(d/g). Deposit thickness: the mass height h(x) (sphere volume per 2 d bin over bin x width x "
+             "phi of the deposit's interior), averaged over the middle third of the deposit's extent (h > 0.5 d); "
+             "also the largest 10 d running mean.",
+             "- **Continuum** (`continuum.py`, `tests/openfoam/cases/slopeDeposit`): interFoam, 2-D, cells of 1 d, "
+             "predictor off; the chain's fitted constants "
+             "(`validation/demToContinuum/chute/fit/granularRheologyCoeffs`), eta against sigma_yy with "
+             f"r = {args.ratio} (the chain's mean), d = 1 mm, rhoS = 2500 kg/m3, k = K m g/d, rho = rhoS phi of the "
+             "DEM block; the block of the DEM's mass height rounded to whole cells and its length; rough floor "
+             "(no slip; fluidity fixedValue 0), air above. Its thickness: sum of alpha dy per column, the same two "
+             "measures. The non-local model's own h_stop: the core's closed form (pi/2) A d/sqrt(r tan theta - "
+             "mu_s) (`layerFlowProfile stopping`).", ""]
+
+    lines += ["## DEM", "",
+              "| theta | spheres (mobile) | block [d] | at rest from [sqrt(d/g)] | extent [d] | thickness, middle third [d] "
+              "| largest 10 d mean [d] | phi | lowered-layer h_stop bracket [d] | CPU [s] |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
+    for angle, s in sorted(dem.items()):
+        dep, r, prot = s["deposit"], s["results"], s["protocol"]
+        bracket = dem_bracket(angle)
+        rest = f"{r['at_rest_from']:.0f}" if r.get("at_rest") else f"not by {r['ended_at']:.0f}"
+        lines.append(f"| {angle:g} | {dep['mobile']} | {prot['block_length']:g} x {prot['block_height']:g} (nominal) | "
+                     f"{rest} | {dep['extent']:.0f} | {dep['thickness_middle_third']:.2f} | "
+                     f"{dep['thickness_running_10d']:.2f} | {dep['phi_interior']:.3f} | "
+                     f"{'%.2f-%.2f' % bracket if bracket else '-'} | {s['cpu_s']:.0f} |")
+    lines += ["", "## Continuum against the DEM", "",
+              "| theta | model | end [s] | at rest (max \\|U\\| < 1e-3 m/s) | max \\|U\\| [m/s] | kinetic energy / peak | "
+              "extent [d] | thickness, middle third [d] | against the DEM deposit | largest 10 d mean [d] | "
+              "model h_stop [d] | thickness / model h_stop | CPU [s] |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for s in sorted(runs, key=lambda s: (s["angle"], s["amplitude"] or 0)):
+        angle = s["angle"]
+        label = "local" if s["amplitude"] is None else f"nonLocal A = {s['amplitude']:g}"
+        thick = s["thickness_middle_third"] / D
+        ref = dem.get(angle)
+        against = f"{100 * (thick / ref['deposit']['thickness_middle_third'] - 1):+.1f} %" if ref else "-"
+        hs = model_hstop(angle, s["amplitude"], args.ratio) if s["amplitude"] else None
+        lines.append(f"| {angle:g} | {label} | {s['time']:g} | {'yes' if s['u_max'] < 1e-3 else 'no'} | "
+                     f"{s['u_max']:.2e} | {s['ke_end_over_peak']:.1e} | {s['extent'] / D:.0f} | {thick:.2f} | "
+                     f"{against} | {s['thickness_running_10d'] / D:.2f} | {'%.2f' % hs if hs else '-'} | "
+                     f"{'%.3f' % (thick / hs) if hs else '-'} | {s['cpu_s']:.0f} |")
+    lines.append("")
+    open(os.path.join(here, "results.md.tmp"), "w").write("\n".join(lines) + "\n")
+    os.replace(os.path.join(here, "results.md.tmp"), os.path.join(here, "results.md"))
+
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return
+    angles = sorted(set(list(dem) + [s["angle"] for s in runs]))
+    fig, axes = plt.subplots(len(angles), 1, figsize=(9, 3.2 * len(angles)), squeeze=False)
+    for ax, angle in zip(axes[:, 0], angles):
+        if angle in dem:
+            dep = dem[angle]["deposit"]
+            ax.step(dep["x"], dep["h"], where="mid", color="k", label="DEM deposit")
+        for s in runs:
+            if s["angle"] != angle:
+                continue
+            xs = [x / D for x in s["x"]]
+            hs = [h / D for h in s["h"]]
+            covered = [i for i, h in enumerate(hs) if h > 0.5]
+            x0 = xs[covered[0]] - 0.5
+            label = "local" if s["amplitude"] is None else f"nonLocal A = {s['amplitude']:g}"
+            ax.plot([x - x0 for x in xs], hs, label=f"OpenFOAM {label}, t = {s['time']:g} s")
+            if s["amplitude"]:
+                ax.axhline(model_hstop(angle, s["amplitude"], args.ratio), ls=":", lw=0.8,
+                           label=f"model h_stop (A = {s['amplitude']:g})")
+        bracket = dem_bracket(angle)
+        if bracket:
+            ax.axhspan(*bracket, color="C3", alpha=0.2, label="DEM h_stop bracket (lowered layers)")
+        ax.set_xlim(left=-5)
+        ax.set_ylim(bottom=0)
+        ax.set_xlabel("x / d from the deposit's tail")
+        ax.set_ylabel("thickness / d")
+        ax.set_title(f"theta = {angle:g} deg")
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(here, "deposit.png"), dpi=110)
+
+
+if __name__ == "__main__":
+    main()
