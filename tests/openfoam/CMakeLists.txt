@@ -67,8 +67,8 @@ endforeach()
 # The model's nonLocal option on an inclined layer (nonLocalChute.sh): a layer
 # above h_stop against the 1-D reference of the same equations (with a rough or
 # a Robin base), one below it stops, amplitude 0 and the option absent give the
-# local law.
-foreach(mode flowing robin stopping local)
+# local law, and a restart continues from the written fluidity.
+foreach(mode flowing robin stopping local restart)
     add_case_test(nonLocalChute.${mode} nonLocalChute.sh ${mode})
 endforeach()
 

@@ -23,6 +23,9 @@
 #       within 0.5 % of each other (A = 0 has the local law's steady states;
 #       measured 0.30 %: its stress ratio from the face tractions, the local
 #       model's nu from the cell's shear rate)
+#   nonLocalChute.sh <work> restart   continued from t = 0.5 with
+#       initialFluidity local: the written fluidity is read (a restart), the
+#       first step changes it by < 1 %
 # Every run: fluidity >= 0 in every cell.
 . "$(dirname "$0")/caseTestFunctions.sh"
 work=$1 mode=$2
@@ -117,8 +120,41 @@ print(f"amplitude 0 against the option absent at t = {t1:g}: max |dU_x| over the
 sys.exit(0 if ok else 1)
 PY
     ;;
+restart)
+    # A restart (startFrom latestTime) with initialFluidity local continues
+    # from the written fluidity instead of taking the local model's again: the
+    # first step after t = 0.5 changes g by far less than the local model's g
+    # differs from it (a factor ~2-3 in this flowing layer).
+    copyCase "$GRANULAR_PROJECT_DIR/tests/openfoam/cases/nonLocalChute" "$work"
+    (
+        cd "$work"
+        foamDictionary -entry endTime -set 0.5 system/controlDict > /dev/null
+        ./Allrun.pre > log.Allrun.pre 2>&1 || { cat log.Allrun.pre; fail "Allrun.pre"; }
+        interFoam > log.interFoam.1 2>&1 || { tail -30 log.interFoam.1; fail "interFoam stopped"; }
+        for entry in "startFrom latestTime" "endTime 0.5001" "writeInterval 1e-4" "adjustTimeStep no" "deltaT 1e-4"; do
+            foamDictionary -entry ${entry% *} -set ${entry#* } system/controlDict > /dev/null
+        done
+        interFoam > log.interFoam.2 2>&1 || { tail -30 log.interFoam.2; fail "interFoam stopped on restart"; }
+        grep -q "is a written state (non-uniform): continued from it" log.interFoam.2 \
+            || fail "the restart did not report continuing from the written fluidity"
+    )
+    /usr/bin/python3 - "$work" <<'PY' || fail "the restart's fluidity"
+import os, sys
+sys.path.insert(0, os.path.join(os.environ["GRANULAR_PROJECT_DIR"], "tutorials", "tools"))
+import foamCase
+work = sys.argv[1]
+alpha = foamCase.read_internal_field(os.path.join(work, "0.5", "alpha.grains"))
+g0, g1 = (foamCase.read_internal_field(os.path.join(work, t, "fluidity.nu1"), len(alpha)) for t in ("0.5", "0.5001"))
+grains = [i for i, a in enumerate(alpha) if a > 0.5]
+change = max(abs(g1[i] - g0[i]) for i in grains) / max(g0[i] for i in grains)
+ok = change < 1e-2
+print(f"restart at t = 0.5: the first step changes g by {100 * change:.3g} % of max g over the grains: "
+      f"{'PASS' if ok else 'FAIL'} (< 1 %)")
+sys.exit(0 if ok else 1)
+PY
+    ;;
 *)
-    fail "unknown mode '$mode' (flowing, robin, stopping, local)"
+    fail "unknown mode '$mode' (flowing, robin, stopping, local, restart)"
     ;;
 esac
 echo "nonLocalChute $mode: all passed"

@@ -146,7 +146,11 @@ def main():
     os.makedirs(args.work, exist_ok=True)
     chute = os.path.join(args.bin, "granularChute")
     tile = os.path.join(args.work, f"tile-H{args.block_height:g}")
-    if not os.path.exists(tile + ".json"):
+    angles = [float(a) for a in args.angles.split(",")]
+    names = [os.path.join(args.work, f"a{angle:g}-H{args.block_height:g}-L{args.block_length:g}") for angle in angles]
+    missing = [name for name in names if not os.path.exists(name + ".json")]
+    # the tile's data file is not kept in git: settled again (the engine is deterministic) when a run needs it
+    if missing and not (os.path.exists(tile + ".json") and os.path.exists(tile + ".data")):
         print(f"settling the tile (H = {args.block_height:g} d, 10 x {args.width:g} d, theta = 0) ...", flush=True)
         cpu = run([chute, "--quiet", "--threads", "1", "--angle", 0, "--height", args.block_height, "--length", 10,
                    "--width", args.width, "--time", 40, "--steady-window", 10, "--csv", "", "--profiles", "",
@@ -155,11 +159,8 @@ def main():
         summary["cpu_s"] = cpu
         write_json(tile + ".json", summary)
         os.remove(tile + ".json.part")
-    tile_box, tile_atoms = read_data(tile + ".data")
-    results = {}
-    angles = [float(a) for a in args.angles.split(",")]
-    for n, angle in enumerate(angles):
-        name = os.path.join(args.work, f"a{angle:g}-H{args.block_height:g}-L{args.block_length:g}")
+    tile_box, tile_atoms = read_data(tile + ".data") if missing else (None, None)
+    for n, (angle, name) in enumerate(zip(angles, names)):
         if not os.path.exists(name + ".json"):
             mobile, base = write_block(name + "-start.data", tile_box, tile_atoms, args.box_length, 10.0,
                                        args.block_length)
@@ -184,7 +185,6 @@ def main():
             os.remove(name + ".json.part")
         summary = json.load(open(name + ".json"))
         d = summary["deposit"]
-        results[angle] = summary
         print(f"theta = {angle:g}: at rest {summary['results']['at_rest']} (from {summary['results'].get('at_rest_from')}),"
               f" deposit {d['extent']:.0f} d long, thickness {d['thickness_middle_third']:.2f} d (middle third), "
               f"{d['thickness_running_10d']:.2f} d (largest 10 d mean), phi {d['phi_interior']:.3f}, "
