@@ -72,6 +72,10 @@ foreach(mode flowing robin stopping local restart)
     add_case_test(nonLocalChute.${mode} nonLocalChute.sh ${mode})
 endforeach()
 
+# A finite mass on a slope: with the option it stops, no thicker than h_stop;
+# the local law does not stop it.
+add_case_test(nonLocalDeposit nonLocalDeposit.sh)
+
 # Decomposed on 2 ranks, a short run matches the serial one (1e-6 of max |U|).
 foreach(tutorial_endTime shearCell:50 chute:0.05 silo:0.02)
     string(REPLACE ":" ";" pair ${tutorial_endTime})

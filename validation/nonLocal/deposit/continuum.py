@@ -22,7 +22,7 @@ import time
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.abspath(os.path.join(here, "..", "..", ".."))
 sys.path.insert(0, os.path.join(root, "validation", "demToContinuum"))
-from common import children_cpu, openfoam_environment, write_json  # noqa: E402
+from common import children_cpu, openfoam_environment, read_coefficients, write_json  # noqa: E402
 
 D, RHO_S, G, K = 1e-3, 2500.0, 9.81, 2e5
 K_SI = K * RHO_S * math.pi * D ** 3 / 6 * G / D
@@ -45,7 +45,8 @@ def prepare(case, angle, amplitude, block_height, block_length, rho_bulk, ratio,
     shutil.copytree(SOURCE, case)
     set_parameters(os.path.join(case, "constant", "caseParameters"),
                    dict(d=D, rhoS=RHO_S, k=K_SI, angle=angle, rhoBulk=rho_bulk, normalStressRatio=ratio,
-                        H0=block_height * D, L0=block_length * D, dx=dx * D, amplitude=amplitude or 0))
+                        H0=block_height * D, L0=block_length * D, dx=dx * D, amplitude=amplitude or 0,
+                        x0=10 * D, xUp=-40 * D, xDown=240 * D, height=30 * D))
     shutil.copy(COEFFS, os.path.join(case, "constant", "granularRheologyCoeffs"))
     tp = os.path.join(case, "constant", "transportProperties")
     text = open(tp).read()
@@ -81,12 +82,18 @@ def main():
         label = "local" if amplitude is None else f"A{amplitude:g}"
         case = os.path.join(args.work, f"a{args.angle:g}-{label}-dx{args.dx:g}")
         done = os.path.join(case, "summary.json")
+        end_time = args.end_time
+        mu_s = read_coefficients(COEFFS)["etaS"]
+        if amplitude is None and args.ratio * math.tan(math.radians(args.angle)) > mu_s:
+            # the local law has no stopping height: above its yield angle any layer flows, and the
+            # mass runs to the end wall; a second shows it
+            end_time = min(end_time, 1.0)
         if not os.path.exists(done):
             if not os.path.exists(os.path.join(case, "constant", "polyMesh")):
                 prepare(case, args.angle, amplitude, args.block_height, args.block_length, RHO_S * args.phi,
-                        args.ratio, args.end_time, args.dx)
-            print(f"[{n + 1}/{len(amplitudes)}] OpenFOAM {label} at {args.angle:g} deg, to {args.end_time:g} s "
-                  f"(started {time.strftime('%H:%M')}; ~{60 * args.end_time / args.dx ** 3:.0f} s CPU at dx 1 d; log {case}/log.interFoam)",
+                        args.ratio, end_time, args.dx)
+            print(f"[{n + 1}/{len(amplitudes)}] OpenFOAM {label} at {args.angle:g} deg, to {end_time:g} s "
+                  f"(started {time.strftime('%H:%M')}; ~{100 * end_time / args.dx ** 3:.0f} s CPU; log {case}/log.interFoam)",
                   flush=True)
             before = children_cpu()
             subprocess.run(["nice", "-n", "10", "./Allrun", "--no-plot"], cwd=case, env=env,

@@ -101,6 +101,11 @@ def main():
         ref = dem.get(angle)
         against = f"{100 * (thick / ref['deposit']['thickness_middle_third'] - 1):+.1f} %" if ref else "-"
         hs = model_hstop(angle, s["amplitude"], args.ratio) if s["amplitude"] else None
+        if s.get("at_wall"):
+            lines.append(f"| {angle:g} | {label} | {s['time']:g} | no: the grains reach an end wall |"
+                         f" {s['u_max']:.2e} | {s['ke_end_over_peak']:.1e} | - | - | - | - | - | - | "
+                         f"{s['cpu_s']:.0f} |")
+            continue
         lines.append(f"| {angle:g} | {label} | {s['time']:g} | {'yes' if s['u_max'] < 1e-3 else 'no'} | "
                      f"{s['u_max']:.2e} | {s['ke_end_over_peak']:.1e} | {s['extent'] / D:.0f} | {thick:.2f} | "
                      f"{against} | {s['thickness_running_10d'] / D:.2f} | {'%.2f' % hs if hs else '-'} | "
