@@ -93,6 +93,12 @@ def layer1d(consts, s, amplitude):
                           points=POINTS)
 
 
+def reference(layer, z):
+    """What a run keeps of its 1-D layer: u_s and u at the run's granular cell centres (keeps runs/ small)."""
+    return dict(surface=layer["surface"], cpu=layer["cpu"], points=POINTS,
+                uAtCells=[chainReport.interpolate(layer["z"], layer["u"], zc) for zc in z])
+
+
 def set_entries(path, entries):
     text = open(path).read()
     for key, value in entries.items():
@@ -131,9 +137,10 @@ def surface_velocity(case, timeDir, z, height):
     return u2 + (u2 - u1) * (height - z2) / (z2 - z1), cells
 
 
-def openfoam(work, s, model, amplitude, consts, start, endTime, env, log=print):
-    """One OpenFOAM run of state s with the model (amplitude None: the local law); returns its result."""
-    case = os.path.join(work, f"{s['name']}-{model}")
+def openfoam(work, s, model, amplitude, consts, start, endTime, env, log=print, cells=N_CELLS):
+    """One OpenFOAM run of state s with the model (amplitude None: the local law) on `cells` cells across
+    the layer; returns its result."""
+    case = os.path.join(work, f"{s['name']}-{model}" + ("" if cells == N_CELLS else f"-{cells}"))
     if os.path.exists(case):
         shutil.rmtree(case)
     shutil.copytree(CASE, case)
@@ -141,7 +148,7 @@ def openfoam(work, s, model, amplitude, consts, start, endTime, env, log=print):
     set_entries(os.path.join(case, "constant", "caseParameters"), dict(
         d=f"{D:.10g}", rhoS=f"{chain.RHO_S:.10g}", k=f"{chain.K_SI:.10g}", mu=f"{chain.MU:.10g}",
         rhoBulk=f"{s['rho']:.10g}", angle=f"{s['angle']:.10g}", height=f"{H:.10g}", airHeight=f"{H / 4:.10g}",
-        amplitude=f"{amplitude or 0:.10g}", gravity=f"{G:.10g}", nCells=N_CELLS, nAirCells=N_AIR))
+        amplitude=f"{amplitude or 0:.10g}", gravity=f"{G:.10g}", nCells=cells, nAirCells=cells * N_AIR // N_CELLS))
     shutil.copy(analysis.COEFFS, os.path.join(case, "constant", "granularRheologyCoeffs"))
     tp = os.path.join(case, "constant", "transportProperties")
     text = open(tp).read()
@@ -185,7 +192,7 @@ def openfoam(work, s, model, amplitude, consts, start, endTime, env, log=print):
         restarts += 1
     warnings = [l.strip() for l in open(os.path.join(case, "log.interFoam")) if "ChialvoSunSundaresan: warning" in l]
     latest = foamCase.time_directories(case)[-1][1]
-    us, cells = surface_velocity(case, latest, z, H)
+    us, _ = surface_velocity(case, latest, z, H)
     alpha = foamCase.read_internal_field(os.path.join(latest, "alpha.grains"), len(z))
     U = foamCase.read_internal_field(os.path.join(latest, "U"), len(z))
     grains = sorted((zc, u[0]) for zc, u, a in zip(z, U, alpha) if a >= 0.5)
@@ -194,7 +201,7 @@ def openfoam(work, s, model, amplitude, consts, start, endTime, env, log=print):
         gMin = min(foamCase.read_internal_field(os.path.join(latest, "fluidity.nu1"), len(z)))
     return dict(state=s["name"], model=model, amplitude=amplitude, ratio=s["ratio"], height=H, angle=s["angle"],
                 rho=s["rho"], z=[zc for zc, _ in grains], u=[u for _, u in grains], surface=us,
-                change=change, tPrev=tPrev, t=t, history=history, cpu=cpu, cpuMesh=cpuMesh, cells=N_CELLS,
+                change=change, tPrev=tPrev, t=t, history=history, cpu=cpu, cpuMesh=cpuMesh, cells=cells,
                 warnings=warnings, fluidityMin=gMin, restarts=restarts)
 
 
@@ -225,8 +232,7 @@ def compute(runsDir, work, only, modelList, log):
         own = layer1d(consts, s, a or 0.0)
         start = layer1d(consts, s, A[0] if a is None else 0.0)
         result = openfoam(work, s, m, a, consts, start, end_time(s), env, log=log)
-        result["reference"] = dict(z=own["z"], u=own["u"], surface=own["surface"], cpu=own["cpu"],
-                                   points=POINTS)
+        result["reference"] = reference(own, result["z"])
         result["startSurface"] = start["surface"]
         result["meshError"] = result["surface"] / own["surface"] - 1
         write_json(path, result)
@@ -235,6 +241,35 @@ def compute(runsDir, work, only, modelList, log):
             f"{result['t']:g} s; CPU {result['cpu']:.1f} s")
         progress.end()
     return A
+
+
+def refine(runsDir, work, log, levels=(2 * N_CELLS, 4 * N_CELLS)):
+    """The run with the largest |mesh error| again on 2 and 4 times the cells (runs/<state>-<model>-<cells>.json):
+    does the mesh error fall as a discretisation error would?"""
+    for cells in levels:
+        refine_one(runsDir, work, log, cells)
+
+
+def refine_one(runsDir, work, log, cells):
+    R = load(runsDir)
+    if not R:
+        return
+    (name, m), x = max(R.items(), key=lambda kv: abs(kv[1]["meshError"]))
+    path = os.path.join(runsDir, f"{name}-{m}-{cells}.json")
+    if os.path.exists(path):
+        return
+    consts, A = analysis.constants(), amplitudes()
+    s = next(s for s in states() if s["name"] == name)
+    a = x["amplitude"]
+    log(f"refine: {name} {m} on {cells} cells (on {N_CELLS}: {100 * x['meshError']:+.2f} %)")
+    start = layer1d(consts, s, A[0] if a is None else 0.0)
+    result = openfoam(work, s, m, a, consts, start, end_time(s), openfoam_environment(root), log=log, cells=cells)
+    result["reference"] = reference(layer1d(consts, s, a or 0.0), result["z"])
+    result["startSurface"] = start["surface"]
+    result["meshError"] = result["surface"] / x["reference"]["surface"] - 1
+    write_json(path, result)
+    log(f"    u_s {result['surface']:.4f} m/s ({100 * result['meshError']:+.2f} % against the 1-D layer), change "
+        f"{100 * result['change']:+.4f} % over {result['tPrev']:g}-{result['t']:g} s; CPU {result['cpu']:.1f} s")
 
 
 def load(runsDir, only=None):
@@ -324,8 +359,8 @@ def report(runsDir, outDir):
             if not x:
                 continue
             ref = x["reference"]
-            L2 = math.sqrt(sum((u - chainReport.interpolate(ref["z"], ref["u"], z)) ** 2
-                               for z, u in zip(x["z"], x["u"])) / len(x["z"])) / ref["surface"]
+            L2 = math.sqrt(sum((u - u1) ** 2 for u, u1 in zip(x["u"], ref["uAtCells"])) / len(x["u"])) \
+                / ref["surface"]
             worst[m] = max(worst.get(m, 0.0), abs(x["meshError"]))
             worstChange = max(worstChange, abs(x["change"]))
             cpuAll += x["cpu"]
@@ -335,6 +370,36 @@ def report(runsDir, outDir):
     w("\nLargest |mesh error|: " + ", ".join(f"{names[m]} {100 * v:.2f} %" for m, v in worst.items()) +
       f"; largest |change of u_s| over the last interval {100 * worstChange:.3f} %; {len(R)} runs, "
       f"{cpuAll:.0f} s of interFoam CPU in all.\n")
+    fine = [json.load(open(os.path.join(runsDir, f))) for f in os.listdir(runsDir)
+            if re.match(r"^h\d+a\d+-\w+-\d+\.json$", f)]
+    if fine:
+        y0 = fine[0]
+        series = [R[(y0["state"], y0["model"])]] + sorted((y for y in fine if (y["state"], y["model"]) ==
+                                                           (y0["state"], y0["model"])), key=lambda y: y["cells"])
+        w(f"**Mesh refinement** of the largest mesh error ({y0['state']}, {names[y0['model']]}), OpenFOAM u_s against "
+          "the 1-D layer's (observed order between successive meshes; change of u_s over the last interval; CPU):\n")
+        w("| cells across the layer | u_s [m/s] | mesh error | observed order | change of u_s (interval [s]) | CPU [s] |")
+        w("|---|---|---|---|---|---|")
+        for i, y in enumerate(series):
+            order = "" if i == 0 else f"{math.log(abs(series[i - 1]['meshError'] / y['meshError'])) / math.log(y['cells'] / series[i - 1]['cells']):.2f}"
+            w(f"| {y['cells']} | {y['surface']:.5f} | {100 * y['meshError']:+.2f} % | {order} | "
+              f"{100 * y['change']:+.4f} % ({y['tPrev']:g}–{y['t']:g}) | {y['cpu']:.1f} |")
+        if len(series) >= 3:
+            e = [y["meshError"] for y in series[-3:]]
+            ratio = (e[0] - e[1]) / (e[1] - e[2]) if e[1] != e[2] else float("nan")
+            if ratio > 1:
+                p = math.log(ratio) / math.log(2)
+                limit = e[2] - (e[1] - e[2]) / (ratio - 1)
+                s0 = next(s for s in ss if s["name"] == y0["state"])
+                hOver = s0["height"] / analysis.stopping(analysis.constants(), y0["amplitude"], s0["ratio"],
+                                                         angles=[s0["angle"]])[0][0]
+                w(f"\nFrom the three finest meshes (the observed order of the differences, not of the errors, which "
+                  f"would assume that they vanish): order {p:.2f}, and Richardson's extrapolation puts the mesh-"
+                  f"converged u_s {100 * limit:+.1f} % from the 1-D layer's: the mesh solution converges slowly, and "
+                  f"perhaps not quite to the 1-D reference, in this layer near its h_stop (h/h_stop = {hOver:.2f} in the 1-D model).")
+            else:
+                w("\nThe differences between the meshes do not fall: no order, no extrapolation.")
+        w("")
     bad = [f"{k[0]} {k[1]}: {x['warnings'][:1]}" for k, x in R.items() if x["warnings"]]
     neg = [f"{k[0]} {k[1]}" for k, x in R.items() if x["fluidityMin"] is not None and x["fluidityMin"] < 0]
     w(f"Set-up warnings of the model: {'none' if not bad else '; '.join(bad)}. Negative fluidity at the end: "
@@ -404,6 +469,7 @@ def main():
         return 0 if ok else 1
     if not args.report:
         compute(args.runs, args.work, None, ("local", "nonLocal", "nonLocalVelocity"), log)
+        refine(args.runs, args.work, log)
     report(args.runs, here)
     log(f"openFoamChain: {here}/results.md, us.png")
     return 0
