@@ -8,7 +8,9 @@ against what the code does (tests/openfoam/entryReference.sh):
   below or above a closed one) is refused with an error naming the entry and
   the same bound; every word entry refuses another word; every required entry
   is required; with none of the optional entries the start-up report prints
-  the table's defaults.
+  the table's defaults. The same for the model's second table, the nonLocal
+  sub-dictionary's (its defaults from the start-up report of its required
+  entries alone, initialFluidity without and with a fluidity file).
 - diffusionCorrectors.H, diffusionNumberLimit.H: the same for their numeric
   ranges and required entries (their messages say "it must be > b", ">= b"
   or "in (a, b]").
@@ -31,11 +33,14 @@ failures = []
 INTERVAL = re.compile(r"^([\[(])\s*([^,]+?)\s*,\s*([^\])]+?)\s*([\])])$")
 
 
-def table(header):
-    """Rows of the header's \\table ... \\endtable as dicts keyed by the column names."""
+def table(header, index=0):
+    """Rows of the header's index-th \\table ... \\endtable as dicts keyed by the column names."""
     text = open(os.path.join(project, header)).read()
-    body = re.search(r"\\table\n(.*?)\\endtable", text, re.S).group(1)
-    lines = [l.strip() for l in body.splitlines() if l.strip()]
+    bodies = re.findall(r"\\table\n(.*?)\\endtable", text, re.S)
+    if len(bodies) <= index:
+        failures.append(f"{header}: no table number {index + 1} (it has {len(bodies)})")
+        return []
+    lines = [l.strip() for l in bodies[index].splitlines() if l.strip()]
     columns = [c.strip() for c in lines[0].split("|")]
     rows = []
     for line in lines[1:]:
@@ -203,6 +208,99 @@ for row in rows:
         expect_refusal("simpleFoam", case, f"{name} missing", [f"Missing entry '{name}'"])
 with_entry("p", "pressure")
 expect_refusal("simpleFoam", case, "p pressure (no such field)", ["Entry 'p' = pressure: no such pressure field"])
+
+# ------------------------------------------- the model's nonLocal sub-dictionary
+# Its own table (the header's second): the same checks inside
+# ChialvoSunSundaresanCoeffs/nonLocal, from a minimal sub-dictionary of its
+# required entries (the shear cell gets a solver for the fluidity).
+nonLocalRows = table(MODEL, 1)
+nonLocalEntries = {r["Property"]: r for r in nonLocalRows}
+nonLocalDefaults = {r["Property"]: r["Default value"] for r in nonLocalRows}
+SUB = f"{COEFFS}/nonLocal"
+fvSolution = os.path.join(case, "system", "fvSolution")
+text = open(fvSolution).read()
+open(fvSolution, "w").write(text.replace("solvers\n{", 'solvers\n{\n    "fluidity.*" { solver PCG; preconditioner DIC; '
+                                         'tolerance 1e-12; relTol 0; }', 1))
+minimal = "{ " + " ".join(f"{r['Property']} {dict(amplitude=1, timeScale=5e-3).get(r['Property'], 1)};"
+                          for r in nonLocalRows if r["Required"] == "yes") + " }"
+
+
+def with_sub_entry(name, value):
+    shutil.copy(tp + ".minimal", tp)
+    foam_dictionary(tp, SUB, "-set", minimal).check_returncode()
+    if name is not None:
+        foam_dictionary(tp, f"{SUB}/{name}", "-set", str(value)).check_returncode()
+
+
+if not nonLocalRows or "amplitude" not in nonLocalEntries:
+    failures.append(f"{MODEL}: the second table is not the nonLocal sub-dictionary's (no amplitude row)")
+else:
+    # The defaults: the start-up report of the minimal sub-dictionary, without a fluidity file (the
+    # table's initialFluidity default: local) and with one (read).
+    with_sub_entry(None, None)
+    code, report = run("simpleFoam", case, "log.nonLocalDefaults")
+    m = re.search(r"mixed \(Robin\) patches g = l_b dg/dn, l_b (\S+) m", report)
+    if code != 0 or not m:
+        failures.append("nonLocal: the minimal sub-dictionary did not run or print its report: " + report[-500:])
+    else:
+        got = float(m.group(1)) / 1e-3  # l_b in m over d = 1 mm: baseLength
+        want = float(nonLocalDefaults.get("baseLength", "nan"))
+        if not abs(got - want) <= 1e-9:
+            failures.append(f"nonLocal: default of baseLength: the table says {want:g}, the model uses {got:g}")
+        want = nonLocalDefaults.get("initialFluidity", "")
+        if want != "read if the file exists, else local":
+            failures.append(f"nonLocal: default of initialFluidity: the table says '{want}', the test knows "
+                            "'read if the file exists, else local'")
+        elif "initial fluidity from the local model's viscosity" not in report:
+            failures.append("nonLocal: default of initialFluidity without a fluidity file: not local")
+        else:
+            field = os.path.join(case, "0", "fluidity.nu")
+            with open(field, "w") as f:
+                f.write('FoamFile { version 2.0; format ascii; class volScalarField; object fluidity.nu; }\n'
+                        'dimensions [0 0 -1 0 0 0 0];\ninternalField uniform 1;\n'
+                        'boundaryField { "(bottom|top)" { type zeroGradient; } "(inlet|outlet)" { type cyclic; } '
+                        'frontAndBack { type empty; } }\n')
+            code, withFile = run("simpleFoam", case, "log.nonLocalDefaultsRead")
+            os.remove(field)
+            if code != 0 or "initial fluidity read" not in withFile:
+                failures.append("nonLocal: default of initialFluidity with a fluidity file: not read: "
+                                + withFile[-400:])
+            else:
+                print("ok: nonLocal defaults of the table in the start-up report (baseLength; initialFluidity "
+                      "without and with a fluidity file)")
+
+    with_sub_entry("amplitudee", 1)
+    text = expect_refusal("simpleFoam", case, "nonLocal: an unknown entry (amplitudee)",
+                          ["Unknown entry 'amplitudee' in nonLocal"])
+    if text:
+        listed = re.search(r"the entries of nonLocal are ([^\n]*)", text)
+        accepted = set(listed.group(1).split()) if listed else set()
+        if accepted != set(nonLocalEntries):
+            failures.append(f"nonLocal entries: the model accepts {sorted(accepted - set(nonLocalEntries))} beyond "
+                            f"the table, the table has {sorted(set(nonLocalEntries) - accepted)} beyond the model")
+        else:
+            print(f"ok: the model accepts exactly the nonLocal table's {len(nonLocalEntries)} entries")
+    for row in nonLocalRows:
+        name = row["Property"]
+        for value, side, bound, closed in outside_values(row, nonLocalDefaults, integer=False):
+            with_sub_entry(name, value)
+            text = expect_refusal("simpleFoam", case, f"nonLocal: {name} = {value:g} ({side} bound of {row['Range']})",
+                                  [f"Entry '{name}'"])
+            if text:
+                got = printed_bound(text, side)
+                if got != (bound, closed):
+                    failures.append(f"nonLocal: {name} = {value:g}: the message's {side} bound is {got}, the "
+                                    f"table's {(bound, closed)}")
+        words = [w.strip() for w in row["Range"].split(",")]
+        if not INTERVAL.match(row["Range"]) and len(words) > 1:
+            with_sub_entry(name, "bogus")
+            expect_refusal("simpleFoam", case, f"nonLocal: {name} bogus (allowed: {row['Range']})",
+                           [f"Entry '{name}' = bogus"] + words)
+        if row["Required"] == "yes":
+            with_sub_entry(None, None)
+            foam_dictionary(tp, f"{SUB}/{name}", "-remove")
+            expect_refusal("simpleFoam", case, f"nonLocal: {name} missing", [f"Missing entry '{name}'"])
+shutil.copy(tp + ".minimal", tp)
 
 # ------------------------------------------------- fvOptions, function objects
 channel = copy("tests/openfoam/cases/plugChannel", "channel")
