@@ -21,7 +21,7 @@ non-local-chute on 4001 nodes, amplitude 0 for the local law: the check of the m
 solution). Each run's result goes atomically into runs/<state>-<model>.json and is skipped
 when there (resume); progress with an ETA on stderr. Then results.md and us.png.
 
-  openFoamChain.py                  every state and model (about 10 min)
+  openFoamChain.py                  every state and model, the worst run on 64-256 cells (about 20 min)
   openFoamChain.py --report         only results.md and us.png, from runs/
   openFoamChain.py --quick --work W --runs R --tolerance X
                                     the reduced check (ctest): h = 10 d at 25 deg, local and
@@ -243,8 +243,8 @@ def compute(runsDir, work, only, modelList, log):
     return A
 
 
-def refine(runsDir, work, log, levels=(2 * N_CELLS, 4 * N_CELLS)):
-    """The run with the largest |mesh error| again on 2 and 4 times the cells (runs/<state>-<model>-<cells>.json):
+def refine(runsDir, work, log, levels=(2 * N_CELLS, 4 * N_CELLS, 8 * N_CELLS)):
+    """The run with the largest |mesh error| again on 2, 4 and 8 times the cells (runs/<state>-<model>-<cells>.json):
     does the mesh error fall as a discretisation error would?"""
     for cells in levels:
         refine_one(runsDir, work, log, cells)
@@ -376,13 +376,19 @@ def report(runsDir, outDir):
         y0 = fine[0]
         series = [R[(y0["state"], y0["model"])]] + sorted((y for y in fine if (y["state"], y["model"]) ==
                                                            (y0["state"], y0["model"])), key=lambda y: y["cells"])
-        w(f"**Mesh refinement** of the largest mesh error ({y0['state']}, {names[y0['model']]}), OpenFOAM u_s against "
-          "the 1-D layer's (observed order between successive meshes; change of u_s over the last interval; CPU):\n")
-        w("| cells across the layer | u_s [m/s] | mesh error | observed order | change of u_s (interval [s]) | CPU [s] |")
+        s0 = next(s for s in ss if s["name"] == y0["state"])
+        fine1d = analysis.layer(dict(analysis.constants(), _rho=s0["rho"]), s0["ratio"], s0["height"], s0["angle"],
+                                y0["amplitude"] or 0.0, points=16 * POINTS - 15)["surface"]
+        w(f"**Mesh refinement** of the largest mesh error ({y0['state']}, {names[y0['model']]}): OpenFOAM u_s against "
+          f"the 1-D layer's (the 1-D u_s itself changes by {100 * (fine1d / y0['reference']['surface'] - 1):+.3f} % "
+          f"from {POINTS} to {16 * POINTS - 15} nodes), the difference from the next coarser mesh, the change of "
+          "u_s over the last interval, CPU:\n")
+        w("| cells across the layer | u_s [m/s] | mesh error | difference from the coarser mesh | "
+          "change of u_s (interval [s]) | CPU [s] |")
         w("|---|---|---|---|---|---|")
         for i, y in enumerate(series):
-            order = "" if i == 0 else f"{math.log(abs(series[i - 1]['meshError'] / y['meshError'])) / math.log(y['cells'] / series[i - 1]['cells']):.2f}"
-            w(f"| {y['cells']} | {y['surface']:.5f} | {100 * y['meshError']:+.2f} % | {order} | "
+            step = "" if i == 0 else f"{100 * (y['meshError'] - series[i - 1]['meshError']):+.2f} points"
+            w(f"| {y['cells']} | {y['surface']:.5f} | {100 * y['meshError']:+.2f} % | {step} | "
               f"{100 * y['change']:+.4f} % ({y['tPrev']:g}–{y['t']:g}) | {y['cpu']:.1f} |")
         if len(series) >= 3:
             e = [y["meshError"] for y in series[-3:]]
@@ -390,13 +396,14 @@ def report(runsDir, outDir):
             if ratio > 1:
                 p = math.log(ratio) / math.log(2)
                 limit = e[2] - (e[1] - e[2]) / (ratio - 1)
-                s0 = next(s for s in ss if s["name"] == y0["state"])
                 hOver = s0["height"] / analysis.stopping(analysis.constants(), y0["amplitude"], s0["ratio"],
                                                          angles=[s0["angle"]])[0][0]
-                w(f"\nFrom the three finest meshes (the observed order of the differences, not of the errors, which "
-                  f"would assume that they vanish): order {p:.2f}, and Richardson's extrapolation puts the mesh-"
-                  f"converged u_s {100 * limit:+.1f} % from the 1-D layer's: the mesh solution converges slowly, and "
-                  f"perhaps not quite to the 1-D reference, in this layer near its h_stop (h/h_stop = {hOver:.2f} in the 1-D model).")
+                verdict = ("so the mesh solution converges to the 1-D reference" if abs(limit) < 0.005 else
+                           "so the mesh solution converges, but not to the 1-D reference: the limit of the discrete "
+                           "equations differs from the 1-D model's in this layer near its h_stop "
+                           f"(h/h_stop = {hOver:.2f} in the 1-D model); not resolved here")
+                w(f"\nFrom the three finest meshes: the differences fall at order {p:.2f}, and Richardson's "
+                  f"extrapolation puts the mesh-converged u_s {100 * limit:+.1f} % from the 1-D layer's, {verdict}.")
             else:
                 w("\nThe differences between the meshes do not fall: no order, no extrapolation.")
         w("")
