@@ -199,6 +199,8 @@ def openfoam(work, s, model, amplitude, consts, start, endTime, env, log=print, 
     gMin = None
     if amplitude is not None:
         gMin = min(foamCase.read_internal_field(os.path.join(latest, "fluidity.nu1"), len(z)))
+    for _, d in foamCase.time_directories(case)[1:-1]:  # keep the case small: mesh, 0 and the last time
+        shutil.rmtree(d)
     return dict(state=s["name"], model=model, amplitude=amplitude, ratio=s["ratio"], height=H, angle=s["angle"],
                 rho=s["rho"], z=[zc for zc, _ in grains], u=[u for _, u in grains], surface=us,
                 change=change, tPrev=tPrev, t=t, history=history, cpu=cpu, cpuMesh=cpuMesh, cells=cells,
