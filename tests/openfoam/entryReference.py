@@ -219,7 +219,7 @@ nonLocalDefaults = {r["Property"]: r["Default value"] for r in nonLocalRows}
 SUB = f"{COEFFS}/nonLocal"
 fvSolution = os.path.join(case, "system", "fvSolution")
 text = open(fvSolution).read()
-open(fvSolution, "w").write(text.replace("solvers\n{", 'solvers\n{\n    "fluidity.*" { solver PCG; preconditioner DIC; '
+open(fvSolution, "w").write(text.replace("solvers\n{", 'solvers\n{\n    "fluidity.*" { solver PBiCGStab; preconditioner DILU; '
                                          'tolerance 1e-12; relTol 0; }', 1))
 minimal = "{ " + " ".join(f"{r['Property']} {dict(amplitude=1, timeScale=5e-3).get(r['Property'], 1)};"
                           for r in nonLocalRows if r["Required"] == "yes") + " }"
