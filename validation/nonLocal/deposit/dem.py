@@ -50,6 +50,42 @@ def read_data(path):
     return box, atoms
 
 
+def read_velocities(path):
+    """{atom id: (vx, vy, vz)} of the Velocities section of a data file written by the engine."""
+    velocities, section = {}, False
+    for line in open(path):
+        if line.startswith("Velocities"):
+            section = True
+            continue
+        words = line.split()
+        if section and len(words) >= 4:
+            velocities[int(words[0])] = tuple(float(w) for w in words[1:4])
+    return velocities
+
+
+def motion_of(box, atoms, velocities, deposit):
+    """Where the remaining kinetic energy is: the mobile spheres faster than 0.01 sqrt(g d), those of
+    them inside the deposit (an x-bin with h > 0.5 d, below its surface), and the fastest there."""
+    lx, width = box["x"], deposit["bin_width"]
+    mobile = [a for a in atoms if a[1] == 1]
+    speed = {a[0]: sum(v * v for v in velocities.get(a[0], (0, 0, 0))) ** 0.5 for a in mobile}
+    # the deposit's covered x-bins, in the same unwrapped order as deposit_profile
+    nbins = int(round(lx / width))
+    counts = [0] * nbins
+    for a in mobile:
+        counts[int((a[4] % lx) / width) % nbins] += 1
+    covered = {k for k in range(nbins) if counts[k] * SPHERE / (width * box["y"] * deposit["phi_interior"]) > 0.5}
+    inside = [a for a in mobile if int((a[4] % lx) / width) % nbins in covered]
+    fast = [a for a in mobile if speed[a[0]] > 0.01]
+    fast_inside = [a for a in inside if speed[a[0]] > 0.01]
+    energy = sum(0.5 * speed[a[0]] ** 2 for a in mobile)
+    energy_inside = sum(0.5 * speed[a[0]] ** 2 for a in inside)
+    return {"spheres_faster_than_0.01": len(fast), "of_them_in_the_deposit": len(fast_inside),
+            "max_speed_in_the_deposit": max((speed[a[0]] for a in inside), default=0.0),
+            "median_speed_in_the_deposit": sorted(speed[a[0]] for a in inside)[len(inside) // 2] if inside else 0.0,
+            "kinetic_energy_share_outside_the_deposit": 1 - energy_inside / energy if energy > 0 else 0.0}
+
+
 def write_block(path, tile_box, tile_atoms, box_length, block_start, block_length):
     """The base of the tile repeated over box_length and its mobile spheres over
     [block_start, block_start + block_length), at rest, as a data file for --read-data."""
@@ -177,6 +213,7 @@ def main():
             summary = json.load(open(name + ".json.part"))
             box, atoms = read_data(name + "-final.data")
             summary["deposit"] = deposit_profile(box, atoms)
+            summary["motion"] = motion_of(box, atoms, read_velocities(name + "-final.data"), summary["deposit"])
             summary["cpu_s"] = cpu
             summary["protocol"] = {"block_height": args.block_height, "block_length": args.block_length,
                                    "box_length": args.box_length, "width": args.width, "max_time": args.max_time,
@@ -184,6 +221,10 @@ def main():
             write_json(name + ".json", summary)
             os.remove(name + ".json.part")
         summary = json.load(open(name + ".json"))
+        if "motion" not in summary and os.path.exists(name + "-final.data"):
+            box, atoms = read_data(name + "-final.data")
+            summary["motion"] = motion_of(box, atoms, read_velocities(name + "-final.data"), summary["deposit"])
+            write_json(name + ".json", summary)
         d = summary["deposit"]
         print(f"theta = {angle:g}: at rest {summary['results']['at_rest']} (from {summary['results'].get('at_rest_from')}),"
               f" deposit {d['extent']:.0f} d long, thickness {d['thickness_middle_third']:.2f} d (middle third), "

@@ -78,15 +78,19 @@ def main():
              "mu_s) (`layerFlowProfile stopping`).", ""]
 
     lines += ["## DEM", "",
-              "| theta | spheres (mobile) | block [d] | at rest from [sqrt(d/g)] | extent [d] | thickness, middle third [d] "
+              "| theta | spheres (mobile) | block [d] | at rest from [sqrt(d/g)] | spheres faster than 0.01 sqrt(g d): "
+              "all, in the deposit | fastest in the deposit [sqrt(g d)] | extent [d] | thickness, middle third [d] "
               "| largest 10 d mean [d] | phi | lowered-layer h_stop bracket [d] | CPU [s] |",
-              "|---|---|---|---|---|---|---|---|---|---|"]
+              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for angle, s in sorted(dem.items()):
         dep, r, prot = s["deposit"], s["results"], s["protocol"]
         bracket = dem_bracket(angle)
         rest = f"{r['at_rest_from']:.0f}" if r.get("at_rest") else f"not by {r['ended_at']:.0f}"
+        motion = s.get("motion", {})
+        moving = (f"{motion['spheres_faster_than_0.01']}, {motion['of_them_in_the_deposit']} | "
+                  f"{motion['max_speed_in_the_deposit']:.3g}") if motion else "- | -"
         lines.append(f"| {angle:g} | {dep['mobile']} | {prot['block_length']:g} x {prot['block_height']:g} (nominal) | "
-                     f"{rest} | {dep['extent']:.0f} | {dep['thickness_middle_third']:.2f} | "
+                     f"{rest} | {moving} | {dep['extent']:.0f} | {dep['thickness_middle_third']:.2f} | "
                      f"{dep['thickness_running_10d']:.2f} | {dep['phi_interior']:.3f} | "
                      f"{'%.2f-%.2f' % bracket if bracket else '-'} | {s['cpu_s']:.0f} |")
     lines += ["", "## Continuum against the DEM", "",
