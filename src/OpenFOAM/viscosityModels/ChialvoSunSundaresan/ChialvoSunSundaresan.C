@@ -288,8 +288,14 @@ void Foam::viscosityModels::ChialvoSunSundaresan::startFluidity
         {
             continue;
         }
+        // The solver's own pressure decides, not the law's floor pMin: with
+        // pMin > 0 every cell would start at the first correct(), before
+        // interFoam's pressure is hydrostatic, at g = pMin/(rho nuMax) (the
+        // column collapse with pMin 1: g 7e-5 1/s for 0.05 where the column
+        // stands on its base, a rigid block at nuMax that blew up within
+        // 2 ms with the predictor on).
         const scalar pLaw = max(p[celli], regularisation_.pressureMin);
-        if (granular::meanPressure(max(pLaw, 0.0), continuumPressure_) > 0)
+        if (granular::meanPressure(max(p[celli], 0.0), continuumPressure_) > 0)
         {
             g[celli] = granular::viscosityFluidity
             (
