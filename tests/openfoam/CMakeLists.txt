@@ -64,6 +64,15 @@ foreach(hardCase shearCellInterFoam chuteFromRestSoft pileAtRest columnCollapse 
     add_case_test(hard.${hardCase} hardCase.sh ${hardCase})
 endforeach()
 
+# The hard cases with the model's nonLocal option (hardCase.sh <case> nonLocal):
+# the layer from rest above h_stop reaches the 1-D non-local reference, below it
+# stays at rest (both 1-D, predictor on); the pile at rest and the column
+# collapse until it stops (predictor off: the option blows up with it on beyond
+# 1-D, and the model warns); the fluidity finite and >= 0 in each.
+foreach(hardCase chuteFromRest chuteFromRestStopping pileAtRest columnCollapse)
+    add_case_test(hard.${hardCase}.nonLocal hardCase.sh ${hardCase} nonLocal)
+endforeach()
+
 # The model's nonLocal option on an inclined layer (nonLocalChute.sh): a layer
 # above h_stop against the 1-D reference of the same equations (with a rough or
 # a Robin base), one below it stops, amplitude 0 and the option absent give the

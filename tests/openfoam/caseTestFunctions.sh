@@ -106,3 +106,54 @@ expectFailure()
     echo "ok: $what"
     cp "$dictionary.good" "$dictionary"
 }
+
+# nonLocalOption "<patch> <type>" ...: the case in the current folder (interFoam,
+# phase grains) with the model's nonLocal option (A = 1.23, the DEM's h_stop
+# calibration of validation/nonLocal; t0 = 5 ms; initialFluidity local), the
+# fluidity's boundary conditions (0.orig/fluidity.nu1: fixedValue 0 for a rough
+# wall, zeroGradient for a free surface or the atmosphere, the mesh's own types
+# for empty, symmetryPlane and cyclic patches) and a PCG solver for it.
+nonLocalOption()
+{
+    {
+        echo 'FoamFile { version 2.0; format ascii; class volScalarField; object fluidity.nu1; }'
+        echo 'dimensions [0 0 -1 0 0 0 0];'
+        echo 'internalField uniform 0;'
+        echo 'boundaryField {'
+        for bc in "$@"; do
+            case ${bc#* } in
+                fixedValue) echo "    ${bc% *} { type fixedValue; value uniform 0; }" ;;
+                *)          echo "    ${bc% *} { type ${bc#* }; }" ;;
+            esac
+        done
+        echo '}'
+    } > 0.orig/fluidity.nu1
+    foamDictionary -entry grains/ChialvoSunSundaresanCoeffs/nonLocal -set \
+        "{ amplitude ${NONLOCAL_AMPLITUDE:-1.23}; timeScale 5e-3; initialFluidity local; }" \
+        constant/transportProperties > /dev/null
+    /usr/bin/python3 - <<'PY'
+import re
+text = open("system/fvSolution").read()
+if "fluidity" not in text:
+    text, n = re.subn(r"^solvers\s*\{", lambda m: m.group(0) + '\n    "fluidity.*" { solver PCG; preconditioner DIC; '
+                      'tolerance 1e-12; relTol 0; }', text, count=1, flags=re.M)
+    assert n == 1, "system/fvSolution: no solvers dictionary"
+open("system/fvSolution", "w").write(text)
+PY
+}
+
+# The fluidity's least and largest values over the cells at the latest time
+# (nonLocal option): fails if any is below 0 or not finite.
+checkFluidityBounded()
+{
+    /usr/bin/python3 - <<'PY' || fail "fluidity not bounded"
+import math, os, sys
+sys.path.insert(0, os.path.join(os.environ["GRANULAR_PROJECT_DIR"], "tutorials", "tools"))
+import foamCase
+t, d = foamCase.latest_time(".")
+g = foamCase.read_internal_field(os.path.join(d, "fluidity.nu1"))
+ok = all(math.isfinite(x) for x in g) and min(g) >= 0
+print(f"fluidity at t = {t:g}: min {min(g):.4g}, max {max(g):.4g} 1/s: {'PASS' if ok else 'FAIL'} (finite, >= 0)")
+sys.exit(0 if ok else 1)
+PY
+}

@@ -1,6 +1,10 @@
 #!/bin/bash
 # The hard cases of the stability suite (issue 11), each in a copy and judged
-# by a check that can fail. Usage: hardCase.sh <work folder> <case>
+# by a check that can fail. Usage: hardCase.sh <work folder> <case> [nonLocal]
+# (nonLocal: with the model's nonLocal option, A = 1.23, t0 = 5 ms,
+# initialFluidity local, rough walls fixedValue 0 for the fluidity, free
+# surfaces zeroGradient; the fluidity must also stay finite and >= 0; for
+# pileAtRest, columnCollapse, chuteFromRest and chuteFromRestStopping)
 #   shearCellInterFoam  the shear cell from rest in interFoam, momentum
 #                       predictor on (tutorials/shearCell/interFoam): within 2 %
 #                       of U_top of the law's profile, steady
@@ -10,9 +14,11 @@
 #                       Bagnold profile's surface velocity
 #   pileAtRest          the pile under air for 1 s with the predictor on:
 #                       |U| < 1e-3 m/s in the grains, fields finite, nu
-#                       bounded, volume kept
-#   columnCollapse      a column of aspect ratio 2 released until it stops:
-#                       runout and height within the published scaling band
+#                       bounded, volume kept, no set-up warning (nonLocal:
+#                       with the predictor off and fluxVelocity off)
+#   columnCollapse      a column of aspect ratio 2 released until it stops
+#                       (predictor off; nonLocal: until 0.9 s): runout and
+#                       height within the published scaling band
 #   columnCollapsePredictorOn  the same with the predictor on and the pressure
 #                       correctors set by diffusionCorrectors (coefficient 0.35)
 #   columnCollapseLargeCap  the column at nuMax = 1e2 with the predictor on
@@ -21,6 +27,14 @@
 #                       relTol 0, 0.9 s): the published band, stopped, and the
 #                       runout within 2 % of the same column (nuMax = 1e2)
 #                       with the predictor off as shipped
+#   chuteFromRest       (nonLocal only) the layer of tests/openfoam/cases/nonLocalChute
+#                       (h = 10 d > h_stop = 5.41 d at its A = 1, 25 degrees,
+#                       predictor on with fluxVelocity) released from rest
+#                       (initialFluidity local: g = p/(rho nuMax) at the start):
+#                       its steady surface velocity within 3 % of the 1-D
+#                       reference layerFlowProfile non-local-chute at 2 s
+#   chuteFromRestStopping  (nonLocal only) the same layer at h = 4 d < h_stop
+#                       from rest: max |U| over the grains < 1e-3 m/s at 2 s
 #   siloPredictorOn     the silo tutorial (nuMax = 10) with the predictor on
 #                       and the pressure correctors set by diffusionCorrectors
 #                       (defaults): rate steady within 5 % over 0.2-0.4 s and
@@ -30,6 +44,12 @@
 . "$(dirname "$0")/caseTestFunctions.sh"
 work=$1
 name=$2
+option=${3:-}
+case "$option" in
+    ''|nonLocal) ;;
+    *) fail "unknown option '$option' (nonLocal)" ;;
+esac
+nonLocal() { [ "$option" = nonLocal ]; }
 project=$GRANULAR_PROJECT_DIR
 steps() { echo "$name: $(grep -c '^Time = ' "$1") time steps"; }
 
@@ -51,17 +71,33 @@ chuteFromRestSoft)
 pileAtRest)
     copyCase "$project/tests/openfoam/cases/pileAtRest" "$work"
     cd "$work"
+    nonLocal && nonLocalOption "walls fixedValue" "frontAndBack empty"
     foamDictionary -entry endTime -set 1 system/controlDict > /dev/null
     foamDictionary -entry writeInterval -set 0.5 system/controlDict > /dev/null
     foamDictionary -entry PIMPLE/momentumPredictor -set yes system/fvSolution > /dev/null
+    if nonLocal; then
+        # The predictor on with the option blows up here (7 m/s within 1 s; the
+        # model warns): the option's set-up is the predictor off, fluxVelocity off.
+        foamDictionary -entry PIMPLE/momentumPredictor -set no system/fvSolution > /dev/null
+        foamDictionary -entry fluxVelocity/active -set no system/fvOptions > /dev/null
+    fi
     ./Allrun
     steps log.interFoam
+    noSetUpWarnings log.interFoam
     postProcess -func writeCellVolumes -latestTime > log.cellVolumes 2>&1
     "$project/tests/openfoam/checkFields" --nu-max 10 --max-speed 1e-3 --speed-in-grains
     ;;
 columnCollapse)
     copyCase "$project/tests/openfoam/cases/columnCollapse" "$work"
     cd "$work"
+    if nonLocal; then
+        # Rough floor and far wall, free atmosphere; the non-local deposit comes to
+        # rest later than the local one (below 1e-3 of the peak kinetic energy from
+        # 0.58 s on, local 0.49 s): 0.9 s, as the predictor-on collapses.
+        nonLocalOption "floor fixedValue" "symmetry symmetryPlane" "farWall fixedValue" \
+            "atmosphere zeroGradient" "frontAndBack empty"
+        foamDictionary -entry endTime -set 0.9 system/controlDict > /dev/null
+    fi
     ./Allrun
     steps log.interFoam
     ;;
@@ -109,6 +145,23 @@ print(f"columnCollapseLargeCap: runout {on:.4g} (predictor on) against {off:.4g}
 sys.exit(0 if abs(change) <= 0.02 else 1)
 PY
     ;;
+chuteFromRest|chuteFromRestStopping)
+    nonLocal || fail "$name: with the nonLocal option only (hardCase.sh <work> $name nonLocal)"
+    copyCase "$project/tests/openfoam/cases/nonLocalChute" "$work"
+    cd "$work"
+    expect=flowing
+    if [ $name = chuteFromRestStopping ]; then
+        expect=stopped
+        for entry in "height 0.004" "airHeight 0.001" "nCells 16" "nAirCells 4"; do
+            foamDictionary -entry ${entry% *} -set ${entry#* } constant/caseParameters > /dev/null
+        done
+    fi
+    ./Allrun.pre > log.Allrun.pre 2>&1 || { cat log.Allrun.pre; fail "Allrun.pre"; }
+    cp 0.orig/U 0/U  # from rest, not from initialProfile's local steady profile
+    interFoam > log.interFoam 2>&1 || { tail -30 log.interFoam; fail "interFoam stopped"; }
+    steps log.interFoam
+    ./checkProfile --expect $expect --tolerance 0.03
+    ;;
 siloPredictorOn)
     # With 3 correctors the predictor blows up here (diffusion numbers up to
     # ~1600 in the static grains); diffusionCorrectors sets 3 to 67.
@@ -146,3 +199,7 @@ PY
     fail "unknown hard case '$name'"
     ;;
 esac
+if nonLocal; then
+    cd "$work"
+    checkFluidityBounded
+fi

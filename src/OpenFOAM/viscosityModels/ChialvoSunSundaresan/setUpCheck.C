@@ -271,6 +271,35 @@ Foam::viscosityModels::setUpCheck::setUpCheck
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::label Foam::viscosityModels::setUpCheck::resolvedDirections() const
+{
+    // A direction is resolved if the cell centres differ along it by more
+    // than a thousandth of the mesh's extent (a periodic column of one cell
+    // across is resolved in one direction only).
+    const fvMesh& mesh = U_.mesh();
+    const vectorField& C = mesh.C();
+    vector lo(vector::uniform(GREAT)), hi(vector::uniform(-GREAT));
+    forAll(C, celli)
+    {
+        lo = min(lo, C[celli]);
+        hi = max(hi, C[celli]);
+    }
+    reduce(lo, minOp<vector>());
+    reduce(hi, maxOp<vector>());
+    const vector span(hi - lo);
+    const scalar tol = 1e-3*cmptMax(span);
+    label n = 0;
+    for (direction i = 0; i < vector::nComponents; ++i)
+    {
+        if (span[i] > tol)
+        {
+            ++n;
+        }
+    }
+    return n;
+}
+
+
 void Foam::viscosityModels::setUpCheck::reset()
 {
     checked_ = false;
@@ -423,6 +452,32 @@ void Foam::viscosityModels::setUpCheck::check
                 )
             );
         }
+    }
+
+    // The nonLocal option with the predictor on beyond one dimension
+    // (validation/nonLocal/predictorOn): a flat layer at rest
+    // (tests/openfoam/cases/pileAtRest, fluxVelocity) reached 7 m/s within
+    // 1 s (the local model 6.4e-6 m/s; with g frozen, t0 = 1e3 s, it blew
+    // up as well; the predictor off: at rest); the column collapse with the
+    // deposit set-up (fluxVelocity, capForm harmonic, pressureRelaxation 1,
+    // pMin 1) reached 40 m/s within 2 ms; a 2-D periodic layer from its
+    // steady state blew up after ~40 steps of 1e-4 s. The 1-D layer with
+    // the predictor on passes (nonLocalChute; hard.chuteFromRest.nonLocal).
+    if (pimplePredictor && model.cooperativityLength && resolvedDirections() > 1)
+    {
+        warnings.append
+        (
+            Pair<string>
+            (
+                "nonLocalPredictor",
+                "the nonLocal option with momentumPredictor on in a scene"
+                " resolved in more than one direction: measured to blow up"
+                " (a flat layer at rest with fluxVelocity: 7 m/s within 1 s;"
+                " the column collapse: 40 m/s within 2 ms; a 2-D periodic"
+                " layer); set momentumPredictor off (a 1-D layer is fine"
+                " with it on)"
+            )
+        );
     }
 
     // Stability matrix, the silo with the predictor on, diffusionCorrectors

@@ -152,6 +152,10 @@ private:
         //  given; below 0 if there are none
         scalar materialExtent(const vector& e, const volScalarField* p) const;
 
+        //- The number of directions in which the cells' centres differ
+        //  (1: a column or a 1-D layer)
+        label resolvedDirections() const;
+
         //- Print the scene's length over the cooperativity length
         void reportNonLocal(const law& model, const volScalarField& p) const;
 
