@@ -107,6 +107,11 @@ columnCollapsePredictorOn)
     copyCase "$project/tests/openfoam/cases/columnCollapse" "$work"
     cd "$work"
     predictorOnWithCorrectors "coefficient 0.35;"
+    if nonLocal; then
+        nonLocalOption "floor fixedValue" "symmetry symmetryPlane" "farWall fixedValue" \
+            "atmosphere zeroGradient" "frontAndBack empty"
+        foamDictionary -entry endTime -set 0.9 system/controlDict > /dev/null
+    fi
     ./Allrun
     steps log.interFoam
     ;;

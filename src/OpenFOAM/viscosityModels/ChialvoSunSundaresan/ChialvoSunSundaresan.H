@@ -242,7 +242,12 @@ Usage
     Tested (tests/openfoam/nonLocalChute.sh, interFoam, h = 10 d at 25
     degrees, A = 1): u_s within 1.1 % of the 1-D reference on 32 cells
     (0.5 % on 64), with a Robin base as well; h = 4 d < h_stop stops; A = 0
-    within 0.3 % of the option absent; 2 ranks = serial. Cost: correct()
+    within 0.3 % of the option absent; 2 ranks = serial. The stability
+    suite's hard cases with it (tests/openfoam/hardCase.sh <case> nonLocal,
+    A = 1.23): the same layer from rest within 1.1 % of the reference
+    (predictor on), below h_stop at rest; the pile at rest (predictor off)
+    and the column collapse (predictor off: at rest from 0.58 s, local
+    0.49 s; runout 3.10, height 0.785), fluidity >= 0. Cost: correct()
     1.4 times the local one's (validation/nonLocal/openFoamCost).
 
     Solver set-ups known to fail, each warned at run time (setUpCheck.C
@@ -263,16 +268,28 @@ Usage
     - diffusionCorrectors with shearRateFraction > 0 and the paper's law, or
       with shearRateFraction >= 1e-2: too few correctors (silo rate spread
       7-12 %).
-    Not detected, so not warned: the nonLocal option on a 2-D layer with
-    the predictor on and fluxVelocity blew up (a 200 mm periodic strip
-    started from its steady state, dt 1e-4 s, after ~40 steps; stable at
-    5e-5 s, with g frozen, on 100 mm, released from the local profile, in
-    1-D, and with the predictor off: validation/nonLocal/openFoamCost, so
-    run 2-D layers with the option with the predictor off); with the
-    predictor on, a silo or a collapse
-    needs diffusionCorrectors (or, at large caps, the deposit set-up above)
-    rather than fluxVelocity alone; with the predictor off, a layer flow
-    driven through its viscosity reaches its steady state very slowly.
+    - the nonLocal option with momentumPredictor on in a scene resolved in
+      more than one direction, without diffusionCorrectors: a flat layer at
+      rest (tests/openfoam/cases/pileAtRest, fluxVelocity) reached 7 m/s
+      within 1 s, also with g frozen; the column collapse with the deposit
+      set-up, 40 m/s within 2 ms. Below t0 the option's nu = p/(rho g) does
+      not fall with the shear rate as the local law's does, so where it is
+      capped (near a free surface, where the local law yields) the cap's
+      diffusion number nuMax dt/dx^2 stays: the pile is stable at nuMax 1
+      and unstable at 10 and 100. With diffusionCorrectors it stays bounded
+      (the pile at rest for 1 s, Co ~ 1e-9; the collapse at rest from
+      0.44 s, but its deposit lifts off the rough floor, a row of cells at
+      alpha 0.1-0.5 under it: validation/nonLocal/columnCollapse), as with
+      the predictor off (validation/nonLocal/predictorOn). A 1-D layer
+      needs neither.
+    Not detected, so not warned: with the predictor on, a silo or a
+    collapse needs diffusionCorrectors (or, at large caps, the deposit
+    set-up above) rather than fluxVelocity alone; a 2-D periodic layer of
+    64 cells across with fluxVelocity at dt 1e-4 s blows up with the local
+    model too when released from the non-local profile (from its own
+    steady state it runs; validation/nonLocal/predictorOn); with the
+    predictor off, a layer flow driven through its viscosity reaches its
+    steady state very slowly.
 
 SourceFiles
     ChialvoSunSundaresan.C

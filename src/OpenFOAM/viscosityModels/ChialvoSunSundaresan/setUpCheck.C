@@ -454,16 +454,24 @@ void Foam::viscosityModels::setUpCheck::check
         }
     }
 
-    // The nonLocal option with the predictor on beyond one dimension
-    // (validation/nonLocal/predictorOn): a flat layer at rest
-    // (tests/openfoam/cases/pileAtRest, fluxVelocity) reached 7 m/s within
-    // 1 s (the local model 6.4e-6 m/s; with g frozen, t0 = 1e3 s, it blew
-    // up as well; the predictor off: at rest); the column collapse with the
-    // deposit set-up (fluxVelocity, capForm harmonic, pressureRelaxation 1,
-    // pMin 1) reached 40 m/s within 2 ms; a 2-D periodic layer from its
-    // steady state blew up after ~40 steps of 1e-4 s. The 1-D layer with
-    // the predictor on passes (nonLocalChute; hard.chuteFromRest.nonLocal).
-    if (pimplePredictor && model.cooperativityLength && resolvedDirections() > 1)
+    // The nonLocal option with the predictor on beyond one dimension and
+    // without diffusionCorrectors (validation/nonLocal/predictorOn): a flat
+    // layer at rest (tests/openfoam/cases/pileAtRest, fluxVelocity) reached
+    // 7 m/s within 1 s (the local model 3.8e-5 m/s; with g frozen, t0 = 1e3
+    // s, it blew up as well; stable at nuMax 1, with diffusionCorrectors, or
+    // with the predictor off); the column collapse with the deposit set-up
+    // (fluxVelocity, capForm harmonic, pressureRelaxation 1, pMin 1)
+    // reached 40 m/s within 2 ms; a 2-D periodic layer from its steady
+    // state blew up after ~40 steps of 1e-4 s. Below t0 the option's nu =
+    // p/(rho g) does not fall with the shear rate as the local law's does,
+    // so the cap's diffusion numbers nuMax dt/dx^2 stay where the local law
+    // would have yielded. The 1-D layer with the predictor on passes
+    // (nonLocalChute; hard.chuteFromRest.nonLocal).
+    if
+    (
+        pimplePredictor && model.cooperativityLength
+     && !now.diffusionCorrectors && resolvedDirections() > 1
+    )
     {
         warnings.append
         (
@@ -474,8 +482,8 @@ void Foam::viscosityModels::setUpCheck::check
                 " resolved in more than one direction: measured to blow up"
                 " (a flat layer at rest with fluxVelocity: 7 m/s within 1 s;"
                 " the column collapse: 40 m/s within 2 ms; a 2-D periodic"
-                " layer); set momentumPredictor off (a 1-D layer is fine"
-                " with it on)"
+                " layer); add the diffusionCorrectors function object or set"
+                " momentumPredictor off (a 1-D layer is fine with it on)"
             )
         );
     }
