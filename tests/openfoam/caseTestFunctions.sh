@@ -157,3 +157,26 @@ print(f"fluidity at t = {t:g}: min {min(g):.4g}, max {max(g):.4g} 1/s: {'PASS' i
 sys.exit(0 if ok else 1)
 PY
 }
+
+# The deposit lies on the floor (column collapse, in the case folder): every cell
+# of the floor row behind the front (the last floor cell at alpha > 0.5) at
+# alpha >= 0.5, no air under the grains (the local model's deposit: min 0.67).
+checkDepositOnFloor()
+{
+    /usr/bin/python3 - <<'PY' || fail "air under the deposit"
+import os, sys
+sys.path.insert(0, os.path.join(os.environ["GRANULAR_PROJECT_DIR"], "tutorials", "tools"))
+import foamCase
+t, d = foamCase.latest_time(".")
+alpha = foamCase.read_internal_field(os.path.join(d, "alpha.grains"))
+C = foamCase.read_internal_field(os.path.join(d, "C"), len(alpha))
+yFloor = min(c[1] for c in C)
+row = sorted((c[0], a) for c, a in zip(C, alpha) if abs(c[1] - yFloor) < 1e-9)
+front = max(i for i, (x, a) in enumerate(row) if a > 0.5)
+low = [a for x, a in row[:front] if a < 0.5]
+ok = not low
+print(f"deposit on the floor at t = {t:g}: {len(low)} of the {front} floor cells behind the front below alpha 0.5"
+      f" (least {min(a for x, a in row[:front + 1]):.3g}): {'PASS' if ok else 'FAIL'} (none)")
+sys.exit(0 if ok else 1)
+PY
+}

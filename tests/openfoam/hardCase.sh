@@ -3,8 +3,10 @@
 # by a check that can fail. Usage: hardCase.sh <work folder> <case> [nonLocal]
 # (nonLocal: with the model's nonLocal option, A = 1.23, t0 = 5 ms,
 # initialFluidity local, rough walls fixedValue 0 for the fluidity, free
-# surfaces zeroGradient; the fluidity must also stay finite and >= 0; for
-# pileAtRest, columnCollapse, chuteFromRest and chuteFromRestStopping)
+# surfaces zeroGradient; the fluidity must also stay finite and >= 0, and a
+# collapse's deposit lie on the floor (no floor cell behind the front below
+# alpha 0.5); for pileAtRest, columnCollapse, columnCollapsePredictorOn,
+# chuteFromRest and chuteFromRestStopping)
 #   shearCellInterFoam  the shear cell from rest in interFoam, momentum
 #                       predictor on (tutorials/shearCell/interFoam): within 2 %
 #                       of U_top of the law's profile, steady
@@ -207,4 +209,5 @@ esac
 if nonLocal; then
     cd "$work"
     checkFluidityBounded
+    case "$name" in columnCollapse*) checkDepositOnFloor ;; esac
 fi

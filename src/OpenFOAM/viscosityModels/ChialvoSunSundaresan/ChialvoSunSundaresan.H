@@ -245,9 +245,12 @@ Usage
     within 0.3 % of the option absent; 2 ranks = serial. The stability
     suite's hard cases with it (tests/openfoam/hardCase.sh <case> nonLocal,
     A = 1.23): the same layer from rest within 1.1 % of the reference
-    (predictor on), below h_stop at rest; the pile at rest (predictor off)
-    and the column collapse (predictor off: at rest from 0.58 s, local
-    0.49 s; runout 3.10, height 0.785), fluidity >= 0. Cost: correct()
+    (predictor on), below h_stop at rest; the pile at rest (predictor off),
+    fluidity >= 0. The column collapse (predictor off) comes to rest (from
+    0.58 s, local 0.49 s; runout 3.10, height 0.785, in the published band)
+    but its deposit holds air: 23 of its 81 floor cells at alpha 0.03-0.5
+    (local: none; also with a smooth floor or the fluidity advected with the
+    material; not understood). Cost: correct()
     1.4 times the local one's (validation/nonLocal/openFoamCost).
 
     Solver set-ups known to fail, each warned at run time (setUpCheck.C
@@ -277,9 +280,9 @@ Usage
       capped (near a free surface, where the local law yields) the cap's
       diffusion number nuMax dt/dx^2 stays: the pile is stable at nuMax 1
       and unstable at 10 and 100. With diffusionCorrectors it stays bounded
-      (the pile at rest for 1 s, Co ~ 1e-9; the collapse at rest from
-      0.44 s, but its deposit lifts off the rough floor, a row of cells at
-      alpha 0.1-0.5 under it: validation/nonLocal/columnCollapse), as with
+      (the pile at rest for 1 s, Co ~ 1e-9; the 2-D periodic layer; the
+      collapse at rest from 0.44 s, its deposit holding air as with the
+      predictor off: validation/nonLocal/columnCollapse), as with
       the predictor off (validation/nonLocal/predictorOn). A 1-D layer
       needs neither.
     Not detected, so not warned: with the predictor on, a silo or a
