@@ -66,9 +66,9 @@ endforeach()
 
 # The hard cases with the model's nonLocal option (hardCase.sh <case> nonLocal):
 # the layer from rest above h_stop reaches the 1-D non-local reference, below it
-# stays at rest (both 1-D, predictor on); the pile at rest (predictor off: the
-# option blows up with it on beyond 1-D without diffusionCorrectors, and the
-# model warns); the fluidity finite and >= 0 in each. (columnCollapse nonLocal
+# stays at rest (both 1-D, predictor on); the pile at rest (predictor on with
+# fluxVelocity and diffusionCorrectors: with fluxVelocity alone the option blows
+# up beyond 1-D, and the model warns); the fluidity finite and >= 0 in each. (columnCollapse nonLocal
 # is not registered: it stops, but its deposit holds air and fails the check.)
 foreach(hardCase chuteFromRest chuteFromRestStopping pileAtRest)
     add_case_test(hard.${hardCase}.nonLocal hardCase.sh ${hardCase} nonLocal)

@@ -17,7 +17,7 @@
 #   pileAtRest          the pile under air for 1 s with the predictor on:
 #                       |U| < 1e-3 m/s in the grains, fields finite, nu
 #                       bounded, volume kept, no set-up warning (nonLocal:
-#                       with the predictor off and fluxVelocity off)
+#                       with diffusionCorrectors, shearRateFraction 1e-3, too)
 #   columnCollapse      a column of aspect ratio 2 released until it stops
 #                       (predictor off; nonLocal: until 0.9 s): runout and
 #                       height within the published scaling band
@@ -78,10 +78,11 @@ pileAtRest)
     foamDictionary -entry writeInterval -set 0.5 system/controlDict > /dev/null
     foamDictionary -entry PIMPLE/momentumPredictor -set yes system/fvSolution > /dev/null
     if nonLocal; then
-        # The predictor on with the option blows up here (7 m/s within 1 s; the
-        # model warns): the option's set-up is the predictor off, fluxVelocity off.
-        foamDictionary -entry PIMPLE/momentumPredictor -set no system/fvSolution > /dev/null
-        foamDictionary -entry fluxVelocity/active -set no system/fvOptions > /dev/null
+        # With fluxVelocity alone the option blows up here (7 m/s within 1 s; the
+        # model warns): diffusionCorrectors as well (predictor off also runs:
+        # validation/nonLocal/predictorOn).
+        foamDictionary -entry functions -set "{ correctors { type diffusionCorrectors; \
+            libs (\"libgranularRheologyFoam.so\"); nu nu1; shearRateFraction 1e-3; } }" system/controlDict > /dev/null
     fi
     ./Allrun
     steps log.interFoam

@@ -245,8 +245,8 @@ Usage
     within 0.3 % of the option absent; 2 ranks = serial. The stability
     suite's hard cases with it (tests/openfoam/hardCase.sh <case> nonLocal,
     A = 1.23): the same layer from rest within 1.1 % of the reference
-    (predictor on), below h_stop at rest; the pile at rest (predictor off),
-    fluidity >= 0. The column collapse (predictor off) comes to rest (from
+    (predictor on), below h_stop at rest; the pile at rest (predictor on,
+    fluxVelocity and diffusionCorrectors: |U| 2.5e-10 m/s), fluidity >= 0. The column collapse (predictor off) comes to rest (from
     0.58 s, local 0.49 s; runout 3.10, height 0.785, in the published band)
     but its deposit holds air: 23 of its 81 floor cells at alpha 0.03-0.5
     (local: none; also with a smooth floor or the fluidity advected with the
