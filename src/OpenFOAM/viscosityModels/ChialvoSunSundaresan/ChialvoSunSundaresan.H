@@ -246,11 +246,14 @@ Usage
     suite's hard cases with it (tests/openfoam/hardCase.sh <case> nonLocal,
     A = 1.23): the same layer from rest within 1.1 % of the reference
     (predictor on), below h_stop at rest; the pile at rest (predictor on,
-    fluxVelocity and diffusionCorrectors: |U| 2.5e-10 m/s), fluidity >= 0. The column collapse (predictor off) comes to rest (from
-    0.58 s, local 0.49 s; runout 3.10, height 0.785, in the published band)
+    fluxVelocity and diffusionCorrectors: |U| 2.5e-10 m/s), fluidity >= 0.
+    The column collapse (predictor off) comes to rest (from 0.58 s, local
+    0.49 s; runout 3.10, height 0.785, in the published band)
     but its deposit holds air: 23 of its 81 floor cells at alpha 0.03-0.5
-    (local: none; also with a smooth floor or the fluidity advected with the
-    material; not understood). Cost: correct()
+    (local: none; also with a smooth floor, the fluidity advected with the
+    material, and at A = 0, where t0 = 1e-4 s runs out 4.31 against the
+    local model's 3.12: the option's own form in a transient, not its
+    non-local term; validation/nonLocal/columnCollapse). Cost: correct()
     1.4 times the local one's (validation/nonLocal/openFoamCost).
 
     Solver set-ups known to fail, each warned at run time (setUpCheck.C
