@@ -69,9 +69,10 @@ endforeach()
 # the layer from rest above h_stop reaches the 1-D non-local reference, below it
 # stays at rest (both 1-D, predictor on); the pile at rest (predictor on with
 # fluxVelocity and diffusionCorrectors: with fluxVelocity alone the option blows
-# up beyond 1-D, and the model warns); the fluidity finite and >= 0 in each. (columnCollapse nonLocal
-# is not registered: it stops, but its deposit holds air and fails the check.)
-foreach(hardCase chuteFromRest chuteFromRestStopping pileAtRest)
+# up beyond 1-D, and the model warns); the column collapse (predictor off) stops
+# in the published band with no air under its deposit; the fluidity finite and
+# >= 0 in each.
+foreach(hardCase chuteFromRest chuteFromRestStopping pileAtRest columnCollapse)
     add_case_test(hard.${hardCase}.nonLocal hardCase.sh ${hardCase} nonLocal)
 endforeach()
 

@@ -247,6 +247,11 @@ else:
         want = float(nonLocalDefaults.get("baseLength", "nan"))
         if not abs(got - want) <= 1e-9:
             failures.append(f"nonLocal: default of baseLength: the table says {want:g}, the model uses {got:g}")
+        m = re.search(r"the local model's nu where alpha < (\S+) \(materialFraction\)", report)
+        want = float(nonLocalDefaults.get("materialFraction", "nan"))
+        if not m or not abs(float(m.group(1)) - want) <= 1e-12:
+            failures.append(f"nonLocal: default of materialFraction: the table says {want:g}, the report "
+                            f"{m.group(1) if m else 'does not say'}")
         want = nonLocalDefaults.get("initialFluidity", "")
         if want != "read if the file exists, else local":
             failures.append(f"nonLocal: default of initialFluidity: the table says '{want}', the test knows "
@@ -266,7 +271,7 @@ else:
                 failures.append("nonLocal: default of initialFluidity with a fluidity file: not read: "
                                 + withFile[-400:])
             else:
-                print("ok: nonLocal defaults of the table in the start-up report (baseLength; initialFluidity "
+                print("ok: nonLocal defaults of the table in the start-up report (baseLength, materialFraction; initialFluidity "
                       "without and with a fluidity file)")
 
     with_sub_entry("amplitudee", 1)

@@ -18,6 +18,7 @@ is complete. One engine, one thread.
 """
 
 import argparse
+import csv
 import json
 import math
 import os
@@ -84,6 +85,20 @@ def motion_of(box, atoms, velocities, deposit):
             "max_speed_in_the_deposit": max((speed[a[0]] for a in inside), default=0.0),
             "median_speed_in_the_deposit": sorted(speed[a[0]] for a in inside)[len(inside) // 2] if inside else 0.0,
             "kinetic_energy_share_outside_the_deposit": 1 - energy_inside / energy if energy > 0 else 0.0}
+
+
+def decimate(path, interval=1.0):
+    """Keep one row of the energy series per interval (sqrt(d/g)) and the last: the file kept in git."""
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    kept, last = rows[:1], -math.inf
+    for i, row in enumerate(rows[1:], 1):
+        if float(row[0]) - last >= interval or i == len(rows) - 1:
+            kept.append(row)
+            last = float(row[0])
+    with open(path + ".tmp", "w", newline="") as f:
+        csv.writer(f).writerows(kept)
+    os.replace(path + ".tmp", path)
 
 
 def write_block(path, tile_box, tile_atoms, box_length, block_start, block_length):
@@ -210,6 +225,7 @@ def main():
                        "--steady-window", float(args.rest_time), "--sample-every", 500,
                        "--csv", name + "-energy.csv", "--profiles", "", "--json", name + ".json.part",
                        "--write-final-data", name + "-final.data"], log=name + ".log")
+            decimate(name + "-energy.csv")
             summary = json.load(open(name + ".json.part"))
             box, atoms = read_data(name + "-final.data")
             summary["deposit"] = deposit_profile(box, atoms)

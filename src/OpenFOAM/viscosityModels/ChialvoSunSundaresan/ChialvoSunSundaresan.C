@@ -119,7 +119,9 @@ void Foam::viscosityModels::ChialvoSunSundaresan::readNonLocal
     const dictionary& dict = coeffs.subDict("nonLocal");
     granularEntries::checkOnly
     (
-        dict, {"amplitude", "timeScale", "baseLength", "initialFluidity"}
+        dict,
+        {"amplitude", "timeScale", "baseLength", "initialFluidity",
+         "materialFraction"}
     );
     nonLocalConstants_.amplitude = granularEntries::required
     (
@@ -143,6 +145,17 @@ void Foam::viscosityModels::ChialvoSunSundaresan::readNonLocal
             << "Entry 'baseLength' = " << baseLength_
             << " is out of range: the allowed range is [0, inf)"
             << " (grain diameters; 0: g = 0 on the mixed patches)" << nl
+            << exit(FatalIOError);
+    }
+    materialFraction_ =
+        granularEntries::optional(dict, "materialFraction", dimless, 0.3);
+    if (!(materialFraction_ > 0 && materialFraction_ <= 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'materialFraction' = " << materialFraction_
+            << " is out of range: the allowed range is (0, 1]"
+            << " (the phase fraction below which a cell takes the local"
+            << " model's nu)" << nl
             << exit(FatalIOError);
     }
     initialFluiditySet_ = dict.found("initialFluidity");
@@ -262,6 +275,8 @@ void Foam::viscosityModels::ChialvoSunSundaresan::createFluidity
         << (present ? "from the field file" : "zeroGradient everywhere (no field file: no wall is a sink of fluidity)")
         << ", " << robin << " mixed (Robin) patches g = l_b dg/dn, l_b "
         << baseLength_*material_.diameter << " m" << nl
+        << "    the local model's nu where alpha < " << materialFraction_
+        << " (materialFraction)" << nl
         << "    initial fluidity "
         << (local ? "from the local model's viscosity, g = p/(rho nu)" : "read")
         << endl;
@@ -730,6 +745,59 @@ Foam::viscosityModels::ChialvoSunSundaresan::fluidityNu
 }
 
 
+Foam::tmp<Foam::volScalarField>
+Foam::viscosityModels::ChialvoSunSundaresan::materialNu
+(
+    const tmp<volScalarField>& tnuFluidity,
+    const volScalarField& shearRate,
+    const volScalarField& p
+) const
+{
+    // The fluidity is the material's: where a cell (or patch face) holds
+    // little of it (the other phase of interFoam) the phase's nu is the
+    // local model's, as without the option. Else the air next to the
+    // grains, whose fluidity no source keeps up, takes nuMax (g -> 0), and
+    // the mixture's viscosity there (alpha rho nu) holds the air in place
+    // under an advancing front: air trapped under the deposit.
+    const volScalarField* alpha = U_.mesh().findObject<volScalarField>
+    (
+        IOobject::groupName("alpha", viscosityProperties_.dictName())
+    );
+    if (!alpha)
+    {
+        return tnuFluidity;
+    }
+    // Below materialFraction a cell counts as the other phase (the header).
+    const scalar materialThreshold = materialFraction_;
+    tmp<volScalarField> tnu(tnuFluidity.ptr());
+    volScalarField& nu = tnu.ref();
+    const tmp<volScalarField> tnuLocal = calcNu(shearRate, p);
+    const volScalarField& nuLocal = tnuLocal();
+    forAll(nu, celli)
+    {
+        if ((*alpha)[celli] < materialThreshold)
+        {
+            nu[celli] = nuLocal[celli];
+        }
+    }
+    volScalarField::Boundary& nuBf = nu.boundaryFieldRef();
+    forAll(nuBf, patchi)
+    {
+        const scalarField& ap = alpha->boundaryField()[patchi];
+        const scalarField& nlp = nuLocal.boundaryField()[patchi];
+        scalarField& nup = nuBf[patchi];
+        forAll(nup, facei)
+        {
+            if (ap[facei] < materialThreshold)
+            {
+                nup[facei] = nlp[facei];
+            }
+        }
+    }
+    return tnu;
+}
+
+
 void Foam::viscosityModels::ChialvoSunSundaresan::checkCoeffsEntries() const
 {
     // Without the sub-dictionary the entries are the phase dictionary's own,
@@ -1145,6 +1213,7 @@ Foam::viscosityModels::ChialvoSunSundaresan::ChialvoSunSundaresan
     nonLocalConstants_{0},
     timeScale_(1),
     baseLength_(0),
+    materialFraction_(0.3),
     initialFluidityLocal_(true),
     initialFluiditySet_(false),
     maxStressRatio_(1),
@@ -1253,7 +1322,7 @@ void Foam::viscosityModels::ChialvoSunSundaresan::correctViscosity()
         if (!fluidity_.valid())
         {
             createFluidity(calcNu(tshearRate(), p)(), p);
-            nu_ = fluidityNu(p);
+            nu_ = materialNu(fluidityNu(p), tshearRate(), p);
             nu_.correctBoundaryConditions();
         }
         else if (!allStarted_)
@@ -1277,11 +1346,11 @@ void Foam::viscosityModels::ChialvoSunSundaresan::correctViscosity()
         )
         {
             solveFluidity(stressRatio(p), p);
-            nu_ = fluidityNu(p);
+            nu_ = materialNu(fluidityNu(p), tshearRate(), p);
         }
         else if (U_.time().timeIndex() == U_.time().startTimeIndex())
         {
-            nu_ = fluidityNu(p);
+            nu_ = materialNu(fluidityNu(p), tshearRate(), p);
         }
     }
     nu_.correctBoundaryConditions();

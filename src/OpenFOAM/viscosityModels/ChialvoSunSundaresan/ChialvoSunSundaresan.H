@@ -156,6 +156,7 @@ Usage
         timeScale      | t0 of the fluidity equation [s]          | yes      |               | (0, inf)
         baseLength     | l_b/d: g = l_b dg/dn on the fluidity's mixed patches | no | 0 | [0, inf)
         initialFluidity | local: g = p/(rho nu_local) at the start (a written, non-uniform field is read: a restart); read: the file's field | no | read if the file exists, else local | local, read
+        materialFraction | phase fraction (interFoam) below which a cell takes the local model's nu, not the fluidity's | no | 0.3 | (0, 1]
     \endtable
     What it solves. The fluidity g = gammaDot/mu [1/s] (mu = |tau|/p_mean)
     is a volScalarField, fluidity.<nu name> (fluidity.nu in single-phase
@@ -257,14 +258,22 @@ Usage
     A = 1.23): the same layer from rest within 1.1 % of the reference
     (predictor on), below h_stop at rest; the pile at rest (predictor on,
     fluxVelocity and diffusionCorrectors: |U| 2.5e-10 m/s), fluidity >= 0.
-    The column collapse (predictor off) comes to rest (from 0.58 s, local
-    0.49 s; runout 3.10, height 0.785, in the published band)
-    but its deposit holds air: 23 of its 81 floor cells at alpha 0.03-0.5
-    (local: none; also with a smooth floor, the fluidity advected with the
-    material, and at A = 0, where t0 = 1e-4 s runs out 4.31 against the
-    local model's 3.12: the option's own form in a transient, not its
-    non-local term; validation/nonLocal/columnCollapse). Cost: correct()
-    1.4 times the local one's (validation/nonLocal/openFoamCost).
+    The column collapse (predictor off) comes to rest (from 0.40 s, local
+    0.49 s; runout 2.44, height 0.851, in the published band) with no air
+    under its deposit (every floor cell behind the front at alpha >= 0.51;
+    local: 0.58). That needs the local model's nu in the cells with
+    alpha < 0.3 (the other phase): with the option's nu there, the air
+    next to the grains, whose fluidity no source keeps up, is at nuMax and
+    is trapped under the advancing front (23 of 81 floor cells at alpha
+    0.03-0.5 before the fluidity moved with the grains, 4 of 69 after);
+    taking the local nu up to alpha 0.5 gives the free surface's grains
+    the local law, and the deposit on a slope never stops
+    (validation/nonLocal/columnCollapse; the entry materialFraction sets
+    the 0.3). A finite mass on a slope
+    (tests/openfoam/nonLocalDeposit.sh) stops, no thicker than h_stop; the
+    local law's does not; against the DEM's deposit:
+    validation/nonLocal/deposit. Cost: correct() 1.46 times the local
+    one's (validation/nonLocal/openFoamCost).
 
     Solver set-ups known to fail, each warned at run time (setUpCheck.C
     gives the measurements; validation/stability/setUpWarnings reruns them):
@@ -387,6 +396,9 @@ class ChialvoSunSundaresan
         granular::NonLocalConstants nonLocalConstants_;
         scalar timeScale_;
         scalar baseLength_;
+
+        //- Phase fraction below which a cell takes the local model's nu
+        scalar materialFraction_;
         bool initialFluidityLocal_;
         bool initialFluiditySet_;
         scalar maxStressRatio_;
@@ -502,6 +514,15 @@ class ChialvoSunSundaresan
 
         //- nu = p_mean/(rho g), capped, cells and non-coupled patches
         tmp<volScalarField> fluidityNu(const volScalarField& p) const;
+
+        //- The fluidity's nu where the phase fraction is >= materialFraction,
+        //  the local model's elsewhere (the other phase)
+        tmp<volScalarField> materialNu
+        (
+            const tmp<volScalarField>& nuFluidity,
+            const volScalarField& shearRate,
+            const volScalarField& p
+        ) const;
 
         //- Update the diagnostic fields (writeFields on) and report the
         //  cells on the rate-weakening branch (at write times)
