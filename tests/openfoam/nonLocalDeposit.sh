@@ -10,7 +10,7 @@
 #       layer thicker than h_stop flows on;
 #   local (the option removed): still moving at 3 s (> 1e-3 m/s), or run off
 #       to an end wall.
-# Measured: it stops by 3 s (5.8e-6 m/s), 4.15 d thick against h_stop 7.64 d;
+# Measured: it stops by 3 s (5.6e-6 m/s), 4.49 d thick against h_stop 7.64 d;
 # the local law's mass is still moving at 2.4 mm/s and has reached the end
 # wall. (Before the fluidity moved with the grains and stopped at the free
 # surface, the larger deposit of validation/nonLocal/deposit still flowed at
