@@ -100,6 +100,11 @@ columnCollapse)
         nonLocalOption "floor fixedValue" "symmetry symmetryPlane" "farWall fixedValue" \
             "atmosphere zeroGradient" "frontAndBack empty"
         foamDictionary -entry endTime -set 0.9 system/controlDict > /dev/null
+        # the local model's nu in the cells with alpha < 0.3: else the air next to the
+        # front sits at nuMax and is trapped under the deposit (4 of 69 floor cells
+        # below alpha 0.5; validation/nonLocal/columnCollapse)
+        foamDictionary -entry grains/ChialvoSunSundaresanCoeffs/nonLocal/materialFraction -set 0.3 \
+            constant/transportProperties > /dev/null
     fi
     ./Allrun
     steps log.interFoam

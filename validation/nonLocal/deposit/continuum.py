@@ -39,7 +39,7 @@ def set_parameters(path, values):
     open(path, "w").write(text)
 
 
-def prepare(case, angle, amplitude, block_height, block_length, rho_bulk, ratio, end_time, dx):
+def prepare(case, angle, amplitude, block_height, block_length, rho_bulk, ratio, end_time, dx, material_fraction):
     """A fresh copy of the test case at these parameters (amplitude None: the local law)."""
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(SOURCE, case)
@@ -56,6 +56,9 @@ def prepare(case, angle, amplitude, block_height, block_length, rho_bulk, ratio,
         text, n = re.subn(r"\n\s*nonLocal\s*\{[^}]*\}", "", text)
         assert n == 1
         os.remove(os.path.join(case, "0.orig", "fluidity.nu1"))
+    elif material_fraction:
+        text, n = re.subn(r"(\n(\s*)initialFluidity\s+local;)", rf"\1\n\2materialFraction {material_fraction:g};", text)
+        assert n == 1
     open(tp, "w").write(text)
     cd = os.path.join(case, "system", "controlDict")
     text = open(cd).read()
@@ -73,6 +76,8 @@ def main():
     parser.add_argument("--ratio", type=float, default=1.051, help="normal-stress ratio r (the chain's mean)")
     parser.add_argument("--end-time", type=float, default=6.0, help="[s]")
     parser.add_argument("--dx", type=float, default=1.0, help="cell size in d")
+    parser.add_argument("--material-fraction", type=float, default=0.0,
+                        help="the nonLocal option's materialFraction (0: its default)")
     parser.add_argument("--work", default=os.path.join(here, "output"))
     args = parser.parse_args()
     env = openfoam_environment(root)
@@ -80,6 +85,8 @@ def main():
     amplitudes = [None if a == "local" else float(a) for a in args.amplitudes.split(",")]
     for n, amplitude in enumerate(amplitudes):
         label = "local" if amplitude is None else f"A{amplitude:g}"
+        if amplitude is not None and args.material_fraction:
+            label += f"-materialFraction{args.material_fraction:g}"
         case = os.path.join(args.work, f"a{args.angle:g}-{label}-dx{args.dx:g}")
         done = os.path.join(case, "summary.json")
         end_time = args.end_time
@@ -91,7 +98,7 @@ def main():
         if not os.path.exists(done):
             if not os.path.exists(os.path.join(case, "constant", "polyMesh")):
                 prepare(case, args.angle, amplitude, args.block_height, args.block_length, RHO_S * args.phi,
-                        args.ratio, end_time, args.dx)
+                        args.ratio, end_time, args.dx, args.material_fraction)
             print(f"[{n + 1}/{len(amplitudes)}] OpenFOAM {label} at {args.angle:g} deg, to {end_time:g} s "
                   f"(started {time.strftime('%H:%M')}; ~{100 * end_time / args.dx ** 3:.0f} s CPU; log {case}/log.interFoam)",
                   flush=True)
@@ -101,6 +108,7 @@ def main():
             cpu = children_cpu() - before
             deposit = json.load(open(os.path.join(case, "deposit.json")))
             deposit.update(cpu_s=cpu, amplitude=amplitude, angle=args.angle, dx=args.dx,
+                           material_fraction=args.material_fraction if amplitude is not None else None,
                            check=open(os.path.join(case, "log.checkDeposit")).read().strip())
             write_json(done, deposit)
         summary = json.load(open(done))

@@ -98,9 +98,11 @@ def main():
               "extent [d] | thickness, middle third [d] | against the DEM deposit | largest 10 d mean [d] | "
               "model h_stop [d] | thickness / model h_stop | CPU [s] |",
               "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for s in sorted(runs, key=lambda s: (s["angle"], s["amplitude"] or 0)):
+    for s in sorted(runs, key=lambda s: (s["angle"], s["amplitude"] or 0, s.get("material_fraction") or 0)):
         angle = s["angle"]
         label = "local" if s["amplitude"] is None else f"nonLocal A = {s['amplitude']:g}"
+        if s.get("material_fraction"):
+            label += f", materialFraction {s['material_fraction']:g}"
         thick = s["thickness_middle_third"] / D
         ref = dem.get(angle)
         against = f"{100 * (thick / ref['deposit']['thickness_middle_third'] - 1):+.1f} %" if ref else "-"
@@ -138,6 +140,8 @@ def main():
             covered = [i for i, h in enumerate(hs) if h > 0.5]
             x0 = xs[covered[0]] - 0.5
             label = "local" if s["amplitude"] is None else f"nonLocal A = {s['amplitude']:g}"
+            if s.get("material_fraction"):
+                label += f", materialFraction {s['material_fraction']:g}"
             ax.plot([x - x0 for x in xs], hs, label=f"OpenFOAM {label}, t = {s['time']:g} s")
             if s["amplitude"]:
                 ax.axhline(model_hstop(angle, s["amplitude"], args.ratio), ls=":", lw=0.8,

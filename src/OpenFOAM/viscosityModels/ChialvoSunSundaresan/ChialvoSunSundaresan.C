@@ -148,12 +148,12 @@ void Foam::viscosityModels::ChialvoSunSundaresan::readNonLocal
             << exit(FatalIOError);
     }
     materialFraction_ =
-        granularEntries::optional(dict, "materialFraction", dimless, 0.3);
-    if (!(materialFraction_ > 0 && materialFraction_ <= 1))
+        granularEntries::optional(dict, "materialFraction", dimless, 0);
+    if (!(materialFraction_ >= 0 && materialFraction_ <= 1))
     {
         FatalIOErrorInFunction(dict)
             << "Entry 'materialFraction' = " << materialFraction_
-            << " is out of range: the allowed range is (0, 1]"
+            << " is out of range: the allowed range is [0, 1]"
             << " (the phase fraction below which a cell takes the local"
             << " model's nu)" << nl
             << exit(FatalIOError);
@@ -763,7 +763,7 @@ Foam::viscosityModels::ChialvoSunSundaresan::materialNu
     (
         IOobject::groupName("alpha", viscosityProperties_.dictName())
     );
-    if (!alpha)
+    if (!alpha || materialFraction_ <= 0)
     {
         return tnuFluidity;
     }
@@ -1213,7 +1213,7 @@ Foam::viscosityModels::ChialvoSunSundaresan::ChialvoSunSundaresan
     nonLocalConstants_{0},
     timeScale_(1),
     baseLength_(0),
-    materialFraction_(0.3),
+    materialFraction_(0),
     initialFluidityLocal_(true),
     initialFluiditySet_(false),
     maxStressRatio_(1),

@@ -156,7 +156,7 @@ Usage
         timeScale      | t0 of the fluidity equation [s]          | yes      |               | (0, inf)
         baseLength     | l_b/d: g = l_b dg/dn on the fluidity's mixed patches | no | 0 | [0, inf)
         initialFluidity | local: g = p/(rho nu_local) at the start (a written, non-uniform field is read: a restart); read: the file's field | no | read if the file exists, else local | local, read
-        materialFraction | phase fraction (interFoam) below which a cell takes the local model's nu, not the fluidity's | no | 0.3 | (0, 1]
+        materialFraction | phase fraction (interFoam) below which a cell takes the local model's nu, not the fluidity's (0: none) | no | 0 | [0, 1]
     \endtable
     What it solves. The fluidity g = gammaDot/mu [1/s] (mu = |tau|/p_mean)
     is a volScalarField, fluidity.<nu name> (fluidity.nu in single-phase
@@ -259,17 +259,16 @@ Usage
     (predictor on), below h_stop at rest; the pile at rest (predictor on,
     fluxVelocity and diffusionCorrectors: |U| 2.5e-10 m/s), fluidity >= 0.
     The column collapse (predictor off) comes to rest (from 0.40 s, local
-    0.49 s; runout 2.44, height 0.851, in the published band) with no air
-    under its deposit (every floor cell behind the front at alpha >= 0.51;
-    local: 0.58). That needs the local model's nu in the cells with
-    alpha < 0.3 (the other phase): with the option's nu there, the air
-    next to the grains, whose fluidity no source keeps up, is at nuMax and
-    is trapped under the advancing front (23 of 81 floor cells at alpha
-    0.03-0.5 before the fluidity moved with the grains, 4 of 69 after);
-    taking the local nu up to alpha 0.5 gives the free surface's grains
-    the local law, and the deposit on a slope never stops
-    (validation/nonLocal/columnCollapse; the entry materialFraction sets
-    the 0.3). A finite mass on a slope
+    0.49 s; runout 2.50, height 0.844, in the published band), but some air
+    is trapped under its deposit (4 of its 69 floor cells below alpha 0.5,
+    least 0.42; local: none, least 0.58): the air next to the grains,
+    whose fluidity no source keeps up, sits at nuMax. materialFraction 0.3
+    (the local model's nu where alpha < 0.3) removes it (every floor cell
+    at alpha >= 0.51; runout 2.44, height 0.851) but lets a thin film of
+    the free surface's cells, at the local law, run off a larger deposit
+    on a slope; 0.5 does so on the small one too. So the default is 0 and
+    0.3 a set-up for collapses onto a floor (validation/nonLocal/
+    columnCollapse). A finite mass on a slope
     (tests/openfoam/nonLocalDeposit.sh) stops, no thicker than h_stop; the
     local law's does not; against the DEM's deposit:
     validation/nonLocal/deposit. Cost: correct() 1.46 times the local
