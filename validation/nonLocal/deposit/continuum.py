@@ -22,7 +22,7 @@ import time
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.abspath(os.path.join(here, "..", "..", ".."))
 sys.path.insert(0, os.path.join(root, "validation", "demToContinuum"))
-from common import children_cpu, openfoam_environment, read_coefficients, write_json  # noqa: E402
+from common import children_cpu, openfoam_environment, read_coefficients, set_entries, write_json  # noqa: E402
 
 D, RHO_S, G, K = 1e-3, 2500.0, 9.81, 2e5
 K_SI = K * RHO_S * math.pi * D ** 3 / 6 * G / D
@@ -30,23 +30,14 @@ COEFFS = os.path.join(root, "validation", "demToContinuum", "chute", "fit", "gra
 SOURCE = os.path.join(root, "tests", "openfoam", "cases", "slopeDeposit")
 
 
-def set_parameters(path, values):
-    text = open(path).read()
-    for key, value in values.items():
-        text, n = re.subn(rf"^{key}(\s+)[^;]*;", rf"{key}\g<1>{value:.10g};", text, flags=re.M)
-        if n != 1:
-            raise SystemExit(f"{path}: entry {key} not found once")
-    open(path, "w").write(text)
-
-
 def prepare(case, angle, amplitude, block_height, block_length, rho_bulk, ratio, end_time, dx, material_fraction):
     """A fresh copy of the test case at these parameters (amplitude None: the local law)."""
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(SOURCE, case)
-    set_parameters(os.path.join(case, "constant", "caseParameters"),
-                   dict(d=D, rhoS=RHO_S, k=K_SI, angle=angle, rhoBulk=rho_bulk, normalStressRatio=ratio,
-                        H0=block_height * D, L0=block_length * D, dx=dx * D, amplitude=amplitude or 0,
-                        x0=10 * D, xUp=-40 * D, xDown=240 * D, height=30 * D))
+    values = dict(d=D, rhoS=RHO_S, k=K_SI, angle=angle, rhoBulk=rho_bulk, normalStressRatio=ratio,
+                  H0=block_height * D, L0=block_length * D, dx=dx * D, amplitude=amplitude or 0,
+                  x0=10 * D, xUp=-40 * D, xDown=240 * D, height=30 * D)
+    set_entries(os.path.join(case, "constant", "caseParameters"), {k: f"{v:.10g}" for k, v in values.items()})
     shutil.copy(COEFFS, os.path.join(case, "constant", "granularRheologyCoeffs"))
     tp = os.path.join(case, "constant", "transportProperties")
     text = open(tp).read()
@@ -57,13 +48,10 @@ def prepare(case, angle, amplitude, block_height, block_length, rho_bulk, ratio,
         assert n == 1
         os.remove(os.path.join(case, "0.orig", "fluidity.nu1"))
     elif material_fraction:
-        text, n = re.subn(r"(\n(\s*)initialFluidity\s+local;)", rf"\1\n\2materialFraction {material_fraction:g};", text)
+        text, n = re.subn(r"(\n(\s*)initialFluidity\s+local;[^\n]*)", rf"\1\n\2materialFraction {material_fraction:g};", text)
         assert n == 1
     open(tp, "w").write(text)
-    cd = os.path.join(case, "system", "controlDict")
-    text = open(cd).read()
-    text = re.sub(r"^endTime\s+[^;]*;", f"endTime         {end_time:g};", text, flags=re.M)
-    open(cd, "w").write(text)
+    set_entries(os.path.join(case, "system", "controlDict"), {"endTime": f"{end_time:g}"})
 
 
 def main():

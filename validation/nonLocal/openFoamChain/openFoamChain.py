@@ -47,7 +47,7 @@ import analysis  # noqa: E402  (constants, the chain's r, the 1-D layers: the ca
 
 chain, chainReport = analysis.chain, analysis.chainReport
 sys.path.insert(0, os.path.join(root, "validation", "demToContinuum"))
-from common import Progress, children_cpu, openfoam_environment, write_json  # noqa: E402
+from common import Progress, children_cpu, openfoam_environment, set_entries, write_json  # noqa: E402
 sys.path.insert(0, os.path.join(root, "tutorials", "tools"))
 import foamCase  # noqa: E402
 
@@ -97,15 +97,6 @@ def reference(layer, z):
     """What a run keeps of its 1-D layer: u_s and u at the run's granular cell centres (keeps runs/ small)."""
     return dict(surface=layer["surface"], cpu=layer["cpu"], points=POINTS,
                 uAtCells=[chainReport.interpolate(layer["z"], layer["u"], zc) for zc in z])
-
-
-def set_entries(path, entries):
-    text = open(path).read()
-    for key, value in entries.items():
-        text, n = re.subn(rf"^({key}\s+)[^;]*;", rf"\g<1>{value};", text, flags=re.M)
-        if n != 1:
-            raise RuntimeError(f"{path}: entry {key} found {n} times")
-    open(path, "w").write(text)
 
 
 def run(command, case, log, env):
