@@ -215,8 +215,9 @@ def main():
         if not os.path.exists(name + ".json"):
             mobile, base = write_block(name + "-start.data", tile_box, tile_atoms, args.box_length, 10.0,
                                        args.block_length)
-            # cost: ~1.4e-4 CPU s per sphere and sqrt(d/g) at this contact law (the h_stop trials)
-            estimate = 1.4e-4 * (mobile + 0.5 * base) * args.max_time
+            # cost: ~3.5e-4 CPU s per sphere and sqrt(d/g) (the 23 degree deposit: 2408 s for 650
+            # sqrt(d/g) of 7332 mobile and 6312 base spheres, counted half), on a shared machine
+            estimate = 3.5e-4 * (mobile + 0.5 * base) * args.max_time
             print(f"[{n + 1}/{len(angles)}] theta = {angle:g}: {mobile} mobile spheres on {base} base spheres, "
                   f"up to {args.max_time:g} sqrt(d/g); at most ~{estimate / 60:.0f} min of CPU "
                   f"(started {time.strftime('%H:%M')}; progress in {name}.log)", flush=True)
