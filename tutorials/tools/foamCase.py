@@ -40,7 +40,8 @@ def read_internal_field(path, n_cells=None):
     count = int(m.group(2))
     body = text[m.end():]
     if m.group(1) == "scalar":
-        values = [float(v) for v in body.split(None, count)[:count]]
+        # up to the list's closing parenthesis: short lists are written on one line, "6(a b ...);"
+        values = [float(v) for v in body[:body.index(")")].split()]
     else:
         values = [tuple(float(x) for x in v.split())
                   for v in re.findall(r"\(([^()]*)\)", body)[:count]]
