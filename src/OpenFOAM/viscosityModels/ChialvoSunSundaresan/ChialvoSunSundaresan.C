@@ -310,10 +310,7 @@ void Foam::viscosityModels::ChialvoSunSundaresan::startFluidity
 {
     volScalarField& g = fluidity_.ref();
     scalarField& g0 = g.oldTime().primitiveFieldRef();
-    const volScalarField* alpha = U_.mesh().findObject<volScalarField>
-    (
-        IOobject::groupName("alpha", viscosityProperties_.dictName())
-    );
+    const volScalarField* alpha = phaseFraction();
     bool all = true;
     forAll(g, celli)
     {
@@ -386,7 +383,8 @@ bool Foam::viscosityModels::ChialvoSunSundaresan::changedSinceSolve
 Foam::tmp<Foam::scalarField>
 Foam::viscosityModels::ChialvoSunSundaresan::stressRatio
 (
-    const volScalarField& p
+    const volScalarField& p,
+    const surfaceScalarField& faceFraction
 ) const
 {
     // The stress the momentum equation carries: the viscous traction
@@ -408,7 +406,7 @@ Foam::viscosityModels::ChialvoSunSundaresan::stressRatio
     const surfaceScalarField nuf(fvc::interpolate(nu_));
     const surfaceVectorField traction
     (
-        materialFaceFraction()*nuf*fvc::snGrad(U_)*mesh.magSf()
+        faceFraction*nuf*fvc::snGrad(U_)*mesh.magSf()
     );
     const labelUList& owner = mesh.owner();
     const labelUList& neighbour = mesh.neighbour();
@@ -461,14 +459,21 @@ Foam::viscosityModels::ChialvoSunSundaresan::stressRatio
 }
 
 
+const Foam::volScalarField*
+Foam::viscosityModels::ChialvoSunSundaresan::phaseFraction() const
+{
+    return U_.mesh().findObject<volScalarField>
+    (
+        IOobject::groupName("alpha", viscosityProperties_.dictName())
+    );
+}
+
+
 Foam::tmp<Foam::surfaceScalarField>
 Foam::viscosityModels::ChialvoSunSundaresan::materialFaceFraction() const
 {
     const fvMesh& mesh = U_.mesh();
-    const volScalarField* alpha = mesh.findObject<volScalarField>
-    (
-        IOobject::groupName("alpha", viscosityProperties_.dictName())
-    );
+    const volScalarField* alpha = phaseFraction();
     if (!alpha)
     {
         return surfaceScalarField::New
@@ -506,10 +511,7 @@ Foam::viscosityModels::ChialvoSunSundaresan::materialFlux() const
     {
         return tmp<surfaceScalarField>();
     }
-    const volScalarField* alpha = mesh.findObject<volScalarField>
-    (
-        IOobject::groupName("alpha", phase)
-    );
+    const volScalarField* alpha = phaseFraction();
     if (!alpha)
     {
         return tmp<surfaceScalarField>(new surfaceScalarField
@@ -528,7 +530,8 @@ Foam::viscosityModels::ChialvoSunSundaresan::materialFlux() const
 void Foam::viscosityModels::ChialvoSunSundaresan::solveFluidity
 (
     const scalarField& mu,
-    const volScalarField& p
+    const volScalarField& p,
+    const surfaceScalarField& faceFraction
 )
 {
     volScalarField& g = fluidity_.ref();
@@ -561,10 +564,7 @@ void Foam::viscosityModels::ChialvoSunSundaresan::solveFluidity
     );
     // The phase's fraction (interFoam): the source is the phase's, so it
     // is weighted by alpha in [0, 1]; the other phase (air) has none.
-    const volScalarField* alpha = mesh.findObject<volScalarField>
-    (
-        IOobject::groupName("alpha", viscosityProperties_.dictName())
-    );
+    const volScalarField* alpha = phaseFraction();
     scalar muSum = 0, volume = 0;
     forAll(Su, celli)
     {
@@ -620,7 +620,7 @@ void Foam::viscosityModels::ChialvoSunSundaresan::solveFluidity
     fvScalarMatrix gEqn
     (
         t0*(weight*fvm::ddt(g))
-      - fvm::laplacian(D*materialFaceFraction(), g)
+      - fvm::laplacian(D*faceFraction, g)
      ==
         Su + fvm::Sp(Sp, g)
     );
@@ -759,23 +759,19 @@ Foam::viscosityModels::ChialvoSunSundaresan::materialNu
     // grains, whose fluidity no source keeps up, takes nuMax (g -> 0), and
     // the mixture's viscosity there (alpha rho nu) holds the air in place
     // under an advancing front: air trapped under the deposit.
-    const volScalarField* alpha = U_.mesh().findObject<volScalarField>
-    (
-        IOobject::groupName("alpha", viscosityProperties_.dictName())
-    );
+    const volScalarField* alpha = phaseFraction();
     if (!alpha || materialFraction_ <= 0)
     {
         return tnuFluidity;
     }
     // Below materialFraction a cell counts as the other phase (the header).
-    const scalar materialThreshold = materialFraction_;
     tmp<volScalarField> tnu(tnuFluidity.ptr());
     volScalarField& nu = tnu.ref();
     const tmp<volScalarField> tnuLocal = calcNu(shearRate, p);
     const volScalarField& nuLocal = tnuLocal();
     forAll(nu, celli)
     {
-        if ((*alpha)[celli] < materialThreshold)
+        if ((*alpha)[celli] < materialFraction_)
         {
             nu[celli] = nuLocal[celli];
         }
@@ -788,7 +784,7 @@ Foam::viscosityModels::ChialvoSunSundaresan::materialNu
         scalarField& nup = nuBf[patchi];
         forAll(nup, facei)
         {
-            if (ap[facei] < materialThreshold)
+            if (ap[facei] < materialFraction_)
             {
                 nup[facei] = nlp[facei];
             }
@@ -1345,7 +1341,9 @@ void Foam::viscosityModels::ChialvoSunSundaresan::correctViscosity()
          && changedSinceSolve(p)
         )
         {
-            solveFluidity(stressRatio(p), p);
+            const tmp<surfaceScalarField> faceFraction =
+                materialFaceFraction();
+            solveFluidity(stressRatio(p, faceFraction()), p, faceFraction());
             nu_ = materialNu(fluidityNu(p), tshearRate(), p);
         }
         else if (U_.time().timeIndex() == U_.time().startTimeIndex())

@@ -498,7 +498,15 @@ class ChialvoSunSundaresan
 
         //- mu = |tau|/p_mean in the cells, tau from the faces' viscous
         //  tractions with the current nu_ and U
-        tmp<scalarField> stressRatio(const volScalarField& p) const;
+        //  (faceFraction: materialFaceFraction, the material's faces)
+        tmp<scalarField> stressRatio
+        (
+            const volScalarField& p,
+            const surfaceScalarField& faceFraction
+        ) const;
+
+        //- The phase fraction alpha.<phase> (interFoam), or nullptr
+        const volScalarField* phaseFraction() const;
 
         //- The material's share of each face: min(alpha_own, alpha_nei)
         //  of the phase (clipped to [0, 1]); 1 without a phase fraction
@@ -509,7 +517,12 @@ class ChialvoSunSundaresan
         tmp<surfaceScalarField> materialFlux() const;
 
         //- One implicit update of the fluidity at stress ratio mu
-        void solveFluidity(const scalarField& mu, const volScalarField& p);
+        void solveFluidity
+        (
+            const scalarField& mu,
+            const volScalarField& p,
+            const surfaceScalarField& faceFraction
+        );
 
         //- nu = p_mean/(rho g), capped, cells and non-coupled patches
         tmp<volScalarField> fluidityNu(const volScalarField& p) const;
