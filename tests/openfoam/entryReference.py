@@ -173,39 +173,58 @@ if "(softness off)" in report or defaults["softness"] != "on":
     failures.append("default of softness: not on")
 print(f"ok: {len(printed) + 3} defaults of the table in the start-up report (writeFields, alphaDense: not printed)")
 
-# Exactly the table's entries are accepted.
-with_entry("nuMaxx", 10)
-text = expect_refusal("simpleFoam", case, "an unknown entry (nuMaxx)", ["Unknown entry 'nuMaxx'"])
-if text:
-    listed = re.search(r"the entries of \S+ are ([^\n]*)", text)
-    accepted = set(listed.group(1).split()) if listed else set()
-    if accepted != set(entries):
-        failures.append(f"entries: the model accepts {sorted(accepted - set(entries))} beyond the table, "
-                        f"the table has {sorted(set(entries) - accepted)} beyond the model")
-    else:
-        print(f"ok: the model accepts exactly the table's {len(entries)} entries")
+def check_table(rows, defaults, set_entry, remove_entry, unknown, unknown_needle, scope=None,
+                switch_needles=None):
+    """A dictionary's header table against the model: an unknown entry is refused and the message lists
+    exactly the table's entries; a value just outside each range is refused with the table's bound; a
+    switch refuses 'bogus' naming its values; a required entry's absence is refused. set_entry(name,
+    value) writes the minimal dictionary with the entry (name None: none), remove_entry(name) the
+    minimal one without it; scope: the sub-dictionary's name in the messages (None: the Coeffs);
+    switch_needles(name, words): what the refusal of 'bogus' must contain."""
+    label = f"{scope}: " if scope else ""
+    entries = {r["Property"] for r in rows}
+    set_entry(*unknown)
+    text = expect_refusal("simpleFoam", case, f"{label}an unknown entry ({unknown[0]})", [unknown_needle])
+    if text:
+        dictionary = re.escape(scope) if scope else r"\S+"
+        listed = re.search(rf"the entries of {dictionary} are ([^\n]*)", text)
+        accepted = set(listed.group(1).split()) if listed else set()
+        if accepted != entries:
+            failures.append(f"{scope + ' ' if scope else ''}entries: the model accepts {sorted(accepted - entries)} "
+                            f"beyond the table, the table has {sorted(entries - accepted)} beyond the model")
+        else:
+            print(f"ok: the model accepts exactly the {scope + ' ' if scope else ''}table's {len(entries)} entries")
+    for row in rows:
+        name = row["Property"]
+        for value, side, bound, closed in outside_values(row, defaults, integer=False):
+            set_entry(name, value)
+            text = expect_refusal("simpleFoam", case, f"{label}{name} = {value:g} ({side} bound of {row['Range']})",
+                                  [f"Entry '{name}'"])
+            if text:
+                got = printed_bound(text, side)
+                if got != (bound, closed):
+                    failures.append(f"{label}{name} = {value:g}: the message's {side} bound is {got}, the table's "
+                                    f"{(bound, closed)}")
+        words = [w.strip() for w in row["Range"].split(",")]
+        if not INTERVAL.match(row["Range"]) and len(words) > 1:
+            set_entry(name, "bogus")
+            expect_refusal("simpleFoam", case, f"{label}{name} bogus (allowed: {row['Range']})",
+                           switch_needles(name, words))
+        if row["Required"] == "yes":
+            remove_entry(name)
+            expect_refusal("simpleFoam", case, f"{label}{name} missing", [f"Missing entry '{name}'"])
 
-for row in rows:
-    name = row["Property"]
-    for value, side, bound, closed in outside_values(row, defaults, integer=False):
-        with_entry(name, value)
-        text = expect_refusal("simpleFoam", case, f"{name} = {value:g} ({side} bound of {row['Range']})",
-                              [f"Entry '{name}'"])
-        if text:
-            got = printed_bound(text, side)
-            if got != (bound, closed):
-                failures.append(f"{name} = {value:g}: the message's {side} bound is {got}, the table's "
-                                f"{(bound, closed)}")
-    words = [w.strip() for w in row["Range"].split(",")]
-    if not INTERVAL.match(row["Range"]) and len(words) > 1:
-        # a switch: OpenFOAM's own message, naming the entry in the file's scope
-        needles = [f"{COEFFS}.{name} at line"] if words == ["on", "off"] else [f"Entry '{name}'"] + words
-        with_entry(name, "bogus")
-        expect_refusal("simpleFoam", case, f"{name} bogus (allowed: {row['Range']})", needles)
-    if row["Required"] == "yes":
-        shutil.copy(tp + ".minimal", tp)
-        foam_dictionary(tp, f"{COEFFS}/{name}", "-remove")
-        expect_refusal("simpleFoam", case, f"{name} missing", [f"Missing entry '{name}'"])
+
+def without_entry(name):
+    shutil.copy(tp + ".minimal", tp)
+    foam_dictionary(tp, f"{COEFFS}/{name}", "-remove")
+
+
+# Exactly the table's entries are accepted, and each is checked against its row.
+check_table(rows, defaults, with_entry, without_entry, ("nuMaxx", 10), "Unknown entry 'nuMaxx'",
+            # a switch on/off: OpenFOAM's own message, naming the entry in the file's scope
+            switch_needles=lambda name, words: [f"{COEFFS}.{name} at line"] if words == ["on", "off"]
+            else [f"Entry '{name}'"] + words)
 with_entry("p", "pressure")
 expect_refusal("simpleFoam", case, "p pressure (no such field)", ["Entry 'p' = pressure: no such pressure field"])
 
@@ -274,37 +293,13 @@ else:
                 print("ok: nonLocal defaults of the table in the start-up report (baseLength, materialFraction; initialFluidity "
                       "without and with a fluidity file)")
 
-    with_sub_entry("amplitudee", 1)
-    text = expect_refusal("simpleFoam", case, "nonLocal: an unknown entry (amplitudee)",
-                          ["Unknown entry 'amplitudee' in nonLocal"])
-    if text:
-        listed = re.search(r"the entries of nonLocal are ([^\n]*)", text)
-        accepted = set(listed.group(1).split()) if listed else set()
-        if accepted != set(nonLocalEntries):
-            failures.append(f"nonLocal entries: the model accepts {sorted(accepted - set(nonLocalEntries))} beyond "
-                            f"the table, the table has {sorted(set(nonLocalEntries) - accepted)} beyond the model")
-        else:
-            print(f"ok: the model accepts exactly the nonLocal table's {len(nonLocalEntries)} entries")
-    for row in nonLocalRows:
-        name = row["Property"]
-        for value, side, bound, closed in outside_values(row, nonLocalDefaults, integer=False):
-            with_sub_entry(name, value)
-            text = expect_refusal("simpleFoam", case, f"nonLocal: {name} = {value:g} ({side} bound of {row['Range']})",
-                                  [f"Entry '{name}'"])
-            if text:
-                got = printed_bound(text, side)
-                if got != (bound, closed):
-                    failures.append(f"nonLocal: {name} = {value:g}: the message's {side} bound is {got}, the "
-                                    f"table's {(bound, closed)}")
-        words = [w.strip() for w in row["Range"].split(",")]
-        if not INTERVAL.match(row["Range"]) and len(words) > 1:
-            with_sub_entry(name, "bogus")
-            expect_refusal("simpleFoam", case, f"nonLocal: {name} bogus (allowed: {row['Range']})",
-                           [f"Entry '{name}' = bogus"] + words)
-        if row["Required"] == "yes":
-            with_sub_entry(None, None)
-            foam_dictionary(tp, f"{SUB}/{name}", "-remove")
-            expect_refusal("simpleFoam", case, f"nonLocal: {name} missing", [f"Missing entry '{name}'"])
+    def without_sub_entry(name):
+        with_sub_entry(None, None)
+        foam_dictionary(tp, f"{SUB}/{name}", "-remove")
+
+    check_table(nonLocalRows, nonLocalDefaults, with_sub_entry, without_sub_entry, ("amplitudee", 1),
+                "Unknown entry 'amplitudee' in nonLocal", scope="nonLocal",
+                switch_needles=lambda name, words: [f"Entry '{name}' = bogus"] + words)
 shutil.copy(tp + ".minimal", tp)
 
 # ------------------------------------------------- fvOptions, function objects
