@@ -28,7 +28,9 @@ import time
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.abspath(os.path.join(here, "..", "..", ".."))
 sys.path.insert(0, os.path.join(root, "validation", "demToContinuum"))
+sys.path.insert(0, os.path.join(root, "tutorials", "tools"))
 from common import run, write_json  # noqa: E402
+import depositThickness  # noqa: E402
 
 SPHERE = math.pi / 6  # volume of a sphere of diameter 1 (engine units d = 1)
 
@@ -164,16 +166,11 @@ def deposit_profile(box, atoms, bin_width=2.0):
                 interior_space += (hi - lo) * bin_width * ly
     phi = interior_volume / interior_space
     h = [v / (bin_width * ly * phi) for v in volume]
-    covered = [j for j, hj in enumerate(h) if hj > 0.5]
-    first, last = covered[0], covered[-1]
-    third = (last - first + 1) / 3.0
-    middle = [h[j] for j in range(first, last + 1) if first + third <= j < last + 1 - third]
-    window = max(1, int(round(10.0 / bin_width)))
-    running = max(sum(h[j:j + window]) / window for j in range(first, last + 2 - window))
+    m = depositThickness.thickness_measures(h, bin_width, 1.0)
+    first, last = m.pop("first"), m.pop("last")
     return {"bin_width": bin_width, "x": [x[j] - x[first] for j in range(first, last + 1)],
             "h": [h[j] for j in range(first, last + 1)], "phi_interior": phi,
-            "extent": (last - first + 1) * bin_width, "thickness_middle_third": sum(middle) / len(middle),
-            "thickness_running_10d": running, "mobile": len(mobile), "base_top": base_top}
+            "mobile": len(mobile), "base_top": base_top, **m}
 
 
 def main():
@@ -238,9 +235,16 @@ def main():
             write_json(name + ".json", summary)
             os.remove(name + ".json.part")
         summary = json.load(open(name + ".json"))
+        # the measures of the stored profile, as the continuum's (a run written before they were shared)
+        dep = summary["deposit"]
+        m = depositThickness.thickness_measures(dep["h"], dep["bin_width"], 1.0)
+        stale = any(dep.get(k) != v for k, v in m.items() if k not in ("first", "last"))
+        dep.update({k: v for k, v in m.items() if k not in ("first", "last")})
         if "motion" not in summary and os.path.exists(name + "-final.data"):
             box, atoms = read_data(name + "-final.data")
             summary["motion"] = motion_of(box, atoms, read_velocities(name + "-final.data"), summary["deposit"])
+            stale = True
+        if stale:
             write_json(name + ".json", summary)
         d = summary["deposit"]
         print(f"theta = {angle:g}: at rest {summary['results']['at_rest']} (from {summary['results'].get('at_rest_from')}),"
