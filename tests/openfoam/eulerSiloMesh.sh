@@ -3,7 +3,7 @@
 # orifice of 8 d, filled 40 d high) against its own finer run: W on cells of
 # d/2 within 15 % of W on cells of d (the averaging window while the fill is
 # still high), both positive and steady within 20 % between the window's
-# quarters. Measured when written: 2.245 and 2.504 kg/(m s), +11.5 % (the
+# quarters. Measured: 2.240 and 2.463 kg/(m s), +10.0 % (the
 # orifice holds 8 cells on the coarse mesh; the DEM's W at 7.5 and 9 d
 # brackets 2.6): a band that catches a broken model, not a convergence proof.
 # And the coarse silo on 2 ranks drains as on one: W within 3 % (round-off
@@ -16,7 +16,10 @@ small()  # small <folder> <dx> [parallel]
     copyCase "$GRANULAR_PROJECT_DIR/tutorials/twoPhaseEulerFoam/silo" "$1"
     (cd "$1"
      params=constant/caseParameters
-     for entry in "orifice 0.008" "width 0.02" "fill 0.04" "height 0.045" "fallHeight 0.01" "dx $2"; do
+     # the start at the discharge's step: a comparison of meshes at one protocol (the
+     # tutorial's smaller start step would double the fine run's cost)
+     for entry in "orifice 0.008" "width 0.02" "fill 0.04" "height 0.045" "fallHeight 0.01" "dx $2" \
+                  "startUpMaxCo 0.2"; do
          foamDictionary -entry ${entry% *} -set ${entry#* } $params > /dev/null
      done
      foamDictionary -entry endTime -set 0.27 system/controlDict > /dev/null

@@ -75,17 +75,24 @@ def read_parameters(path):
 
 def function_object_series(case, name, file="surfaceFieldValue.dat", column=1):
     """(times, values) of one column of a function object's output,
-    postProcessing/<name>/<start time>/<file>, of its latest start time."""
+    postProcessing/<name>/<start time>/<file>: a restarted run's folders
+    joined in time (a later start replaces what an earlier one wrote after
+    it)."""
     import glob
     files = sorted(glob.glob(os.path.join(case, "postProcessing", name, "*", file)),
                    key=lambda f: float(os.path.basename(os.path.dirname(f))))
     if not files:
         raise SystemExit(f"{case}: no postProcessing/{name} data: has the case been run?")
     t, v = [], []
-    for line in open(files[-1]):
-        if line.startswith("#"):
-            continue
-        columns = line.split()
-        t.append(float(columns[0]))
-        v.append(float(columns[column]))
+    for path in files:
+        start = float(os.path.basename(os.path.dirname(path)))
+        while t and t[-1] > start:
+            t.pop()
+            v.pop()
+        for line in open(path):
+            if line.startswith("#"):
+                continue
+            columns = line.split()
+            t.append(float(columns[0]))
+            v.append(float(columns[column]))
     return t, v

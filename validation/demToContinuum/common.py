@@ -89,8 +89,9 @@ def fresh_case(case, source, ignore=None):
     return None
 
 
-def time_step_record(log):
-    """What set the time step of an OpenFOAM run with adjustTimeStep, from its log: per step the
+def time_step_record(*logs):
+    """What set the time step of an OpenFOAM run with adjustTimeStep, from its logs (a run in
+    stages: each stage's, in order; a missing one is skipped): per step the
     Courant numbers the solver printed before its `deltaT =` line (twoPhaseEulerFoam: `Courant
     Number ... max:` of the mixture flux and `Max Ur Courant Number` of the phases' relative flux;
     interFoam: also `Interface Courant Number`). Returns the number of steps, the mean time step and,
@@ -98,21 +99,25 @@ def time_step_record(log):
     patterns = {"Courant": re.compile(r"^Courant Number mean: \S+ max: (\S+)"),
                 "Interface Courant": re.compile(r"^Interface Courant Number mean: \S+ max: (\S+)"),
                 "Ur Courant": re.compile(r"^Max Ur Courant Number = (\S+)")}
-    steps, total, binding, largest, current = 0, 0.0, {}, {}, {}
-    with open(log) as f:
-        for line in f:
-            for kind, pattern in patterns.items():
-                m = pattern.match(line)
-                if m:
-                    current[kind] = float(m.group(1))
-            if line.startswith("deltaT = ") and current:
-                steps += 1
-                total += float(line.split("=")[1])
-                kind = max(current, key=current.get)
-                binding[kind] = binding.get(kind, 0) + 1
-                for k, v in current.items():
-                    largest[k] = max(largest.get(k, 0.0), v)
-                current = {}
+    steps, total, binding, largest = 0, 0.0, {}, {}
+    for log in logs:
+        if not os.path.exists(log):
+            continue
+        current = {}
+        with open(log) as f:
+            for line in f:
+                for kind, pattern in patterns.items():
+                    m = pattern.match(line)
+                    if m:
+                        current[kind] = float(m.group(1))
+                if line.startswith("deltaT = ") and current:
+                    steps += 1
+                    total += float(line.split("=")[1])
+                    kind = max(current, key=current.get)
+                    binding[kind] = binding.get(kind, 0) + 1
+                    for k, v in current.items():
+                        largest[k] = max(largest.get(k, 0.0), v)
+                    current = {}
     return dict(steps=steps, meanDeltaT=total / steps if steps else float("nan"),
                 binding={k: v / steps for k, v in binding.items()}, largest=largest)
 

@@ -166,15 +166,23 @@ WINDOW_AVERAGE = """
 """
 
 
-def euler_silo(work, D, width, demW, args, env, maxCo=None, dx=None, headroom=None):
+def euler_silo(work, D, width, demW, args, env, maxCo=None, dx=None, headroom=None, startUpMaxCo=None,
+               startUpTime=None):
     """tutorials/twoPhaseEulerFoam/silo at orifice D and width (both in d), the DEM's W [kg/(m s)]
     as its reference, cells of about dx d (setMeshCounts: whole cells across the orifice and beside
-    it), maxCo (None: the tutorial's), the silo's height above the fill in widths (None: the
-    tutorial's 0.2); returns its summary."""
+    it), the discharge's maxCo, the start's startUpMaxCo and its end startUpTime [s] (None: the
+    tutorial's; its runSolver runs the start, then the discharge), the silo's height above the fill in widths (None: the tutorial's
+    0.2); returns its summary."""
     dx = args.dx if dx is None else dx
     if maxCo is not None and abs(maxCo - tutorial_max_co()) < 1e-12:
         maxCo = None  # the tutorial's: the same case
+    if startUpMaxCo is not None and abs(startUpMaxCo - tutorial_start_up()["startUpMaxCo"]) < 1e-12:
+        startUpMaxCo = None
+    if startUpTime is not None and abs(startUpTime - tutorial_start_up()["startUpTime"]) < 1e-12:
+        startUpTime = None
     name = f"D{D:g}-eulerEuler-dx{dx:g}" + ("" if maxCo is None else f"-maxCo{maxCo:g}") + \
+        ("" if startUpMaxCo is None else f"-startUpMaxCo{startUpMaxCo:g}") + \
+        ("" if startUpTime is None else f"-startUpTime{startUpTime:g}") + \
         ("" if headroom is None else f"-headroom{headroom:g}")
     case = os.path.join(work, name)
     t0, t1 = args.window
@@ -190,7 +198,9 @@ def euler_silo(work, D, width, demW, args, env, maxCo=None, dx=None, headroom=No
         set_entries(os.path.join(case, "constant", "caseParameters"), dict(
             orifice=f"{D * D_SI:.10g}", width=f"{width * D_SI:.10g}", fill=f"{fill:.10g}",
             height=f"{fill + (headroom or 0.2) * width * D_SI:.10g}", fallHeight=f"{args.fall * D_SI:.10g}",
-            dx=f"{dx * D_SI:.10g}", demW=f"{demW:.10g}"))
+            dx=f"{dx * D_SI:.10g}", demW=f"{demW:.10g}",
+            **({} if startUpMaxCo is None else dict(startUpMaxCo=f"{startUpMaxCo:g}")),
+            **({} if startUpTime is None else dict(startUpTime=f"{startUpTime:g}"))))
         controlDict = os.path.join(case, "system", "controlDict")
         set_entries(controlDict, dict(endTime=f"{t1 + 0.02:g}", writeInterval=f"{(t1 - t0) / 4:g}",
                                       **({} if maxCo is None else dict(maxCo=f"{maxCo:g}"))))
@@ -200,14 +210,16 @@ def euler_silo(work, D, width, demW, args, env, maxCo=None, dx=None, headroom=No
         assert n == 1
         open(controlDict, "w").write(text)
         cpu = run(["./Allrun.pre"], os.path.join(case, "log.Allrun.pre"), cwd=case, env=env)
-        log = os.path.join(case, "log.twoPhaseEulerFoam")
+        logs = solver_logs(case)
         before = children_cpu()
         try:
-            cpu += run(["twoPhaseEulerFoam"], log, cwd=case, env=env)
+            cpu += run(["./runSolver"], os.path.join(case, "log.runSolver"), cwd=case, env=env)
         except RuntimeError:
-            failure = solver_failure(log)
-            failure.update(D=D, width=width, dx=dx, headroom=headroom or 0.2, maxCo=maxCo or tutorial_max_co(), cpu=cpu + children_cpu() - before,
-                           timeStep=time_step_record(log))
+            failure = solver_failure(*logs)
+            failure.update(D=D, width=width, dx=dx, headroom=headroom or 0.2, maxCo=maxCo or tutorial_max_co(),
+                           startUpMaxCo=startUpMaxCo or tutorial_start_up()["startUpMaxCo"],
+                           startUpTime=startUpTime or tutorial_start_up()["startUpTime"],
+                           cpu=cpu + children_cpu() - before, timeStep=time_step_record(*logs))
             write_json(failedFile, failure)
             return failure
         cpu += run(["postProcess", "-func", "writeCellCentres", "-time", f"{t1:g}"],
@@ -224,8 +236,10 @@ def euler_silo(work, D, width, demW, args, env, maxCo=None, dx=None, headroom=No
     if abs(Wfaces / W - 1) > 0.01:
         raise RuntimeError(f"{case}: the mean orifice flux {Wfaces:.4g} kg/(m s) is not checkFlowRate's W {W:.4g}")
     summary = dict(D=D, width=width, dx=dx, headroom=headroom or 0.2, cellsAcrossOrifice=int(meshCounts["nOrifice"]),
-                   orificeCell=D / meshCounts["nOrifice"], maxCo=maxCo or tutorial_max_co(), W=W, spread=spread,
-                   demW=demW, cpu=cpu, timeStep=time_step_record(os.path.join(case, "log.twoPhaseEulerFoam")),
+                   orificeCell=D / meshCounts["nOrifice"], maxCo=maxCo or tutorial_max_co(),
+                   startUpMaxCo=startUpMaxCo or tutorial_start_up()["startUpMaxCo"],
+                   startUpTime=startUpTime or tutorial_start_up()["startUpTime"], W=W, spread=spread,
+                   demW=demW, cpu=cpu, timeStep=time_step_record(*solver_logs(case)),
                    profile=profile)
     summary["surface"] = bed_surface(case)
     summary["series"] = discharge_series(case)
@@ -277,9 +291,15 @@ def bed_surface(case):
     return record
 
 
-def solver_failure(log):
-    """Where and why a solver stopped: the last time it reached and its FATAL ERROR's message."""
-    text = open(log).read()
+def solver_logs(case):
+    """The logs of the tutorial's runSolver: the start's, then the discharge's."""
+    return [os.path.join(case, "log.twoPhaseEulerFoam.startUp"), os.path.join(case, "log.twoPhaseEulerFoam")]
+
+
+def solver_failure(*logs):
+    """Where and why a solver stopped: the last time it reached and its FATAL ERROR's message (of
+    the last of the logs that exists)."""
+    text = open([log for log in logs if os.path.exists(log)][-1]).read()
     times = re.findall(r"^Time = (\S+)", text, flags=re.M)
     m = re.search(r"FOAM FATAL ERROR[ :]*\n(.*?)\n\n", text, flags=re.S)
     return dict(error=" ".join(m.group(1).split()) if m else "no FATAL ERROR in the log",
@@ -289,6 +309,13 @@ def solver_failure(log):
 def tutorial_max_co():
     p = foamCase.read_parameters(os.path.join(root, "tutorials", "twoPhaseEulerFoam", "silo", "system", "controlDict"))
     return p["maxCo"]
+
+
+def tutorial_start_up():
+    """The tutorial's start: {startUpTime [s], startUpMaxCo}."""
+    p = foamCase.read_parameters(os.path.join(root, "tutorials", "twoPhaseEulerFoam", "silo", "constant",
+                                              "caseParameters"))
+    return dict(startUpTime=p["startUpTime"], startUpMaxCo=p["startUpMaxCo"])
 
 
 def read_label_list(text, key):
@@ -393,16 +420,26 @@ def main():
     parser.add_argument("--ee-headroom-check", type=float, nargs=2, default=None, metavar=("D", "HEADROOM"),
                         help="Euler-Euler: also run orifice D (d) with the silo this many widths higher than its "
                              "fill (the tutorial's: 0.2)")
-    parser.add_argument("--ee-max-co", type=float, default=0.1,
-                        help="Euler-Euler: maxCo of the runs against the DEM (the tutorial's is 0.2: W about 5 %% "
-                             "higher, see the time-step table)")
+    parser.add_argument("--ee-max-co", type=float, default=None,
+                        help="Euler-Euler: the discharge's maxCo of the runs against the DEM (default: the "
+                             "tutorial's, 0.2; its start, until startUpTime, at the tutorial's startUpMaxCo)")
     parser.add_argument("--time-step-check", type=float, nargs=2, action="append", metavar=("D", "MAXCO"),
-                        help="Euler-Euler: also run orifice D (d) at this maxCo; repeatable; default: every "
-                             "orifice at the tutorial's maxCo, D = 6, 12 and 16 at 0.05 and D = 6 and 12 at 0.025; "
-                             "D = 0: none")
+                        help="Euler-Euler: also run orifice D (d) with the discharge at this maxCo (the start as "
+                             "the tutorial's); repeatable; default: D = 12 at 0.1; D = 0: none")
+    parser.add_argument("--start-up-time-check", type=float, nargs=2, action="append", metavar=("D", "TIME"),
+                        help="Euler-Euler: also run orifice D (d) with the start (at the tutorial's start maxCo) "
+                             "until TIME s; repeatable; default: D = 6 until 0.25 s; D = 0: none")
+    parser.add_argument("--start-up-check", type=float, nargs=2, action="append", metavar=("D", "MAXCO"),
+                        help="Euler-Euler: also run orifice D (d) with the start at this maxCo (the discharge as "
+                             "the tutorial's); repeatable; default: D = 6 and 12 at 0.0125; D = 0: none")
     args = parser.parse_args()
-    if not 0 < args.ee_max_co <= 1:
-        sys.exit(f"silo: --ee-max-co {args.ee_max_co:g}: the allowed range is (0, 1]")
+    args.ee_max_co = tutorial_max_co() if args.ee_max_co is None else args.ee_max_co
+    for name, values in (("--ee-max-co", [args.ee_max_co]),
+                         ("--time-step-check", [m for _, m in args.time_step_check or []]),
+                         ("--start-up-check", [m for _, m in args.start_up_check or []])):
+        for m in values:
+            if not 0 < m <= 1:
+                sys.exit(f"silo: {name} maxCo {m:g}: the allowed range is (0, 1]")
     env = openfoam_environment(root)
     dem = dem_runs(args.dem)
     if not dem:
@@ -413,13 +450,20 @@ def main():
             sys.exit(f"silo: --orifices {unknown}: no DEM silo at these; the DEM's orifices are {sorted(dem)}")
         dem = {D: s for D, s in dem.items() if D in args.orifices}
     interFoam, eulerEuler = args.model in ("interFoam", "both"), args.model in ("eulerEuler", "both")
-    # every orifice at the tutorial's maxCo; the smallest, a middle and the largest at half the
-    # runs' (the smallest and the middle one also at a quarter): the extrapolation to maxCo -> 0
-    default = [(D, tutorial_max_co()) for D in sorted(dem)] + \
-        [(D, m) for D, m in ((6.0, 0.05), (6.0, 0.025), (12.0, 0.05), (12.0, 0.025), (16.0, 0.05)) if D in dem]
-    args.time_step_check = [tuple(c) for c in (args.time_step_check or default) if c[0]]
+    # the time step: the discharge's at half the tutorial's at a middle orifice; the start's at half the
+    # tutorial's at the smallest and that one, and a longer start at the smallest (results.md)
+    args.time_step_check = [tuple(c) for c in (args.time_step_check or
+                                               [(D, 0.1) for D in (12.0,) if D in dem]) if c[0]]
+    args.start_up_check = [tuple(c) for c in (args.start_up_check or
+                                              [(D, 0.0125) for D in (6.0, 12.0) if D in dem]) if c[0]]
+    args.start_up_time_check = [tuple(c) for c in (args.start_up_time_check or
+                                                   [(D, 0.25) for D in (6.0,) if D in dem]) if c[0]]
+    for D, t in args.start_up_time_check:
+        if not 0 < t < args.window[1]:
+            sys.exit(f"silo: --start-up-time-check {D:g} {t:g}: the allowed range is (0, {args.window[1]:g}) s")
     variants = [args.coeffs] + ([] if args.no_paper else [None])
-    for D in args.mesh_check + args.ee_mesh_check + [D for D, _ in args.time_step_check] + \
+    for D in args.mesh_check + args.ee_mesh_check + \
+            [D for D, _ in args.time_step_check + args.start_up_check + args.start_up_time_check] + \
             ([args.ee_headroom_check[0]] if args.ee_headroom_check else []):
         if D not in dem:
             sys.exit(f"silo: check at D = {D:g} d: no DEM silo there (orifices {sorted(dem)})")
@@ -455,6 +499,16 @@ def main():
             steps.append((f"Euler-Euler time-step check D = {D:g} d at maxCo {maxCo:g}", 500, (eeChecks, ("maxCo", D, maxCo)),
                           lambda D=D, m=maxCo: euler_silo(args.output, D, float(dem[D]["input"]["width"]), demW(D),
                                                           args, env, maxCo=m)))
+        for D, maxCo in args.start_up_check:
+            steps.append((f"Euler-Euler start-up check D = {D:g} d at maxCo {maxCo:g}", 500,
+                          (eeChecks, ("startUpMaxCo", D, maxCo)),
+                          lambda D=D, m=maxCo: euler_silo(args.output, D, float(dem[D]["input"]["width"]), demW(D),
+                                                          args, env, maxCo=args.ee_max_co, startUpMaxCo=m)))
+        for D, t in args.start_up_time_check:
+            steps.append((f"Euler-Euler start-up time check D = {D:g} d until {t:g} s", 900,
+                          (eeChecks, ("startUpTime", D, t)),
+                          lambda D=D, t=t: euler_silo(args.output, D, float(dem[D]["input"]["width"]), demW(D),
+                                                      args, env, maxCo=args.ee_max_co, startUpTime=t)))
         if args.ee_headroom_check:
             D, headroom = args.ee_headroom_check
             steps.append((f"Euler-Euler headroom check D = {D:g} d, {headroom:g} widths", 300,
@@ -615,8 +669,10 @@ def euler_table(args, dem, results):
     lines = ["", "## Euler-Euler (twoPhaseEulerFoam, the particle-phase stress model)", "",
              "`tutorials/twoPhaseEulerFoam/silo` at the DEM's orifice and width (d = 1 mm, k = K m g/d, the chute "
              "chain's fitted constants, filled 3 widths high, fall region 20 d), cells of about 1 d (setMeshCounts: "
-             f"whole cells across the orifice and beside it), maxCo {args.ee_max_co:g} (the tutorial's "
-             f"{tutorial_max_co():g}: the table 'time step' below), W over the same window. "
+             f"whole cells across the orifice and beside it), its runSolver: the start until "
+             f"{tutorial_start_up()['startUpTime']:g} s at maxCo {tutorial_start_up()['startUpMaxCo']:g}, then the "
+             f"discharge at maxCo {args.ee_max_co:g} (the tutorial's: {tutorial_max_co():g}; the table 'time step' "
+             "below), W over the same window. "
              "The time step: the fraction of steps in which each Courant number was the largest (`Co`: the "
              "mixture flux, `Ur`: the phases' relative flux, 'Max Ur Courant Number'; twoPhaseEulerFoam sets "
              "the step from the larger).", "",
@@ -691,7 +747,10 @@ def euler_checks(results, eeChecks):
     lines = ["", "## Euler-Euler: time step, mesh, headroom", "",
              "| D [d] | run | W [kg/(m s)] | error against the DEM | against | its W | change of W | CPU s (both) | "
              "steps (both) |", "|---:|---|---:|---:|---|---:|---:|---:|---:|"]
-    labels = dict(maxCo=lambda x: f"maxCo {x['maxCo']:g}", dx=lambda x: f"cells {x['dx']:g} d",
+    def steps_label(x):
+        return f"start to {x.get('startUpTime', 0):g} s at maxCo {x.get('startUpMaxCo', 0):g}, discharge {x['maxCo']:g}"
+
+    labels = dict(maxCo=steps_label, startUpMaxCo=steps_label, startUpTime=steps_label, dx=lambda x: f"cells {x['dx']:g} d",
                   headroom=lambda x: f"silo {x.get('headroom', 0.2):g} widths above the fill")
 
     def W(x):
@@ -708,15 +767,19 @@ def euler_checks(results, eeChecks):
     return lines + time_step_convergence(results, eeChecks)
 
 
-def time_step_series(results, eeChecks):
-    """{D: [(maxCo, summary)] by falling maxCo}: the runs against the DEM and the time-step checks."""
+def time_step_series(results, eeChecks, key="startUpMaxCo"):
+    """{D: [(step, summary)] by falling step}, the step the start's maxCo (key startUpMaxCo, the
+    discharge's as the runs against the DEM) or the discharge's (key maxCo, the start's as theirs): the
+    runs against the DEM and the checks of that kind."""
+    other = "maxCo" if key == "startUpMaxCo" else "startUpMaxCo"
     series = {}
     for (D, kind), r in results.items():
-        if kind == "ee" and "error" not in r:
-            series.setdefault(D, {})[r["maxCo"]] = r
+        if kind == "ee" and "error" not in r and key in r:
+            series.setdefault(D, {})[r[key]] = r
     for (kind, D, *rest), r in eeChecks.items():
-        if kind == "maxCo" and "error" not in r and D in series:
-            series[D][r["maxCo"]] = r
+        if kind == key and "error" not in r and D in series and \
+                abs(r.get(other, 0) - next(iter(series[D].values())).get(other, 0)) < 1e-12:
+            series[D][r[key]] = r
     return {D: sorted(s.items(), reverse=True) for D, s in series.items() if len(s) >= 2}
 
 
@@ -744,14 +807,14 @@ def time_step_convergence(results, eeChecks):
     series = time_step_series(results, eeChecks)
     if not series:
         return []
-    lines = ["", "**Convergence in the time step.** W at every maxCo run (the rate's error against the DEM in "
-             "brackets); W0 the first-order (Richardson) extrapolation to maxCo -> 0 from the two smallest, "
+    lines = ["", "**Convergence in the start's time step.** W at every start maxCo (until startUpTime; the "
+             "discharge at the runs' maxCo; the rate's error against the DEM in brackets); W0 the first-order "
+             "(Richardson) extrapolation to a start at maxCo -> 0 from the two smallest, "
              "W0 = W2 + (W2 - W1) m2 / (m1 - m2); p the observed order where three maxCo halve "
              "(log2 of the ratio of successive changes; 1 for a first-order error); where more than two runs "
-             "exist, W0 also from the two largest (outside the first-order range where p < 1: it shows how far "
-             "off an estimate from maxCo 0.2 and 0.1 alone is). `timeStep.png`.", "",
-             "| D [d] | W at maxCo (error) | W0 | W0 error against the DEM | observed order p | W at the smallest "
-             "maxCo over W0 | W0 from the two largest maxCo |", "|---:|---|---:|---:|---:|---:|---:|"]
+             "exist, W0 also from the two largest. `timeStep.png`.", "",
+             "| D [d] | W at the start's maxCo (error) | W0 | W0 error against the DEM | observed order p | W at the "
+             "smallest maxCo over W0 | W0 from the two largest maxCo |", "|---:|---|---:|---:|---:|---:|---:|"]
     verdicts = []
     for D, s in sorted(series.items()):
         W0, order = richardson(s)
@@ -803,9 +866,12 @@ def plots(args, dem, results, fits, rhoMean, velocity, eeChecks):
                     color=line.get_color())
         ax.axhline(1, color="k", ls="--", lw=0.8, label="DEM")
         ax.set_xlim(left=0)
-        ax.set_xlabel("maxCo (the Ur Courant number sets the step)")
+        for D, s in sorted(time_step_series(results, eeChecks, "maxCo").items()):
+            ax.plot([m for m, _ in s], [r["W"] / r["demW"] for _, r in s], "x--", lw=0.8,
+                    label=f"D = {D:g} d, the discharge's maxCo")
+        ax.set_xlabel("maxCo of the start (o) or of the discharge (x)")
         ax.set_ylabel("Euler-Euler W / DEM W")
-        ax.set_title("the silo's rate against the time step (dotted: to maxCo -> 0)", fontsize=9)
+        ax.set_title("the silo's rate against the time step (dotted: a start at maxCo -> 0)", fontsize=9)
         ax.legend(fontsize=7)
         fig.tight_layout()
         fig.savefig(os.path.join(args.report_dir, "timeStep.png"), dpi=120)

@@ -82,7 +82,14 @@ Description
     one Jacobi sweep of the viscous operator per corrector; a plug then
     accelerates at about dx^2/(4 nuMax dt) of its real rate. A chute started
     from rest creeps for seconds: start such flows moving (the tutorial's
-    chute starts in the local law's steady layer). A predictor solving the phase's
+    chute starts in the local law's steady layer). Where a flow and its
+    static zones form (a silo's start) the step sets the state they form in,
+    and the rate keeps it: the silo's W at maxCo 0.2 throughout is 11-14 %
+    above a run at maxCo 0.025 (D = 6, 12 d); with the first 0.1 s at 0.025,
+    then 0.2, it is within 0.1 % of it at 12 d, +4.5 % at 6 d, where the
+    static zones still grow after 0.1 s; a start at 0.0125 lowers it by
+    another 1.3 % at 12 d (the silo tutorial's runSolver runs such a start;
+    validation/demToContinuum/silo). A predictor solving the phase's
     momentum equation with the last pressure's forces was tried: explicit
     in alpha it launches a packing off its base, with the particle pressure's
     change over the step implicit it changes the silo's discharge rate by
