@@ -858,21 +858,26 @@ def plots(args, dem, results, fits, rhoMean, velocity, eeChecks):
     fig.savefig(os.path.join(args.report_dir, "W.png"), dpi=120)
     series = time_step_series(results, eeChecks)
     if series:
-        fig, ax = plt.subplots(figsize=(5.5, 4))
+        fig, (ax, bx) = plt.subplots(1, 2, figsize=(9, 4), sharey=True)
+        colour = {D: f"C{i}" for i, D in enumerate(Ds)}  # one colour per orifice in both panels
         for D, s in sorted(series.items()):
-            line, = ax.plot([m for m, _ in s], [r["W"] / r["demW"] for _, r in s], "o-", label=f"D = {D:g} d")
+            line, = ax.plot([m for m, _ in s], [r["W"] / r["demW"] for _, r in s], "o-", color=colour[D],
+                            label=f"D = {D:g} d")
             W0, _ = richardson(s)
             ax.plot([0, s[-1][0]], [W0 / s[-1][1]["demW"], s[-1][1]["W"] / s[-1][1]["demW"]], ":",
                     color=line.get_color())
-        ax.axhline(1, color="k", ls="--", lw=0.8, label="DEM")
-        ax.set_xlim(left=0)
         for D, s in sorted(time_step_series(results, eeChecks, "maxCo").items()):
-            ax.plot([m for m, _ in s], [r["W"] / r["demW"] for _, r in s], "x--", lw=0.8,
-                    label=f"D = {D:g} d, the discharge's maxCo")
-        ax.set_xlabel("maxCo of the start (o) or of the discharge (x)")
+            bx.plot([m for m, _ in s], [r["W"] / r["demW"] for _, r in s], "x-", color=colour[D], label=f"D = {D:g} d")
+        for a, xlabel, title in ((ax, "maxCo of the start (until startUpTime)",
+                                  "the start's step (dotted: to maxCo -> 0)"),
+                                 (bx, "maxCo of the discharge", "the discharge's step")):
+            steps = [x for line in a.get_lines() for x in line.get_xdata()]
+            a.axhline(1, color="k", ls="--", lw=0.8, label="DEM")
+            a.set_xlim(0, 1.1 * max(steps, default=1))
+            a.set_xlabel(xlabel)
+            a.set_title(title, fontsize=9)
+            a.legend(fontsize=7)
         ax.set_ylabel("Euler-Euler W / DEM W")
-        ax.set_title("the silo's rate against the time step (dotted: a start at maxCo -> 0)", fontsize=9)
-        ax.legend(fontsize=7)
         fig.tight_layout()
         fig.savefig(os.path.join(args.report_dir, "timeStep.png"), dpi=120)
     ee = [D for D in Ds if (D, "ee") in results and "series" in results[(D, "ee")]]
