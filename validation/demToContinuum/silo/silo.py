@@ -547,7 +547,7 @@ def write_report(args, dem, results, meshCheck, eeChecks):
     widths = " and ".join(sorted({"%g" % float(dem[D]["input"]["width"]) for D in Ds}, key=float))
     lines = ["# DEM to continuum: the silo", "",
              f"Written by `validation/demToContinuum/silo/run` on {platform_line()}; every OpenFOAM run one "
-             "process at nice 10, one at a time.", "",
+             "process at nice 10 (CPU: its own; when and beside what the runs ran: README.md).", "",
              "DEM: `validation/demSilo` (granularSilo: quasi-2-D slab 4 d deep, periodic in depth, rough frozen "
              f"walls {widths} d apart and a rough frozen floor with a slot orifice of clear width D, fill 50 d kept by "
              "re-insertion; Silbert contact K = 2e5, e = 0.883, mu = 0.5; W from the re-insertion count, block "
