@@ -70,3 +70,16 @@ cp system/fvSchemes system/fvSchemes.good
 foamDictionary -entry interpolationSchemes -set "{ default linear; }" system/fvSchemes > /dev/null
 expectError "pPrime not interpolated with particlePressureSecant" "not interpolated with the secant scheme" "particlePressureSecant particles"
 cp system/fvSchemes.good system/fvSchemes
+
+# The silo tutorial's runSolver (its start at a smaller step) names a bad start
+# entry and its range before it runs anything.
+copyCase "$GRANULAR_PROJECT_DIR/tutorials/twoPhaseEulerFoam/silo" "$1/silo"
+cd "$1/silo"
+params=constant/caseParameters
+cp $params $params.good
+foamDictionary -entry startUpMaxCo -set 0 $params > /dev/null
+expectFailure ./runSolver $params "startUpMaxCo of 0" "startUpMaxCo = 0" "(0, 1\]"
+foamDictionary -entry startUpTime -set 1 $params > /dev/null
+expectFailure ./runSolver $params "startUpTime after endTime" "startUpTime = 1" "(0, 0.37\]"
+cmp -s system/controlDict "$GRANULAR_PROJECT_DIR/tutorials/twoPhaseEulerFoam/silo/system/controlDict" \
+    || fail "runSolver left system/controlDict changed"
