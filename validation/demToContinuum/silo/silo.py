@@ -431,12 +431,12 @@ def main():
                              "until TIME s; repeatable; default: D = 6 until 0.25 s; D = 0: none")
     parser.add_argument("--start-up-check", type=float, nargs=2, action="append", metavar=("D", "MAXCO"),
                         help="Euler-Euler: also run orifice D (d) with the start at this maxCo (the discharge as "
-                             "the tutorial's); repeatable; default: D = 6 and 12 at 0.0125; D = 0: none")
+                             "the tutorial's); repeatable; default: D = 6, 12 and 16 at 0.0125; D = 0: none")
     args = parser.parse_args()
     args.ee_max_co = tutorial_max_co() if args.ee_max_co is None else args.ee_max_co
     for name, values in (("--ee-max-co", [args.ee_max_co]),
-                         ("--time-step-check", [m for _, m in args.time_step_check or []]),
-                         ("--start-up-check", [m for _, m in args.start_up_check or []])):
+                         ("--time-step-check", [m for D, m in args.time_step_check or [] if D]),
+                         ("--start-up-check", [m for D, m in args.start_up_check or [] if D])):
         for m in values:
             if not 0 < m <= 1:
                 sys.exit(f"silo: {name} maxCo {m:g}: the allowed range is (0, 1]")
@@ -451,11 +451,11 @@ def main():
         dem = {D: s for D, s in dem.items() if D in args.orifices}
     interFoam, eulerEuler = args.model in ("interFoam", "both"), args.model in ("eulerEuler", "both")
     # the time step: the discharge's at half the tutorial's at a middle orifice; the start's at half the
-    # tutorial's at the smallest and that one, and a longer start at the smallest (results.md)
+    # tutorial's at the smallest, that one and the largest, and a longer start at the smallest (results.md)
     args.time_step_check = [tuple(c) for c in (args.time_step_check or
                                                [(D, 0.1) for D in (12.0,) if D in dem]) if c[0]]
     args.start_up_check = [tuple(c) for c in (args.start_up_check or
-                                              [(D, 0.0125) for D in (6.0, 12.0) if D in dem]) if c[0]]
+                                              [(D, 0.0125) for D in (6.0, 12.0, 16.0) if D in dem]) if c[0]]
     args.start_up_time_check = [tuple(c) for c in (args.start_up_time_check or
                                                    [(D, 0.25) for D in (6.0,) if D in dem]) if c[0]]
     for D, t in args.start_up_time_check:
