@@ -235,16 +235,9 @@ def main():
             write_json(name + ".json", summary)
             os.remove(name + ".json.part")
         summary = json.load(open(name + ".json"))
-        # the measures of the stored profile, as the continuum's (a run written before they were shared)
-        dep = summary["deposit"]
-        m = depositThickness.thickness_measures(dep["h"], dep["bin_width"], 1.0)
-        stale = any(dep.get(k) != v for k, v in m.items() if k not in ("first", "last"))
-        dep.update({k: v for k, v in m.items() if k not in ("first", "last")})
         if "motion" not in summary and os.path.exists(name + "-final.data"):
             box, atoms = read_data(name + "-final.data")
             summary["motion"] = motion_of(box, atoms, read_velocities(name + "-final.data"), summary["deposit"])
-            stale = True
-        if stale:
             write_json(name + ".json", summary)
         d = summary["deposit"]
         print(f"theta = {angle:g}: at rest {summary['results']['at_rest']} (from {summary['results'].get('at_rest_from')}),"
