@@ -174,15 +174,12 @@ def euler_silo(work, D, width, demW, args, env, maxCo=None, dx=None, headroom=No
     tutorial's; its runSolver runs the start, then the discharge), the silo's height above the fill in widths (None: the tutorial's
     0.2); returns its summary."""
     dx = args.dx if dx is None else dx
-    if maxCo is not None and abs(maxCo - tutorial_max_co()) < 1e-12:
-        maxCo = None  # the tutorial's: the same case
-    if startUpMaxCo is not None and abs(startUpMaxCo - tutorial_start_up()["startUpMaxCo"]) < 1e-12:
-        startUpMaxCo = None
-    if startUpTime is not None and abs(startUpTime - tutorial_start_up()["startUpTime"]) < 1e-12:
-        startUpTime = None
-    name = f"D{D:g}-eulerEuler-dx{dx:g}" + ("" if maxCo is None else f"-maxCo{maxCo:g}") + \
-        ("" if startUpMaxCo is None else f"-startUpMaxCo{startUpMaxCo:g}") + \
-        ("" if startUpTime is None else f"-startUpTime{startUpTime:g}") + \
+    # the steps: the tutorial's where not given; a value equal to the tutorial's is the same case
+    tutorial = tutorial_steps()
+    given = dict(maxCo=maxCo, startUpMaxCo=startUpMaxCo, startUpTime=startUpTime)
+    changed = {k: v for k, v in given.items() if v is not None and abs(v - tutorial[k]) >= 1e-12}
+    steps = dict(tutorial, **changed)
+    name = f"D{D:g}-eulerEuler-dx{dx:g}" + "".join(f"-{k}{v:g}" for k, v in changed.items()) + \
         ("" if headroom is None else f"-headroom{headroom:g}")
     case = os.path.join(work, name)
     t0, t1 = args.window
@@ -199,11 +196,10 @@ def euler_silo(work, D, width, demW, args, env, maxCo=None, dx=None, headroom=No
             orifice=f"{D * D_SI:.10g}", width=f"{width * D_SI:.10g}", fill=f"{fill:.10g}",
             height=f"{fill + (headroom or 0.2) * width * D_SI:.10g}", fallHeight=f"{args.fall * D_SI:.10g}",
             dx=f"{dx * D_SI:.10g}", demW=f"{demW:.10g}",
-            **({} if startUpMaxCo is None else dict(startUpMaxCo=f"{startUpMaxCo:g}")),
-            **({} if startUpTime is None else dict(startUpTime=f"{startUpTime:g}"))))
+            **{k: f"{v:g}" for k, v in changed.items() if k != "maxCo"}))
         controlDict = os.path.join(case, "system", "controlDict")
         set_entries(controlDict, dict(endTime=f"{t1 + 0.02:g}", writeInterval=f"{(t1 - t0) / 4:g}",
-                                      **({} if maxCo is None else dict(maxCo=f"{maxCo:g}"))))
+                                      **{k: f"{v:g}" for k, v in changed.items() if k == "maxCo"}))
         text = open(controlDict).read()
         text, n = re.subn(r"^functions\s*\{", lambda m: m.group(0) + WINDOW_AVERAGE % dict(t0=t0, t1=t1), text,
                           flags=re.M)
@@ -216,9 +212,7 @@ def euler_silo(work, D, width, demW, args, env, maxCo=None, dx=None, headroom=No
             cpu += run(["./runSolver"], os.path.join(case, "log.runSolver"), cwd=case, env=env)
         except RuntimeError:
             failure = solver_failure(*logs)
-            failure.update(D=D, width=width, dx=dx, headroom=headroom or 0.2, maxCo=maxCo or tutorial_max_co(),
-                           startUpMaxCo=startUpMaxCo or tutorial_start_up()["startUpMaxCo"],
-                           startUpTime=startUpTime or tutorial_start_up()["startUpTime"],
+            failure.update(D=D, width=width, dx=dx, headroom=headroom or 0.2, **steps,
                            cpu=cpu + children_cpu() - before, timeStep=time_step_record(*logs))
             write_json(failedFile, failure)
             return failure
@@ -236,9 +230,7 @@ def euler_silo(work, D, width, demW, args, env, maxCo=None, dx=None, headroom=No
     if abs(Wfaces / W - 1) > 0.01:
         raise RuntimeError(f"{case}: the mean orifice flux {Wfaces:.4g} kg/(m s) is not checkFlowRate's W {W:.4g}")
     summary = dict(D=D, width=width, dx=dx, headroom=headroom or 0.2, cellsAcrossOrifice=int(meshCounts["nOrifice"]),
-                   orificeCell=D / meshCounts["nOrifice"], maxCo=maxCo or tutorial_max_co(),
-                   startUpMaxCo=startUpMaxCo or tutorial_start_up()["startUpMaxCo"],
-                   startUpTime=startUpTime or tutorial_start_up()["startUpTime"], W=W, spread=spread,
+                   orificeCell=D / meshCounts["nOrifice"], **steps, W=W, spread=spread,
                    demW=demW, cpu=cpu, timeStep=time_step_record(*solver_logs(case)),
                    profile=profile)
     summary["surface"] = bed_surface(case)
@@ -306,16 +298,12 @@ def solver_failure(*logs):
                 failedAt=float(times[-1]) if times else 0.0)
 
 
-def tutorial_max_co():
-    p = foamCase.read_parameters(os.path.join(root, "tutorials", "twoPhaseEulerFoam", "silo", "system", "controlDict"))
-    return p["maxCo"]
-
-
-def tutorial_start_up():
-    """The tutorial's start: {startUpTime [s], startUpMaxCo}."""
-    p = foamCase.read_parameters(os.path.join(root, "tutorials", "twoPhaseEulerFoam", "silo", "constant",
-                                              "caseParameters"))
-    return dict(startUpTime=p["startUpTime"], startUpMaxCo=p["startUpMaxCo"])
+def tutorial_steps():
+    """The tutorial's steps: {maxCo (the discharge's), startUpMaxCo, startUpTime [s]}."""
+    tutorial = os.path.join(root, "tutorials", "twoPhaseEulerFoam", "silo")
+    control = foamCase.read_parameters(os.path.join(tutorial, "system", "controlDict"))
+    p = foamCase.read_parameters(os.path.join(tutorial, "constant", "caseParameters"))
+    return dict(maxCo=control["maxCo"], startUpMaxCo=p["startUpMaxCo"], startUpTime=p["startUpTime"])
 
 
 def read_label_list(text, key):
@@ -433,7 +421,7 @@ def main():
                         help="Euler-Euler: also run orifice D (d) with the start at this maxCo (the discharge as "
                              "the tutorial's); repeatable; default: D = 6, 12 and 16 at 0.0125; D = 0: none")
     args = parser.parse_args()
-    args.ee_max_co = tutorial_max_co() if args.ee_max_co is None else args.ee_max_co
+    args.ee_max_co = tutorial_steps()["maxCo"] if args.ee_max_co is None else args.ee_max_co
     for name, values in (("--ee-max-co", [args.ee_max_co]),
                          ("--time-step-check", [m for D, m in args.time_step_check or [] if D]),
                          ("--start-up-check", [m for D, m in args.start_up_check or [] if D])):
@@ -666,12 +654,13 @@ def euler_table(args, dem, results):
     Ds = [D for D in sorted(dem) if (D, "ee") in results]
     if not Ds:
         return []
+    tutorial = tutorial_steps()
     lines = ["", "## Euler-Euler (twoPhaseEulerFoam, the particle-phase stress model)", "",
              "`tutorials/twoPhaseEulerFoam/silo` at the DEM's orifice and width (d = 1 mm, k = K m g/d, the chute "
              "chain's fitted constants, filled 3 widths high, fall region 20 d), cells of about 1 d (setMeshCounts: "
              f"whole cells across the orifice and beside it), its runSolver: the start until "
-             f"{tutorial_start_up()['startUpTime']:g} s at maxCo {tutorial_start_up()['startUpMaxCo']:g}, then the "
-             f"discharge at maxCo {args.ee_max_co:g} (the tutorial's: {tutorial_max_co():g}; the table 'time step' "
+             f"{tutorial['startUpTime']:g} s at maxCo {tutorial['startUpMaxCo']:g}, then the "
+             f"discharge at maxCo {args.ee_max_co:g} (the tutorial's: {tutorial['maxCo']:g}; the table 'time step' "
              "below), W over the same window. "
              "The time step: the fraction of steps in which each Courant number was the largest (`Co`: the "
              "mixture flux, `Ur`: the phases' relative flux, 'Max Ur Courant Number'; twoPhaseEulerFoam sets "
