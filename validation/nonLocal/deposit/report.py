@@ -44,6 +44,14 @@ def dem_bracket(angle):
     return max(stops), min(flows)
 
 
+def run_label(s):
+    """An OpenFOAM run's model, as the table and the plot name it."""
+    label = "local" if s["amplitude"] is None else f"nonLocal A = {s['amplitude']:g}"
+    if s.get("material_fraction"):
+        label += f", materialFraction {s['material_fraction']:g}"
+    return label
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--dem", default=os.path.join(here, "dem"))
@@ -100,9 +108,7 @@ def main():
               "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for s in sorted(runs, key=lambda s: (s["angle"], s["amplitude"] or 0, s.get("material_fraction") or 0)):
         angle = s["angle"]
-        label = "local" if s["amplitude"] is None else f"nonLocal A = {s['amplitude']:g}"
-        if s.get("material_fraction"):
-            label += f", materialFraction {s['material_fraction']:g}"
+        label = run_label(s)
         thick = s["thickness_middle_third"] / D
         ref = dem.get(angle)
         against = f"{100 * (thick / ref['deposit']['thickness_middle_third'] - 1):+.1f} %" if ref else "-"
@@ -139,9 +145,7 @@ def main():
             hs = [h / D for h in s["h"]]
             covered = [i for i, h in enumerate(hs) if h > 0.5]
             x0 = xs[covered[0]] - 0.5
-            label = "local" if s["amplitude"] is None else f"nonLocal A = {s['amplitude']:g}"
-            if s.get("material_fraction"):
-                label += f", materialFraction {s['material_fraction']:g}"
+            label = run_label(s)
             ax.plot([x - x0 for x in xs], hs, label=f"OpenFOAM {label}, t = {s['time']:g} s")
             if s["amplitude"]:
                 ax.axhline(model_hstop(angle, s["amplitude"], args.ratio), ls=":", lw=0.8,
