@@ -206,8 +206,10 @@ def main():
 def write_report(args, scenes, loads):
     lines = ["# Speed against error per scene", "",
              f"Written by `validation/speedAgainstError/run` on {cpu_model()}, {os.cpu_count()} logical CPUs (shared: "
-             f"load average {min(loads):.1f}-{max(loads):.1f} over the session); every OpenFOAM run one process at "
-             "nice 10, one at a time, in this one session. CPU: the runs' own processes (mesh, set-up, solver). "
+             f"load average {min(loads):.1f}-{max(loads):.1f} over the session that wrote this table); every OpenFOAM "
+             "run one process at nice 10. Cases resumed from `output/` keep the CPU time of the session that ran "
+             "them, beside whatever ran then (README.md: when and at what load). CPU: the runs' own processes (mesh, "
+             "set-up, solver). "
              "Time step: the mean and the fraction of steps in which each Courant number was the largest (`Co`: "
              "the mixture's or the phase's flux; `Ur`: the phases' relative flux, 'Max Ur Courant Number'; "
              "`interface Co`: interFoam's alpha).", "",
