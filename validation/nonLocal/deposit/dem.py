@@ -68,17 +68,13 @@ def read_velocities(path):
 
 def motion_of(box, atoms, velocities, deposit):
     """Where the remaining kinetic energy is: the mobile spheres faster than 0.01 sqrt(g d), those of
-    them inside the deposit (an x-bin with h > 0.5 d, below its surface), and the fastest there."""
-    lx, width = box["x"], deposit["bin_width"]
+    them inside the deposit (its covered x-bins, as deposit_profile measures it) and the fastest there."""
     mobile = [a for a in atoms if a[1] == 1]
     speed = {a[0]: sum(v * v for v in velocities.get(a[0], (0, 0, 0))) ** 0.5 for a in mobile}
-    # the deposit's covered x-bins, in the same unwrapped order as deposit_profile
-    nbins = int(round(lx / width))
-    counts = [0] * nbins
-    for a in mobile:
-        counts[int((a[4] % lx) / width) % nbins] += 1
-    covered = {k for k in range(nbins) if counts[k] * SPHERE / (width * box["y"] * deposit["phi_interior"]) > 0.5}
-    inside = [a for a in mobile if int((a[4] % lx) / width) % nbins in covered]
+    bin_of, order, h = mass_heights(box, mobile, deposit["bin_width"], deposit["phi_interior"])
+    m = depositThickness.thickness_measures(h, deposit["bin_width"], 1.0)
+    covered = set(order[m["first"]:m["last"] + 1])
+    inside = [a for a in mobile if bin_of(a) in covered]
     fast = [a for a in mobile if speed[a[0]] > 0.01]
     fast_inside = [a for a in inside if speed[a[0]] > 0.01]
     energy = sum(0.5 * speed[a[0]] ** 2 for a in mobile)
@@ -87,6 +83,33 @@ def motion_of(box, atoms, velocities, deposit):
             "max_speed_in_the_deposit": max((speed[a[0]] for a in inside), default=0.0),
             "median_speed_in_the_deposit": sorted(speed[a[0]] for a in inside)[len(inside) // 2] if inside else 0.0,
             "kinetic_energy_share_outside_the_deposit": 1 - energy_inside / energy if energy > 0 else 0.0}
+
+
+def mass_heights(box, mobile, bin_width, phi):
+    """The x-bins of the periodic box: a sphere's bin (bin_of), the bins in the deposit's unwrapped
+    order (the periodic axis cut in the middle of its longest empty run, so the deposit is one piece)
+    and the mass height of each bin in that order at solid fraction phi."""
+    lx = box["x"]
+    nbins = int(round(lx / bin_width))
+
+    def bin_of(a):
+        return int((a[4] % lx) / bin_width) % nbins
+    counts = [0] * nbins
+    for a in mobile:
+        counts[bin_of(a)] += 1
+    empty = [c == 0 for c in counts]
+    best, start, length = (0, 0), None, 0
+    for i in range(2 * nbins):
+        if empty[i % nbins]:
+            start = i if length == 0 else start
+            length += 1
+            if length > best[0] and length <= nbins:
+                best = (length, start)
+        else:
+            length = 0
+    shift = (best[1] + best[0] // 2) % nbins if best[0] else 0
+    order = [(shift + i) % nbins for i in range(nbins)]
+    return bin_of, order, [counts[k] * SPHERE / (bin_width * box["y"] * phi) for k in order]
 
 
 def decimate(path, interval=1.0):
@@ -127,32 +150,15 @@ def write_block(path, tile_box, tile_atoms, box_length, block_start, block_lengt
 
 def deposit_profile(box, atoms, bin_width=2.0):
     """The deposit's mass height h(x), its interior solid fraction and its thickness measures."""
-    lx, ly = box["x"], box["y"]
+    ly = box["y"]
     base = [a for a in atoms if a[1] == 2]
     mobile = [a for a in atoms if a[1] == 1]
     base_top = max(a[6] for a in base) + 0.5
-    nbins = int(round(lx / bin_width))
-    counts = [0] * nbins
-    for a in mobile:
-        counts[int((a[4] % lx) / bin_width) % nbins] += 1
-    # cut the periodic x axis in the middle of its longest empty run, so the deposit is one piece
-    empty = [c == 0 for c in counts]
-    best, start, length = (0, 0), None, 0
-    for i in range(2 * nbins):
-        if empty[i % nbins]:
-            start = i if length == 0 else start
-            length += 1
-            if length > best[0] and length <= nbins:
-                best = (length, start)
-        else:
-            length = 0
-    shift = (best[1] + best[0] // 2) % nbins if best[0] else 0
-    order = [(shift + i) % nbins for i in range(nbins)]
-    x = [(i + 0.5) * bin_width for i in range(nbins)]
-    volume = [counts[k] * SPHERE for k in order]
+    bin_of, order, volume = mass_heights(box, mobile, bin_width, 1.0 / (bin_width * ly))  # sphere volume per bin
+    x = [(i + 0.5) * bin_width for i in range(len(order))]
 
     def surface_of(k):
-        zs = sorted(a[6] for a in mobile if int((a[4] % lx) / bin_width) % nbins == k)
+        zs = sorted(a[6] for a in mobile if bin_of(a) == k)
         return zs[-max(1, len(zs) // 50)] + 0.5 if zs else base_top   # the top 2 % of centres, + radius
     top = max(volume)
     interior_volume, interior_space = 0.0, 0.0
@@ -161,7 +167,7 @@ def deposit_profile(box, atoms, bin_width=2.0):
             z_surface = surface_of(k)
             lo, hi = base_top + 1.0, z_surface - 1.0
             if hi > lo:
-                inside = sum(1 for a in mobile if int((a[4] % lx) / bin_width) % nbins == k and lo <= a[6] < hi)
+                inside = sum(1 for a in mobile if bin_of(a) == k and lo <= a[6] < hi)
                 interior_volume += inside * SPHERE
                 interior_space += (hi - lo) * bin_width * ly
     phi = interior_volume / interior_space
