@@ -119,6 +119,9 @@ columnCollapsePredictorOn)
         nonLocalOption "floor fixedValue" "symmetry symmetryPlane" "farWall fixedValue" \
             "atmosphere zeroGradient" "frontAndBack empty"
         foamDictionary -entry endTime -set 0.9 system/controlDict > /dev/null
+        # as with the predictor off: without it 6 of 67 floor cells end below alpha 0.5
+        foamDictionary -entry grains/ChialvoSunSundaresanCoeffs/nonLocal/materialFraction -set 0.3 \
+            constant/transportProperties > /dev/null
     fi
     ./Allrun
     steps log.interFoam
