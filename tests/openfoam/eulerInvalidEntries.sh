@@ -83,3 +83,8 @@ foamDictionary -entry startUpTime -set 1 $params > /dev/null
 expectFailure ./runSolver $params "startUpTime after endTime" "startUpTime = 1" "(0, 0.37\]"
 cmp -s system/controlDict "$GRANULAR_PROJECT_DIR/tutorials/twoPhaseEulerFoam/silo/system/controlDict" \
     || fail "runSolver left system/controlDict changed"
+# Its Allrun.pre names a bad refinement of the orifice before it meshes.
+foamDictionary -entry orificeRefinement -set 4 $params > /dev/null
+expectFailure ./Allrun.pre $params "orificeRefinement of 4" "orificeRefinement = 4" "0, 1, 2, 3"
+foamDictionary -entry orificeRefinementSize -set -1 $params > /dev/null
+expectFailure ./Allrun.pre $params "orificeRefinementSize below 0" "orificeRefinementSize = -1" "\[0, 10\]"

@@ -167,12 +167,13 @@ WINDOW_AVERAGE = """
 
 
 def euler_silo(work, D, width, demW, args, env, maxCo=None, dx=None, headroom=None, startUpMaxCo=None,
-               startUpTime=None):
+               startUpTime=None, refinement=0, refinementSize=None):
     """tutorials/twoPhaseEulerFoam/silo at orifice D and width (both in d), the DEM's W [kg/(m s)]
     as its reference, cells of about dx d (setMeshCounts: whole cells across the orifice and beside
     it), the discharge's maxCo, the start's startUpMaxCo and its end startUpTime [s] (None: the
     tutorial's; its runSolver runs the start, then the discharge), the silo's height above the fill in widths (None: the tutorial's
-    0.2); returns its summary."""
+    0.2), the halvings of the cells around the orifice (the tutorial's orificeRefinement) in a box of refinementSize
+    orifice widths (orificeRefinementSize; None: the tutorial's); returns its summary."""
     dx = args.dx if dx is None else dx
     # the steps: the tutorial's where not given; a value equal to the tutorial's is the same case
     tutorial = tutorial_steps()
@@ -180,7 +181,9 @@ def euler_silo(work, D, width, demW, args, env, maxCo=None, dx=None, headroom=No
     changed = {k: v for k, v in given.items() if v is not None and abs(v - tutorial[k]) >= 1e-12}
     steps = dict(tutorial, **changed)
     name = f"D{D:g}-eulerEuler-dx{dx:g}" + "".join(f"-{k}{v:g}" for k, v in changed.items()) + \
-        ("" if headroom is None else f"-headroom{headroom:g}")
+        ("" if headroom is None else f"-headroom{headroom:g}") + (f"-orificeRefinement{refinement}" if refinement else "") + \
+        ("" if refinementSize is None or abs(refinementSize - tutorial_parameter("orificeRefinementSize")) < 1e-12
+         else f"-size{refinementSize:g}")
     case = os.path.join(work, name)
     t0, t1 = args.window
     if os.path.exists(os.path.join(case, "summary.json")):
@@ -195,7 +198,8 @@ def euler_silo(work, D, width, demW, args, env, maxCo=None, dx=None, headroom=No
         set_entries(os.path.join(case, "constant", "caseParameters"), dict(
             orifice=f"{D * D_SI:.10g}", width=f"{width * D_SI:.10g}", fill=f"{fill:.10g}",
             height=f"{fill + (headroom or 0.2) * width * D_SI:.10g}", fallHeight=f"{args.fall * D_SI:.10g}",
-            dx=f"{dx * D_SI:.10g}", demW=f"{demW:.10g}",
+            dx=f"{dx * D_SI:.10g}", demW=f"{demW:.10g}", orificeRefinement=str(refinement),
+            **({} if refinementSize is None else dict(orificeRefinementSize=f"{refinementSize:g}")),
             **{k: f"{v:g}" for k, v in changed.items() if k != "maxCo"}))
         controlDict = os.path.join(case, "system", "controlDict")
         set_entries(controlDict, dict(endTime=f"{t1 + 0.02:g}", writeInterval=f"{(t1 - t0) / 4:g}",
@@ -212,7 +216,7 @@ def euler_silo(work, D, width, demW, args, env, maxCo=None, dx=None, headroom=No
             cpu += run(["./runSolver"], os.path.join(case, "log.runSolver"), cwd=case, env=env)
         except RuntimeError:
             failure = solver_failure(*logs)
-            failure.update(D=D, width=width, dx=dx, headroom=headroom or 0.2, **steps,
+            failure.update(D=D, width=width, dx=dx, headroom=headroom or 0.2, refinement=refinement, **steps,
                            cpu=cpu + children_cpu() - before, timeStep=time_step_record(*logs))
             write_json(failedFile, failure)
             return failure
@@ -229,8 +233,11 @@ def euler_silo(work, D, width, demW, args, env, maxCo=None, dx=None, headroom=No
     profile, Wfaces = euler_orifice_profile(case, D, width, t1)
     if abs(Wfaces / W - 1) > 0.01:
         raise RuntimeError(f"{case}: the mean orifice flux {Wfaces:.4g} kg/(m s) is not checkFlowRate's W {W:.4g}")
-    summary = dict(D=D, width=width, dx=dx, headroom=headroom or 0.2, cellsAcrossOrifice=int(meshCounts["nOrifice"]),
-                   orificeCell=D / meshCounts["nOrifice"], **steps, W=W, spread=spread,
+    across = int(meshCounts["nOrifice"]) * 2 ** refinement
+    size = foamCase.read_parameters(os.path.join(case, "constant", "caseParameters")).get("orificeRefinementSize")
+    summary = dict(D=D, width=width, dx=dx, headroom=headroom or 0.2, refinement=refinement,
+                   refinementSize=size if refinement else None, cellsAcrossOrifice=across,
+                   orificeCell=D / across, **steps, W=W, spread=spread,
                    demW=demW, cpu=cpu, timeStep=time_step_record(*solver_logs(case)),
                    profile=profile)
     summary["surface"] = bed_surface(case)
@@ -306,6 +313,12 @@ def tutorial_steps():
     return dict(maxCo=control["maxCo"], startUpMaxCo=p["startUpMaxCo"], startUpTime=p["startUpTime"])
 
 
+def tutorial_parameter(name):
+    """An entry of the tutorial's constant/caseParameters."""
+    return foamCase.read_parameters(os.path.join(root, "tutorials", "twoPhaseEulerFoam", "silo", "constant",
+                                                 "caseParameters"))[name]
+
+
 def read_label_list(text, key):
     """A `key List<label|bool> N(...)` or `N{v}` entry of a mesh file, as a list of ints."""
     m = re.search(key + r"\s+List<\w+>\s*(\d+)\s*(\(([^)]*)\)|\{(\d+)\})", text) or \
@@ -340,10 +353,11 @@ def euler_orifice_profile(case, D, width, t1):
     alpha = foamCase.read_internal_field(os.path.join(time, "alpha.particlesMean"), n)
     flux = foamCase.read_internal_field(os.path.join(time, "alphaRhoPhi.particlesMean"))
     params = foamCase.read_parameters(os.path.join(case, "constant", "caseParameters"))
-    cellSize = params["dx"]
+    cellSize = params["dx"]  # the slab's depth
+    rowHeight = cellSize / 2 ** int(params.get("orificeRefinement", 0))  # of the cells beside the orifice
     rows = {}
     for i, (x, y, _) in enumerate(centres):
-        if abs(abs(y) - 0.5 * cellSize) < 0.25 * cellSize and abs(x - 0.5 * params["width"]) < 0.5 * params["orifice"]:
+        if abs(abs(y) - 0.5 * rowHeight) < 0.25 * rowHeight and abs(x - 0.5 * params["width"]) < 0.5 * params["orifice"]:
             rows.setdefault(round(x, 6), []).append(alpha[i])
     profile, total = [], 0.0
     for f, flip in zip(faces, flips):
@@ -403,8 +417,13 @@ def main():
     parser.add_argument("--no-paper", action="store_true", help="interFoam: skip the paper's constants")
     parser.add_argument("--mesh-check", type=float, nargs="*", default=[], metavar="D",
                         help="interFoam: also run these orifices (d) with cells of dx/2 (our fit)")
-    parser.add_argument("--ee-mesh-check", type=float, nargs="*", default=[], metavar="D",
-                        help="Euler-Euler: also run these orifices (d) with cells of dx/2")
+    parser.add_argument("--ee-mesh-check", type=float, nargs="*", default=None, metavar="D",
+                        help="Euler-Euler: also run these orifices (d) with cells of dx/2; default: 6 and 16; 0: none")
+    parser.add_argument("--ee-refinement-check", type=float, nargs=3, action="append", metavar=("D", "LEVELS", "SIZE"),
+                        help="Euler-Euler: also run orifice D (d) with the cells in a box around the orifice halved "
+                             "LEVELS times (1-3), the box SIZE orifice widths beside and below it and 1 + SIZE above "
+                             "(the tutorial's orificeRefinement and orificeRefinementSize, [0, 10]); repeatable; "
+                             "default: D = 6 once at 0.5 and 2; D = 0: none")
     parser.add_argument("--ee-headroom-check", type=float, nargs=2, default=None, metavar=("D", "HEADROOM"),
                         help="Euler-Euler: also run orifice D (d) with the silo this many widths higher than its "
                              "fill (the tutorial's: 0.2)")
@@ -428,6 +447,11 @@ def main():
         for m in values:
             if not 0 < m <= 1:
                 sys.exit(f"silo: {name} maxCo {m:g}: the allowed range is (0, 1]")
+    for D, levels, size in args.ee_refinement_check or []:
+        if levels not in (1, 2, 3):
+            sys.exit(f"silo: --ee-refinement-check {D:g} {levels:g} {size:g}: LEVELS must be 1, 2 or 3")
+        if not 0 <= size <= 10:
+            sys.exit(f"silo: --ee-refinement-check {D:g} {levels:g} {size:g}: the allowed range of SIZE is [0, 10]")
     env = openfoam_environment(root)
     dem = dem_runs(args.dem)
     if not dem:
@@ -444,6 +468,10 @@ def main():
                                                [(D, 0.1) for D in (12.0,) if D in dem]) if c[0]]
     args.start_up_check = [tuple(c) for c in (args.start_up_check or
                                               [(D, 0.0125) for D in (6.0, 12.0, 16.0) if D in dem]) if c[0]]
+    args.ee_mesh_check = [D for D in (args.ee_mesh_check if args.ee_mesh_check is not None else
+                                      [D for D in (6.0, 16.0) if D in dem]) if D]
+    args.ee_refinement_check = [tuple(c) for c in (args.ee_refinement_check or
+                                                   [(D, 1, b) for D in (6.0,) if D in dem for b in (0.5, 2.0)]) if c[0]]
     args.start_up_time_check = [tuple(c) for c in (args.start_up_time_check or
                                                    [(D, 0.25) for D in (6.0,) if D in dem]) if c[0]]
     for D, t in args.start_up_time_check:
@@ -451,7 +479,8 @@ def main():
             sys.exit(f"silo: --start-up-time-check {D:g} {t:g}: the allowed range is (0, {args.window[1]:g}) s")
     variants = [args.coeffs] + ([] if args.no_paper else [None])
     for D in args.mesh_check + args.ee_mesh_check + \
-            [D for D, _ in args.time_step_check + args.start_up_check + args.start_up_time_check] + \
+            [D for D, _ in args.time_step_check + args.start_up_check + args.start_up_time_check +
+             [c[:2] for c in args.ee_refinement_check]] + \
             ([args.ee_headroom_check[0]] if args.ee_headroom_check else []):
         if D not in dem:
             sys.exit(f"silo: check at D = {D:g} d: no DEM silo there (orifices {sorted(dem)})")
@@ -503,6 +532,12 @@ def main():
                           (eeChecks, ("headroom", D)),
                           lambda D=D, h=headroom: euler_silo(args.output, D, float(dem[D]["input"]["width"]), demW(D),
                                                              args, env, headroom=h)))
+        for D, levels, size in args.ee_refinement_check:
+            steps.append((f"Euler-Euler refinement check D = {D:g} d, orifice cells halved {levels:g} times in a box "
+                          f"of {size:g} D", 600 * 2 ** levels, (eeChecks, ("refinement", D, int(levels), size)),
+                          lambda D=D, n=int(levels), b=size: euler_silo(args.output, D, float(dem[D]["input"]["width"]),
+                                                                        demW(D), args, env, refinement=n,
+                                                                        refinementSize=b)))
         for D in args.ee_mesh_check:
             steps.append((f"Euler-Euler mesh check D = {D:g} d at {args.dx / 2:g} d", 2000, (eeChecks, ("dx", D)),
                           lambda D=D: euler_silo(args.output, D, float(dem[D]["input"]["width"]), demW(D), args,
@@ -739,7 +774,12 @@ def euler_checks(results, eeChecks):
     def steps_label(x):
         return f"start to {x.get('startUpTime', 0):g} s at maxCo {x.get('startUpMaxCo', 0):g}, discharge {x['maxCo']:g}"
 
-    labels = dict(maxCo=steps_label, startUpMaxCo=steps_label, startUpTime=steps_label, dx=lambda x: f"cells {x['dx']:g} d",
+    labels = dict(maxCo=steps_label, startUpMaxCo=steps_label, startUpTime=steps_label,
+                  dx=lambda x: f"cells {x['dx']:g} d" + (f", {x['cellsAcrossOrifice']} across the orifice"
+                                                         if "cellsAcrossOrifice" in x else ""),
+                  refinement=lambda x: f"cells {x['dx']:g} d, around the orifice {x['orificeCell']:.3g} d "
+                                       f"({x['cellsAcrossOrifice']} across it" +
+                                       (f"; box {x['refinementSize']:g} D" if x.get("refinementSize") else "") + ")",
                   headroom=lambda x: f"silo {x.get('headroom', 0.2):g} widths above the fill")
 
     def W(x):
