@@ -423,7 +423,7 @@ def main():
                         help="Euler-Euler: also run orifice D (d) with the cells in a box around the orifice halved "
                              "LEVELS times (1-3), the box SIZE orifice widths beside and below it and 1 + SIZE above "
                              "(the tutorial's orificeRefinement and orificeRefinementSize, [0, 10]); repeatable; "
-                             "default: D = 6 once at 0.5 and 2; D = 0: none")
+                             "default: one halving at 6 d in boxes of 0.5 and 2, at 16 d of 0.5; D = 0: none")
     parser.add_argument("--ee-headroom-check", type=float, nargs=2, default=None, metavar=("D", "HEADROOM"),
                         help="Euler-Euler: also run orifice D (d) with the silo this many widths higher than its "
                              "fill (the tutorial's: 0.2)")
@@ -471,7 +471,8 @@ def main():
     args.ee_mesh_check = [D for D in (args.ee_mesh_check if args.ee_mesh_check is not None else
                                       [D for D in (6.0, 16.0) if D in dem]) if D]
     args.ee_refinement_check = [tuple(c) for c in (args.ee_refinement_check or
-                                                   [(D, 1, b) for D in (6.0,) if D in dem for b in (0.5, 2.0)]) if c[0]]
+                                                   [c for c in ((6.0, 1, 0.5), (6.0, 1, 2.0), (16.0, 1, 0.5))
+                                                    if c[0] in dem]) if c[0]]
     args.start_up_time_check = [tuple(c) for c in (args.start_up_time_check or
                                                    [(D, 0.25) for D in (6.0,) if D in dem]) if c[0]]
     for D, t in args.start_up_time_check:
