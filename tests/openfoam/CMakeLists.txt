@@ -27,7 +27,7 @@ set(caseTests
     eulerInvalidEntries # the particle-phase model (twoPhaseEulerFoam): bad entries named, the pPrime scheme required
     eulerPileAtRest     # the particle-phase model: a pile of soft grains under air stays at rest for 1 s, p_s carries its weight
     eulerRateGradient   # the particle-phase model: the rate part of grad(p_s) reaches momentum (a sheared layer at fixed volume)
-    eulerSiloMesh       # the particle-phase model: a small silo against its own finer run, and on 2 ranks
+    eulerSiloMesh       # the particle-phase model: a small silo against its own finer run, on 2 ranks and with orificeRefinement
     nonLocalChainState  # a steady DEM chute of the chain in OpenFOAM, local and nonLocal (A of the DEM's brackets): each against its 1-D layer
 )
 foreach(name ${caseTests})

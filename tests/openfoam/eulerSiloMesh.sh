@@ -10,8 +10,12 @@
 # differences between the ranks grow in the static zones beside the orifice,
 # by ~45 % per step, so the runs agree in their rates, not cell by cell;
 # parallelMatchesSerial.twoPhaseEulerFoam/silo compares the first 20 steps).
+# And with the orifice's cells halved (orificeRefinement 1, box 0.5 D) it drains
+# between the coarse and the fine mesh's rates, within 3 %: measured 2.470
+# (the orifice zone's orientation on a refined mesh: it summed to 0 when half
+# its faces had their owner below the floor).
 . "$(dirname "$0")/caseTestFunctions.sh"
-small()  # small <folder> <dx> [parallel]
+small()  # small <folder> <dx> [parallel|refined]
 {
     copyCase "$GRANULAR_PROJECT_DIR/tutorials/twoPhaseEulerFoam/silo" "$1"
     (cd "$1"
@@ -23,7 +27,8 @@ small()  # small <folder> <dx> [parallel]
          foamDictionary -entry ${entry% *} -set ${entry#* } $params > /dev/null
      done
      foamDictionary -entry endTime -set 0.27 system/controlDict > /dev/null
-     if [ -n "${3:-}" ]; then
+     [ "${3:-}" = refined ] && foamDictionary -entry orificeRefinement -set 1 $params > /dev/null
+     if [ "${3:-}" = parallel ]; then
          set +u
          . "$WM_PROJECT_DIR/bin/tools/RunFunctions"
          ./Allrun.pre > /dev/null
@@ -41,8 +46,9 @@ small()  # small <folder> <dx> [parallel]
 small "$1/coarse" 0.001
 small "$1/fine" 0.0005
 small "$1/parallel" 0.001 parallel
+small "$1/refined" 0.001 refined
 W() { sed -n 's/.*W = \([-0-9.e+]*\) kg.*/\1/p' "$1/log.Allrun"; }
-coarse=$(W "$1/coarse"); fine=$(W "$1/fine"); parallel=$(W "$1/parallel")
+coarse=$(W "$1/coarse"); fine=$(W "$1/fine"); parallel=$(W "$1/parallel"); refined=$(W "$1/refined")
 echo "W on cells of d: $coarse kg/(m s), of d/2: $fine kg/(m s)"
 awk -v c="$coarse" -v f="$fine" 'BEGIN { exit !(c > 0 && f > 0 && (c / f - 1 < 0.15) && (f / c - 1 < 0.15)) }' \
     || fail "the discharge rate changes by more than 15 % with the mesh"
@@ -51,3 +57,8 @@ echo "W on 2 ranks: $parallel kg/(m s)"
 awk -v c="$coarse" -v p="$parallel" 'BEGIN { exit !(p > 0 && (c / p - 1 < 0.03) && (p / c - 1 < 0.03)) }' \
     || fail "the silo on 2 ranks drains at another rate than on one"
 echo "ok: on 2 ranks the small silo drains at the serial rate within 3 %"
+echo "W with the orifice's cells halved (orificeRefinement 1): $refined kg/(m s)"
+awk -v c="$coarse" -v f="$fine" -v r="$refined" 'BEGIN { lo = c < f ? c : f; hi = c < f ? f : c
+    exit !(r > 0 && r >= 0.97 * lo && r <= 1.03 * hi) }' \
+    || fail "the silo with orificeRefinement 1 drains outside the coarse and fine meshes' rates (within 3 %)"
+echo "ok: with orificeRefinement 1 the small silo drains between the coarse and the fine mesh's rates (within 3 %)"
