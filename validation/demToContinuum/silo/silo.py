@@ -535,12 +535,12 @@ def main():
                                                              args, env, headroom=h)))
         for D, levels, size in args.ee_refinement_check:
             steps.append((f"Euler-Euler refinement check D = {D:g} d, orifice cells halved {levels:g} times in a box "
-                          f"of {size:g} D", 600 * 2 ** levels, (eeChecks, ("refinement", D, int(levels), size)),
+                          f"of {size:g} D", 1000 * 4 ** (levels - 1), (eeChecks, ("refinement", D, int(levels), size)),
                           lambda D=D, n=int(levels), b=size: euler_silo(args.output, D, float(dem[D]["input"]["width"]),
                                                                         demW(D), args, env, refinement=n,
                                                                         refinementSize=b)))
         for D in args.ee_mesh_check:
-            steps.append((f"Euler-Euler mesh check D = {D:g} d at {args.dx / 2:g} d", 2000, (eeChecks, ("dx", D)),
+            steps.append((f"Euler-Euler mesh check D = {D:g} d at {args.dx / 2:g} d", 4000, (eeChecks, ("dx", D)),
                           lambda D=D: euler_silo(args.output, D, float(dem[D]["input"]["width"]), demW(D), args,
                                                  env, dx=args.dx / 2)))
     progress = Progress([(name, estimate) for name, estimate, _, _ in steps])
