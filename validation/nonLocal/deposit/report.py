@@ -143,8 +143,7 @@ def main():
                 continue
             xs = [x / D for x in s["x"]]
             hs = [h / D for h in s["h"]]
-            covered = [i for i, h in enumerate(hs) if h > 0.5]
-            x0 = xs[covered[0]] - 0.5
+            x0 = s["tail"] / D  # the deposit's tail (checkDeposit's measure)
             label = run_label(s)
             ax.plot([x - x0 for x in xs], hs, label=f"OpenFOAM {label}, t = {s['time']:g} s")
             if s["amplitude"]:
