@@ -54,6 +54,7 @@ D_SI, RHO_S, G = 1e-3, 2500.0, 9.81
 MASS = RHO_S * math.pi * D_SI ** 3 / 6
 K_SI = K * MASS * G / D_SI
 RATE_UNIT = MASS / (math.sqrt(D_SI / G) * D_SI)  # kg/(m s) per m/(d sqrt(d/g))
+EULER_TUTORIAL = os.path.join(root, "tutorials", "twoPhaseEulerFoam", "silo")
 
 
 def dem_runs(folder):
@@ -193,7 +194,7 @@ def euler_silo(work, D, width, demW, args, env, maxCo=None, dx=None, headroom=No
     if os.path.exists(failedFile):  # kept: a rerun does not repeat a failure (delete the case to retry)
         return json.load(open(failedFile))
     if not os.path.exists(cpuFile):  # not solved yet (a solved case is only post-processed again)
-        fresh_case(case, os.path.join(root, "tutorials", "twoPhaseEulerFoam", "silo"))
+        fresh_case(case, EULER_TUTORIAL)
         fill = args.fill_ratio * width * D_SI
         set_entries(os.path.join(case, "constant", "caseParameters"), dict(
             orifice=f"{D * D_SI:.10g}", width=f"{width * D_SI:.10g}", fill=f"{fill:.10g}",
@@ -307,16 +308,14 @@ def solver_failure(*logs):
 
 def tutorial_steps():
     """The tutorial's steps: {maxCo (the discharge's), startUpMaxCo, startUpTime [s]}."""
-    tutorial = os.path.join(root, "tutorials", "twoPhaseEulerFoam", "silo")
-    control = foamCase.read_parameters(os.path.join(tutorial, "system", "controlDict"))
-    p = foamCase.read_parameters(os.path.join(tutorial, "constant", "caseParameters"))
+    control = foamCase.read_parameters(os.path.join(EULER_TUTORIAL, "system", "controlDict"))
+    p = foamCase.read_parameters(os.path.join(EULER_TUTORIAL, "constant", "caseParameters"))
     return dict(maxCo=control["maxCo"], startUpMaxCo=p["startUpMaxCo"], startUpTime=p["startUpTime"])
 
 
 def tutorial_parameter(name):
     """An entry of the tutorial's constant/caseParameters."""
-    return foamCase.read_parameters(os.path.join(root, "tutorials", "twoPhaseEulerFoam", "silo", "constant",
-                                                 "caseParameters"))[name]
+    return foamCase.read_parameters(os.path.join(EULER_TUTORIAL, "constant", "caseParameters"))[name]
 
 
 def read_label_list(text, key):
