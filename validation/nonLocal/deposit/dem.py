@@ -71,8 +71,10 @@ def motion_of(box, atoms, velocities, deposit):
     them inside the deposit (its covered x-bins, as deposit_profile measures it) and the fastest there."""
     mobile = [a for a in atoms if a[1] == 1]
     speed = {a[0]: sum(v * v for v in velocities.get(a[0], (0, 0, 0))) ** 0.5 for a in mobile}
-    bin_of, order, h = mass_heights(box, mobile, deposit["bin_width"], deposit["phi_interior"])
-    m = depositThickness.thickness_measures(h, deposit["bin_width"], 1.0)
+    width = deposit["bin_width"]
+    bin_of, order, volume = x_bins(box, mobile, width)
+    m = depositThickness.thickness_measures([v / (width * box["y"] * deposit["phi_interior"]) for v in volume],
+                                            width, 1.0)
     covered = set(order[m["first"]:m["last"] + 1])
     inside = [a for a in mobile if bin_of(a) in covered]
     fast = [a for a in mobile if speed[a[0]] > 0.01]
@@ -85,10 +87,10 @@ def motion_of(box, atoms, velocities, deposit):
             "kinetic_energy_share_outside_the_deposit": 1 - energy_inside / energy if energy > 0 else 0.0}
 
 
-def mass_heights(box, mobile, bin_width, phi):
+def x_bins(box, mobile, bin_width):
     """The x-bins of the periodic box: a sphere's bin (bin_of), the bins in the deposit's unwrapped
     order (the periodic axis cut in the middle of its longest empty run, so the deposit is one piece)
-    and the mass height of each bin in that order at solid fraction phi."""
+    and the mobile spheres' volume in each bin in that order."""
     lx = box["x"]
     nbins = int(round(lx / bin_width))
 
@@ -109,7 +111,7 @@ def mass_heights(box, mobile, bin_width, phi):
             length = 0
     shift = (best[1] + best[0] // 2) % nbins if best[0] else 0
     order = [(shift + i) % nbins for i in range(nbins)]
-    return bin_of, order, [counts[k] * SPHERE / (bin_width * box["y"] * phi) for k in order]
+    return bin_of, order, [counts[k] * SPHERE for k in order]
 
 
 def decimate(path, interval=1.0):
@@ -154,7 +156,7 @@ def deposit_profile(box, atoms, bin_width=2.0):
     base = [a for a in atoms if a[1] == 2]
     mobile = [a for a in atoms if a[1] == 1]
     base_top = max(a[6] for a in base) + 0.5
-    bin_of, order, volume = mass_heights(box, mobile, bin_width, 1.0 / (bin_width * ly))  # sphere volume per bin
+    bin_of, order, volume = x_bins(box, mobile, bin_width)
     x = [(i + 0.5) * bin_width for i in range(len(order))]
 
     def surface_of(k):
