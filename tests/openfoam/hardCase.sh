@@ -54,6 +54,20 @@ esac
 nonLocal() { [ "$option" = nonLocal ]; }
 project=$GRANULAR_PROJECT_DIR
 steps() { echo "$name: $(grep -c '^Time = ' "$1") time steps"; }
+# The column collapse (in its case folder) with the nonLocal option: rough floor
+# and far wall, free atmosphere; 0.9 s, as the non-local deposit comes to rest
+# later than the local one (below 1e-3 of the peak kinetic energy from 0.58 s on,
+# local 0.49 s); the local model's nu in the cells with alpha < 0.3, else the air
+# next to the front sits at nuMax and is trapped under the deposit (predictor off:
+# 4 of 69 floor cells below alpha 0.5, on: 6 of 67; validation/nonLocal/columnCollapse).
+nonLocalCollapse()
+{
+    nonLocalOption "floor fixedValue" "symmetry symmetryPlane" "farWall fixedValue" \
+        "atmosphere zeroGradient" "frontAndBack empty"
+    foamDictionary -entry endTime -set 0.9 system/controlDict > /dev/null
+    foamDictionary -entry grains/ChialvoSunSundaresanCoeffs/nonLocal/materialFraction -set 0.3 \
+        constant/transportProperties > /dev/null
+}
 
 case "$name" in
 shearCellInterFoam)
@@ -93,19 +107,7 @@ pileAtRest)
 columnCollapse)
     copyCase "$project/tests/openfoam/cases/columnCollapse" "$work"
     cd "$work"
-    if nonLocal; then
-        # Rough floor and far wall, free atmosphere; the non-local deposit comes to
-        # rest later than the local one (below 1e-3 of the peak kinetic energy from
-        # 0.58 s on, local 0.49 s): 0.9 s, as the predictor-on collapses.
-        nonLocalOption "floor fixedValue" "symmetry symmetryPlane" "farWall fixedValue" \
-            "atmosphere zeroGradient" "frontAndBack empty"
-        foamDictionary -entry endTime -set 0.9 system/controlDict > /dev/null
-        # the local model's nu in the cells with alpha < 0.3: else the air next to the
-        # front sits at nuMax and is trapped under the deposit (4 of 69 floor cells
-        # below alpha 0.5; validation/nonLocal/columnCollapse)
-        foamDictionary -entry grains/ChialvoSunSundaresanCoeffs/nonLocal/materialFraction -set 0.3 \
-            constant/transportProperties > /dev/null
-    fi
+    nonLocal && nonLocalCollapse
     ./Allrun
     steps log.interFoam
     ;;
@@ -115,14 +117,7 @@ columnCollapsePredictorOn)
     copyCase "$project/tests/openfoam/cases/columnCollapse" "$work"
     cd "$work"
     predictorOnWithCorrectors "coefficient 0.35;"
-    if nonLocal; then
-        nonLocalOption "floor fixedValue" "symmetry symmetryPlane" "farWall fixedValue" \
-            "atmosphere zeroGradient" "frontAndBack empty"
-        foamDictionary -entry endTime -set 0.9 system/controlDict > /dev/null
-        # as with the predictor off: without it 6 of 67 floor cells end below alpha 0.5
-        foamDictionary -entry grains/ChialvoSunSundaresanCoeffs/nonLocal/materialFraction -set 0.3 \
-            constant/transportProperties > /dev/null
-    fi
+    nonLocal && nonLocalCollapse
     ./Allrun
     steps log.interFoam
     ;;
