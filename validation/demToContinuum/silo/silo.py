@@ -418,6 +418,10 @@ def main():
                         help="interFoam: also run these orifices (d) with cells of dx/2 (our fit)")
     parser.add_argument("--ee-mesh-check", type=float, nargs="*", default=None, metavar="D",
                         help="Euler-Euler: also run these orifices (d) with cells of dx/2; default: 6 and 16; 0: none")
+    parser.add_argument("--ee-fine-dx", type=float, default=0.6667, metavar="DX",
+                        help="Euler-Euler: also run every orifice with cells of DX d, in (dx/2, dx): W(D) and Beverloo "
+                             "on a finer mesh, and with dx and dx/2 three meshes at the --ee-mesh-check orifices "
+                             "(observed order, extrapolation); default 0.6667; 0: none")
     parser.add_argument("--ee-refinement-check", type=float, nargs=3, action="append", metavar=("D", "LEVELS", "SIZE"),
                         help="Euler-Euler: also run orifice D (d) with the cells in a box around the orifice halved "
                              "LEVELS times (1-3), the box SIZE orifice widths beside and below it and 1 + SIZE above "
@@ -446,7 +450,10 @@ def main():
         for m in values:
             if not 0 < m <= 1:
                 sys.exit(f"silo: {name} maxCo {m:g}: the allowed range is (0, 1]")
-    for D, levels, size in args.ee_refinement_check or []:
+    if args.ee_fine_dx and not args.dx / 2 < args.ee_fine_dx < args.dx:
+        sys.exit(f"silo: --ee-fine-dx {args.ee_fine_dx:g}: the allowed range is ({args.dx / 2:g}, {args.dx:g}) d "
+                 "(0: none)")
+    for D, levels, size in [c for c in args.ee_refinement_check or [] if c[0]]:  # D = 0: none
         if levels not in (1, 2, 3):
             sys.exit(f"silo: --ee-refinement-check {D:g} {levels:g} {size:g}: LEVELS must be 1, 2 or 3")
         if not 0 <= size <= 10:
@@ -504,6 +511,11 @@ def main():
         if eulerEuler:
             steps.append((f"Euler-Euler D = {D:g} d", 250, (results, (D, "ee")),
                           lambda D=D, w=width: euler_silo(args.output, D, w, demW(D), args, env, maxCo=args.ee_max_co)))
+            if args.ee_fine_dx:
+                steps.append((f"Euler-Euler D = {D:g} d at {args.ee_fine_dx:g} d", 1300,
+                              (eeChecks, ("dx", D, args.ee_fine_dx)),
+                              lambda D=D, w=width: euler_silo(args.output, D, w, demW(D), args, env,
+                                                              maxCo=args.ee_max_co, dx=args.ee_fine_dx)))
     if interFoam:
         for D in args.mesh_check:
             coarse, width = mesh_for(D, float(dem[D]["input"]["width"]), args)
@@ -539,7 +551,7 @@ def main():
                                                                         demW(D), args, env, refinement=n,
                                                                         refinementSize=b)))
         for D in args.ee_mesh_check:
-            steps.append((f"Euler-Euler mesh check D = {D:g} d at {args.dx / 2:g} d", 4000, (eeChecks, ("dx", D)),
+            steps.append((f"Euler-Euler mesh check D = {D:g} d at {args.dx / 2:g} d", 4000, (eeChecks, ("dx", D, args.dx / 2)),
                           lambda D=D: euler_silo(args.output, D, float(dem[D]["input"]["width"]), demW(D), args,
                                                  env, dx=args.dx / 2)))
     progress = Progress([(name, estimate) for name, estimate, _, _ in steps])
@@ -556,7 +568,6 @@ def main():
 
 
 def write_report(args, dem, results, meshCheck, eeChecks):
-    import numpy as np
     velocity = math.sqrt(G * D_SI)
     Ds = sorted(dem)
     Wdem = [dem[D]["results"]["W"]["mean"] for D in Ds]
@@ -625,19 +636,16 @@ def write_report(args, dem, results, meshCheck, eeChecks):
                 fits[c] = (Cp, k)
                 lines.append(f"| interFoam, {'our fit' if c == 'fit' else 'paper'} | {Cp / rhoMean:.3f} ± "
                              f"{Cse / rhoMean:.3f} | {k:.2f} ± {kse:.2f} | {', '.join(f'{D:g}' for D, _ in sel)} |")
-        sel = [(D, continuum_W(D, "ee")) for D in Ds if continuum_W(D, "ee")]
-        if len(sel) >= 3:
-            (Cp, k), (Cse, kse) = beverloo_fit([x for x, _ in sel], [w for _, w in sel])
-            fits["Euler-Euler"] = (Cp, k)
-            beverlooEE = (Cp / rhoMean, k, Cse / rhoMean, kse)
-            lines.append(f"| Euler-Euler | {Cp / rhoMean:.3f} ± {Cse / rhoMean:.3f} | {k:.2f} ± {kse:.2f} | "
-                         f"{', '.join(f'{D:g}' for D, _ in sel)} |")
-            CD, kD = fits["DEM"][0] / rhoMean, fits["DEM"][1]
-            CseD, kseD = beverlooDEM
-            okC, okK = abs(beverlooEE[0] - CD) <= 2 * CseD, abs(k - kD) <= 2 * kseD
-            lines += ["", f"Goal: the Euler-Euler C and k within twice the DEM's error bars: C {beverlooEE[0]:.3f} "
-                      f"against {CD:.3f} ± {2 * CseD:.3f}: {'met' if okC else 'NOT met'}; k {k:.2f} against "
-                      f"{kD:.2f} ± {2 * kseD:.2f}: {'met' if okK else 'NOT met'}."]
+        goals = []
+        for name, sel in ((f"Euler-Euler, cells {args.dx:.3g} d", [(D, continuum_W(D, "ee")) for D in Ds
+                                                                   if continuum_W(D, "ee")]),
+                          (f"Euler-Euler, cells {args.ee_fine_dx:.3g} d", fine_W(args, eeChecks))):
+            if len(sel) >= 3:
+                fits[name], row, goal = euler_beverloo(name, sel, rhoMean, fits["DEM"], beverlooDEM)
+                lines.append(row)
+                goals.append(f"{name}: {goal}")
+        if goals:
+            lines += ["", "Goal: the Euler-Euler C and k within twice the DEM's error bars. " + "; ".join(goals) + "."]
 
     if meshCheck:
         lines += ["", "## interFoam: mesh", "", "| D [d] | cells [d] | interFoam W, our fit | change against the tutorial-style mesh |",
@@ -672,12 +680,129 @@ def write_report(args, dem, results, meshCheck, eeChecks):
             lines.append(f"| {D:g} | {phiD:.3f} | {phiC:.3f} | {phiL:.3f} | {vzD:.2f} | {vzC:.2f} | {Wd:.2f} | "
                          f"{Wlaw:.2f} | {100 * (Wlaw / Wd - 1):+.1f} % |")
     lines += euler_orifice_table(dem, results)
-    lines += euler_checks(results, eeChecks)
+    lines += euler_fine_mesh(args, dem, results, eeChecks)
+    lines += euler_checks(results, {k: r for k, r in eeChecks.items() if not is_fine(args, k)})
+    lines += mesh_convergence(args, results, eeChecks)
     with open(os.path.join(args.report_dir, "results.md.tmp"), "w") as f:
         f.write("\n".join(lines) + "\n")
     os.replace(os.path.join(args.report_dir, "results.md.tmp"), os.path.join(args.report_dir, "results.md"))
     print("\n".join(lines))
     plots(args, dem, results, fits, rhoMean, velocity, eeChecks)
+
+
+def euler_beverloo(name, sel, rhoMean, demFit, demErrors):
+    """The Beverloo fit of an Euler-Euler set [(D, W)], its table row and the goal's verdict against the
+    DEM's fit (C', k) and its 1-sigma errors (C, k)."""
+    (Cp, k), (Cse, kse) = beverloo_fit([D for D, _ in sel], [w for _, w in sel])
+    C, CD, kD = Cp / rhoMean, demFit[0] / rhoMean, demFit[1]
+    CseD, kseD = demErrors
+    row = f"| {name} | {C:.3f} ± {Cse / rhoMean:.3f} | {k:.2f} ± {kse:.2f} | {', '.join(f'{D:g}' for D, _ in sel)} |"
+    goal = (f"C {C:.3f} against {CD:.3f} ± {2 * CseD:.3f}: {'met' if abs(C - CD) <= 2 * CseD else 'NOT met'}, "
+            f"k {k:.2f} against {kD:.2f} ± {2 * kseD:.2f}: {'met' if abs(k - kD) <= 2 * kseD else 'NOT met'}")
+    return (Cp, k), row, goal
+
+
+def fine_W(args, eeChecks):
+    """[(D, W in the DEM's units)] of the runs on cells of --ee-fine-dx that did not fail."""
+    return [(D, r["W"] / RATE_UNIT) for (kind, D, *rest), r in sorted(eeChecks.items())
+            if kind == "dx" and args.ee_fine_dx and abs(rest[0] - args.ee_fine_dx) < 1e-12 and "error" not in r]
+
+
+def is_fine(args, key):
+    """Whether an Euler-Euler check is of the sweep on cells of --ee-fine-dx."""
+    kind, D, *rest = key
+    return kind == "dx" and bool(args.ee_fine_dx) and abs(rest[0] - args.ee_fine_dx) < 1e-12
+
+
+def euler_fine_mesh(args, dem, results, eeChecks):
+    """Every orifice on cells of --ee-fine-dx against the DEM and against the runs on cells of dx."""
+    runs = {k[1]: r for k, r in eeChecks.items() if is_fine(args, k)}
+    if not runs:
+        return []
+    lines = ["", f"## Euler-Euler on cells of {args.ee_fine_dx:.3g} d", "",
+             f"The runs above on cells of about {args.ee_fine_dx:.3g} d (setMeshCounts: whole cells across the "
+             "orifice and beside it), the steps and the window as above.", "",
+             "| D [d] | orifice cells (size [d]) | DEM W | Euler-Euler W | error | goal | the window's quarters | "
+             f"W on cells of {args.dx:g} d | change | CPU s | steps |", "|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|"]
+    verdicts = []
+    for D, r in sorted(runs.items()):
+        W = dem[D]["results"]["W"]["mean"]
+        base = results.get((D, "ee"))
+        if "error" in r:
+            verdicts.append(False)
+            lines.append(f"| {D:g} | — | {W:.2f} | failed at t = {r['failedAt']:.4g} s: {r['error']} | — | NOT met | "
+                         f"— | — | — | {r['cpu']:.0f} | {r['timeStep']['steps']} |")
+            continue
+        We = r["W"] / RATE_UNIT
+        ok = abs(We / W - 1) <= euler_goal(D)
+        verdicts.append(ok)
+        quarters = " / ".join(f"{100 * (q / r['demW'] - 1):+.0f}" for q in r.get("quarters", []))
+        coarse = ["—", "—"] if base is None or "error" in base else \
+            [f"{base['W'] / RATE_UNIT:.2f}", f"{100 * (r['W'] / base['W'] - 1):+.1f} %"]
+        lines.append(f"| {D:g} | {r['cellsAcrossOrifice']} ({r['orificeCell']:.3f}) | {W:.2f} ± "
+                     f"{dem[D]['results']['W']['stderr']:.2f} | {We:.2f} | {100 * (We / W - 1):+.1f} % | "
+                     f"{100 * euler_goal(D):g} %: {'met' if ok else 'NOT met'} | {quarters} % | {coarse[0]} | "
+                     f"{coarse[1]} | {r['cpu']:.0f} | {r['timeStep']['steps']} |")
+    return lines + ["", f"Goal (W within 10 % of the DEM at D >= 10 d, 15 % at 6-9 d) on cells of "
+                        f"{args.ee_fine_dx:.3g} d: {'met' if all(verdicts) else 'NOT met'} (met at {sum(verdicts)} "
+                        f"of {len(verdicts)} orifices)."]
+
+
+def observed_order(h, W):
+    """The order p of W(h) = W_inf + a h^p through three meshes h1 > h2 > h3 (any ratios), by bisection
+    of (W1 - W2) / (W2 - W3) = (h1^p - h2^p) / (h2^p - h3^p) in p in (0.05, 8); None where the changes are
+    not monotone or the ratio is outside that range."""
+    (h1, h2, h3), (W1, W2, W3) = h, W
+    if (W1 - W2) * (W2 - W3) <= 0:
+        return None
+    target = (W1 - W2) / (W2 - W3)
+    ratio = lambda p: (h1 ** p - h2 ** p) / (h2 ** p - h3 ** p)  # noqa: E731, increasing in p
+    lo, hi = 0.05, 8.0
+    if not ratio(lo) < target < ratio(hi):
+        return None
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if ratio(mid) < target else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def mesh_convergence(args, results, eeChecks):
+    """At the orifices run on three or more meshes: the observed order and the extrapolation to h -> 0."""
+    rows = []
+    for D in sorted({k[1] for k in eeChecks if k[0] == "dx"}):
+        runs = [results.get((D, "ee"))] + [r for k, r in eeChecks.items() if k[0] == "dx" and k[1] == D]
+        runs = sorted((r for r in runs if r and "error" not in r), key=lambda r: -r["orificeCell"])
+        if len(runs) < 3:
+            continue
+        runs = runs[-3:]  # the three finest
+        h, W = [r["orificeCell"] for r in runs], [r["W"] for r in runs]
+        p = observed_order(h, W)
+        first = W[2] + (W[2] - W[1]) * h[2] / (h[1] - h[2])  # the two finest at order 1
+        if p is None:
+            rows.append((D, runs, None, None, first))
+            continue
+        rows.append((D, runs, p, W[2] + (W[2] - W[1]) / ((h[1] / h[2]) ** p - 1), first))
+    if not rows:
+        return []
+    lines = ["", "**Convergence in the mesh.** W on three meshes (cells across the orifice of h d; the cells "
+             "elsewhere as dx); p the observed order of W(h) = W_inf + a h^p through the three, W_inf its "
+             "extrapolation to h -> 0 from the two finest (Richardson at order p), GCI the fine mesh's grid "
+             "convergence index 1.25 |W3 - W2| / (W3 ((h2/h3)^p - 1)) (Roache: a 95 % band of the mesh error); "
+             "W_1 the extrapolation at order 1 from the two finest. Error: against the DEM.", "",
+             "| D [d] | W at h (error) | observed order p | W_inf | W_inf error | GCI of the finest | W_1 | W_1 error |",
+             "|---:|---|---:|---:|---:|---:|---:|---:|"]
+    for D, runs, p, Winf, first in rows:
+        demW = runs[0]["demW"]
+        cells = ", ".join(f"{r['orificeCell']:.3g}: {r['W']:.4g} ({100 * (r['W'] / demW - 1):+.1f} %)" for r in runs)
+        if p is None:
+            lines.append(f"| {D:g} | {cells} | none (not monotone or out of (0.05, 8)) | — | — | — | {first:.4g} | "
+                         f"{100 * (first / demW - 1):+.1f} % |")
+            continue
+        h2, h3, W2, W3 = runs[1]["orificeCell"], runs[2]["orificeCell"], runs[1]["W"], runs[2]["W"]
+        gci = 1.25 * abs(W3 - W2) / (W3 * ((h2 / h3) ** p - 1))
+        lines.append(f"| {D:g} | {cells} | {p:.2f} | {Winf:.4g} | {100 * (Winf / demW - 1):+.1f} % | "
+                     f"{100 * gci:.1f} % | {first:.4g} | {100 * (first / demW - 1):+.1f} % |")
+    return lines
 
 
 def euler_goal(D):
@@ -872,10 +997,14 @@ def plots(args, dem, results, fits, rhoMean, velocity, eeChecks):
     ax.errorbar(Ds, [dem[D]["results"]["W"]["mean"] for D in Ds], [dem[D]["results"]["W"]["stderr"] for D in Ds],
                 fmt="ko", label="DEM (granularSilo)")
     for c, style, label in (("fit", "s", "interFoam, our fit"), ("paper", "^", "interFoam, paper"),
-                            ("ee", "D", "Euler-Euler, our fit")):
+                            ("ee", "D", f"Euler-Euler, cells {args.dx:.3g} d")):
         sel = [D for D in Ds if (D, c) in results and "error" not in results[(D, c)]]
         if sel:
             ax.plot(sel, [results[(D, c)]["W"] / RATE_UNIT for D in sel], style, mfc="none", label=label)
+    fine = fine_W(args, eeChecks)
+    if fine:
+        ax.plot([D for D, _ in fine], [W for _, W in fine], "v", mfc="none",
+                label=f"Euler-Euler, cells {args.ee_fine_dx:.3g} d")
     x = np.linspace(min(Ds) * 0.8, max(Ds) * 1.05, 100)
     for name, (Cp, k) in fits.items():
         ax.plot(x, Cp * np.clip(x - k, 0, None) ** 1.5, "-", lw=0.8,

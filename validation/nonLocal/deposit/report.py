@@ -6,7 +6,6 @@ import argparse
 import csv
 import glob
 import json
-import math
 import os
 import subprocess
 import sys
