@@ -436,6 +436,9 @@ def main():
     parser.add_argument("--time-step-check", type=float, nargs=2, action="append", metavar=("D", "MAXCO"),
                         help="Euler-Euler: also run orifice D (d) with the discharge at this maxCo (the start as "
                              "the tutorial's); repeatable; default: D = 12 at 0.1; D = 0: none")
+    parser.add_argument("--fine-start-up-check", type=float, nargs=2, action="append", metavar=("D", "MAXCO"),
+                        help="Euler-Euler: --start-up-check on cells of --ee-fine-dx; repeatable; default: D = 6 at "
+                             "0.0125; D = 0: none")
     parser.add_argument("--start-up-time-check", type=float, nargs=2, action="append", metavar=("D", "TIME"),
                         help="Euler-Euler: also run orifice D (d) with the start (at the tutorial's start maxCo) "
                              "until TIME s; repeatable; default: D = 6 until 0.25 s; D = 0: none")
@@ -446,7 +449,8 @@ def main():
     args.ee_max_co = tutorial_steps()["maxCo"] if args.ee_max_co is None else args.ee_max_co
     for name, values in (("--ee-max-co", [args.ee_max_co]),
                          ("--time-step-check", [m for D, m in args.time_step_check or [] if D]),
-                         ("--start-up-check", [m for D, m in args.start_up_check or [] if D])):
+                         ("--start-up-check", [m for D, m in args.start_up_check or [] if D]),
+                         ("--fine-start-up-check", [m for D, m in args.fine_start_up_check or [] if D])):
         for m in values:
             if not 0 < m <= 1:
                 sys.exit(f"silo: {name} maxCo {m:g}: the allowed range is (0, 1]")
@@ -472,6 +476,9 @@ def main():
     # tutorial's at the smallest, that one and the largest, and a longer start at the smallest (results.md)
     args.time_step_check = [tuple(c) for c in (args.time_step_check or
                                                [(D, 0.1) for D in (12.0,) if D in dem]) if c[0]]
+    args.fine_start_up_check = [tuple(c) for c in (args.fine_start_up_check or
+                                                   [(D, 0.0125) for D in (6.0,) if D in dem]) if c[0]] \
+        if args.ee_fine_dx else []
     args.start_up_check = [tuple(c) for c in (args.start_up_check or
                                               [(D, 0.0125) for D in (6.0, 12.0, 16.0) if D in dem]) if c[0]]
     args.ee_mesh_check = [D for D in (args.ee_mesh_check if args.ee_mesh_check is not None else
@@ -486,7 +493,8 @@ def main():
             sys.exit(f"silo: --start-up-time-check {D:g} {t:g}: the allowed range is (0, {args.window[1]:g}) s")
     variants = [args.coeffs] + ([] if args.no_paper else [None])
     for D in args.mesh_check + args.ee_mesh_check + \
-            [D for D, _ in args.time_step_check + args.start_up_check + args.start_up_time_check +
+            [D for D, _ in args.time_step_check + args.start_up_check + args.fine_start_up_check +
+             args.start_up_time_check +
              [c[:2] for c in args.ee_refinement_check]] + \
             ([args.ee_headroom_check[0]] if args.ee_headroom_check else []):
         if D not in dem:
@@ -533,6 +541,12 @@ def main():
                           (eeChecks, ("startUpMaxCo", D, maxCo)),
                           lambda D=D, m=maxCo: euler_silo(args.output, D, float(dem[D]["input"]["width"]), demW(D),
                                                           args, env, maxCo=args.ee_max_co, startUpMaxCo=m)))
+        for D, maxCo in args.fine_start_up_check:
+            steps.append((f"Euler-Euler start-up check D = {D:g} d at maxCo {maxCo:g}, cells {args.ee_fine_dx:g} d",
+                          2000, (eeChecks, ("startUpMaxCo", D, maxCo, args.ee_fine_dx)),
+                          lambda D=D, m=maxCo: euler_silo(args.output, D, float(dem[D]["input"]["width"]), demW(D),
+                                                          args, env, maxCo=args.ee_max_co, startUpMaxCo=m,
+                                                          dx=args.ee_fine_dx)))
         for D, t in args.start_up_time_check:
             steps.append((f"Euler-Euler start-up time check D = {D:g} d until {t:g} s", 900,
                           (eeChecks, ("startUpTime", D, t)),
@@ -681,7 +695,7 @@ def write_report(args, dem, results, meshCheck, eeChecks):
                          f"{Wlaw:.2f} | {100 * (Wlaw / Wd - 1):+.1f} % |")
     lines += euler_orifice_table(dem, results)
     lines += euler_fine_mesh(args, dem, results, eeChecks)
-    lines += euler_checks(results, {k: r for k, r in eeChecks.items() if not is_fine(args, k)})
+    lines += euler_checks(args, results, eeChecks)
     lines += mesh_convergence(args, results, eeChecks)
     with open(os.path.join(args.report_dir, "results.md.tmp"), "w") as f:
         f.write("\n".join(lines) + "\n")
@@ -784,24 +798,24 @@ def mesh_convergence(args, results, eeChecks):
         rows.append((D, runs, p, W[2] + (W[2] - W[1]) / ((h[1] / h[2]) ** p - 1), first))
     if not rows:
         return []
-    lines = ["", "**Convergence in the mesh.** W on three meshes (cells across the orifice of h d; the cells "
-             "elsewhere as dx); p the observed order of W(h) = W_inf + a h^p through the three, W_inf its "
-             "extrapolation to h -> 0 from the two finest (Richardson at order p), GCI the fine mesh's grid "
-             "convergence index 1.25 |W3 - W2| / (W3 ((h2/h3)^p - 1)) (Roache: a 95 % band of the mesh error); "
-             "W_1 the extrapolation at order 1 from the two finest. Error: against the DEM.", "",
-             "| D [d] | W at h (error) | observed order p | W_inf | W_inf error | GCI of the finest | W_1 | W_1 error |",
-             "|---:|---|---:|---:|---:|---:|---:|---:|"]
+    lines = ["", "**Convergence in the mesh.** W on three uniform meshes (cells of about h d; h the size across "
+             "the orifice); p the observed order of W(h) = W_inf + a h^p through the three (bisection), W_inf its "
+             "extrapolation to h -> 0 from the two finest at that order (Richardson); W_1 the same at order 1 "
+             "(the formal order: Euler in time at a step set by the Courant number, so proportional to h, and TVD "
+             "limiters, first order where they act) and GCI_1 the fine mesh's grid convergence index "
+             "at order 1, 1.25 |W3 - W2| / (W3 (h2/h3 - 1)) (Roache's band of the mesh error, the conservative "
+             "one where the observed order is far from the formal). Errors: against the DEM.", "",
+             "| D [d] | W at h (error) | change between the two finest | observed order p | W_inf | W_inf error | "
+             "W_1 | W_1 error | GCI_1 |", "|---:|---|---:|---:|---:|---:|---:|---:|---:|"]
     for D, runs, p, Winf, first in rows:
         demW = runs[0]["demW"]
         cells = ", ".join(f"{r['orificeCell']:.3g}: {r['W']:.4g} ({100 * (r['W'] / demW - 1):+.1f} %)" for r in runs)
-        if p is None:
-            lines.append(f"| {D:g} | {cells} | none (not monotone or out of (0.05, 8)) | — | — | — | {first:.4g} | "
-                         f"{100 * (first / demW - 1):+.1f} % |")
-            continue
         h2, h3, W2, W3 = runs[1]["orificeCell"], runs[2]["orificeCell"], runs[1]["W"], runs[2]["W"]
-        gci = 1.25 * abs(W3 - W2) / (W3 * ((h2 / h3) ** p - 1))
-        lines.append(f"| {D:g} | {cells} | {p:.2f} | {Winf:.4g} | {100 * (Winf / demW - 1):+.1f} % | "
-                     f"{100 * gci:.1f} % | {first:.4g} | {100 * (first / demW - 1):+.1f} % |")
+        gci = 1.25 * abs(W3 - W2) / (W3 * (h2 / h3 - 1))
+        order = "none (not monotone, or outside (0.05, 8))" if p is None else f"{p:.2f}"
+        extrapolation = "— | —" if p is None else f"{Winf:.4g} | {100 * (Winf / demW - 1):+.1f} %"
+        lines.append(f"| {D:g} | {cells} | {100 * (W3 / W2 - 1):+.1f} % | {order} | {extrapolation} | {first:.4g} | "
+                     f"{100 * (first / demW - 1):+.1f} % | {100 * gci:.1f} % |")
     return lines
 
 
@@ -890,14 +904,18 @@ def euler_orifice_table(dem, results):
     return lines
 
 
-def euler_checks(results, eeChecks):
+def euler_checks(args, results, eeChecks):
+    """Each check against the run it varies: the run against the DEM on cells of dx, or on its own cells
+    (a check on cells of --ee-fine-dx against that sweep's run); the sweep itself has its own table."""
     if not eeChecks:
         return []
     lines = ["", "## Euler-Euler: time step, mesh, headroom", "",
              "| D [d] | run | W [kg/(m s)] | error against the DEM | against | its W | change of W | CPU s (both) | "
              "steps (both) |", "|---:|---|---:|---:|---|---:|---:|---:|---:|"]
     def steps_label(x):
-        return f"start to {x.get('startUpTime', 0):g} s at maxCo {x.get('startUpMaxCo', 0):g}, discharge {x['maxCo']:g}"
+        cells = "" if abs(x["dx"] - args.dx) < 1e-12 else f"cells {x['dx']:g} d: "
+        return cells + f"start to {x.get('startUpTime', 0):g} s at maxCo {x.get('startUpMaxCo', 0):g}, " \
+            f"discharge {x['maxCo']:g}"
 
     labels = dict(maxCo=steps_label, startUpMaxCo=steps_label, startUpTime=steps_label,
                   dx=lambda x: f"cells {x['dx']:g} d" + (f", {x['cellsAcrossOrifice']} across the orifice"
@@ -910,8 +928,11 @@ def euler_checks(results, eeChecks):
     def W(x):
         return f"failed at t = {x['failedAt']:.4g} s" if "error" in x else f"{x['W']:.4g}"
 
-    for (kind, D, *_), r in sorted(eeChecks.items()):
-        base = results.get((D, "ee"))
+    for (kind, D, *rest), r in sorted(eeChecks.items()):
+        if is_fine(args, (kind, D, *rest)):
+            continue
+        own = kind != "dx" and "error" not in r and abs(r["dx"] - args.dx) >= 1e-12
+        base = eeChecks.get(("dx", D, r["dx"])) if own else results.get((D, "ee"))
         if base is None:
             continue
         error = "—" if "error" in r else f"{100 * (r['W'] / r['demW'] - 1):+.1f} %"
@@ -922,19 +943,21 @@ def euler_checks(results, eeChecks):
 
 
 def time_step_series(results, eeChecks, key="startUpMaxCo"):
-    """{D: [(step, summary)] by falling step}, the step the start's maxCo (key startUpMaxCo, the
+    """{(D, dx): [(step, summary)] by falling step}, the step the start's maxCo (key startUpMaxCo, the
     discharge's as the runs against the DEM) or the discharge's (key maxCo, the start's as theirs): the
-    runs against the DEM and the checks of that kind."""
+    runs against the DEM and those of the mesh checks, and the checks of that kind on the same cells."""
     other = "maxCo" if key == "startUpMaxCo" else "startUpMaxCo"
     series = {}
-    for (D, kind), r in results.items():
-        if kind == "ee" and "error" not in r and key in r:
-            series.setdefault(D, {})[r[key]] = r
+    bases = [r for (D, kind), r in results.items() if kind == "ee"] + \
+        [r for (kind, *_), r in eeChecks.items() if kind == "dx"]
+    for r in bases:
+        if "error" not in r and key in r:
+            series.setdefault((r["D"], r["dx"]), {})[r[key]] = r
     for (kind, D, *rest), r in eeChecks.items():
-        if kind == key and "error" not in r and D in series and \
-                abs(r.get(other, 0) - next(iter(series[D].values())).get(other, 0)) < 1e-12:
-            series[D][r[key]] = r
-    return {D: sorted(s.items(), reverse=True) for D, s in series.items() if len(s) >= 2}
+        if kind == key and "error" not in r and (D, r["dx"]) in series and \
+                abs(r.get(other, 0) - next(iter(series[(D, r["dx"])].values())).get(other, 0)) < 1e-12:
+            series[(D, r["dx"])][r[key]] = r
+    return {k: sorted(s.items(), reverse=True) for k, s in series.items() if len(s) >= 2}
 
 
 def extrapolated(pair):
@@ -967,20 +990,21 @@ def time_step_convergence(results, eeChecks):
              "W0 = W2 + (W2 - W1) m2 / (m1 - m2); p the observed order where three maxCo halve "
              "(log2 of the ratio of successive changes; 1 for a first-order error); where more than two runs "
              "exist, W0 also from the two largest. `timeStep.png`.", "",
-             "| D [d] | W at the start's maxCo (error) | W0 | W0 error against the DEM | observed order p | W at the "
-             "smallest maxCo over W0 | W0 from the two largest maxCo |", "|---:|---|---:|---:|---:|---:|---:|"]
+             "| D [d] | cells [d] | W at the start's maxCo (error) | W0 | W0 error against the DEM | observed order p | "
+             "W at the smallest maxCo over W0 | W0 from the two largest maxCo |", "|---:|---:|---|---:|---:|---:|---:|---:|"]
     verdicts = []
-    for D, s in sorted(series.items()):
+    for (D, dx), s in sorted(series.items()):
         W0, order = richardson(s)
         demW = s[0][1]["demW"]
         verdicts.append(abs(W0 / demW - 1) <= euler_goal(D))
         runs = ", ".join(f"{m:g}: {r['W']:.4g} ({100 * (r['W'] / demW - 1):+.1f} %)" for m, r in s)
-        lines.append(f"| {D:g} | {runs} | {W0:.4g} | {100 * (W0 / demW - 1):+.1f} % | "
+        lines.append(f"| {D:g} | {dx:.3g} | {runs} | {W0:.4g} | {100 * (W0 / demW - 1):+.1f} % | "
                      f"{'—' if order is None else f'{order:.2f}'} | {100 * (s[-1][1]['W'] / W0 - 1):+.1f} % | "
                      f"{'—' if len(s) < 3 else f'{extrapolated(s[:2]):.4g}'} |")
     return lines + ["", f"The goal (10 % at D >= 10 d, 15 % below) at W0: met at {sum(verdicts)} of {len(verdicts)} "
                         f"orifices" + ("" if all(verdicts) else " (NOT met at " + ", ".join(
-                            f"{D:g} d" for (D, _), ok in zip(sorted(series.items()), verdicts) if not ok) + ")") + "."]
+                            f"{D:g} d on cells of {dx:.3g} d" for ((D, dx), _), ok in zip(sorted(series.items()), verdicts)
+                            if not ok) + ")") + "."]
 
 
 def plots(args, dem, results, fits, rhoMean, velocity, eeChecks):
@@ -1018,13 +1042,13 @@ def plots(args, dem, results, fits, rhoMean, velocity, eeChecks):
     if series:
         fig, (ax, bx) = plt.subplots(1, 2, figsize=(9, 4), sharey=True)
         colour = {D: f"C{i}" for i, D in enumerate(Ds)}  # one colour per orifice in both panels
-        for D, s in sorted(series.items()):
-            line, = ax.plot([m for m, _ in s], [r["W"] / r["demW"] for _, r in s], "o-", color=colour[D],
-                            label=f"D = {D:g} d")
+        for (D, dx), s in sorted(series.items()):  # cells finer than dx dashed
+            line, = ax.plot([m for m, _ in s], [r["W"] / r["demW"] for _, r in s], "o-" if dx == args.dx else "s--",
+                            color=colour[D], label=f"D = {D:g} d" + ("" if dx == args.dx else f", cells {dx:.3g} d"))
             W0, _ = richardson(s)
             ax.plot([0, s[-1][0]], [W0 / s[-1][1]["demW"], s[-1][1]["W"] / s[-1][1]["demW"]], ":",
                     color=line.get_color())
-        for D, s in sorted(time_step_series(results, eeChecks, "maxCo").items()):
+        for (D, dx), s in sorted(time_step_series(results, eeChecks, "maxCo").items()):
             bx.plot([m for m, _ in s], [r["W"] / r["demW"] for _, r in s], "x-", color=colour[D], label=f"D = {D:g} d")
         for a, xlabel, title in ((ax, "maxCo of the start (until startUpTime)",
                                   "the start's step (dotted: to maxCo -> 0)"),
