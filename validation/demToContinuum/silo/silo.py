@@ -913,7 +913,7 @@ def euler_checks(args, results, eeChecks):
              "| D [d] | run | W [kg/(m s)] | error against the DEM | against | its W | change of W | CPU s (both) | "
              "steps (both) |", "|---:|---|---:|---:|---|---:|---:|---:|---:|"]
     def steps_label(x):
-        cells = "" if abs(x["dx"] - args.dx) < 1e-12 else f"cells {x['dx']:g} d: "
+        cells = "" if abs(x["dx"] - args.dx) < 1e-12 else f"cells {x['dx']:.3g} d: "
         return cells + f"start to {x.get('startUpTime', 0):g} s at maxCo {x.get('startUpMaxCo', 0):g}, " \
             f"discharge {x['maxCo']:g}"
 
