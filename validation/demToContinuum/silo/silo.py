@@ -718,8 +718,8 @@ def euler_beverloo(name, sel, rhoMean, demFit, demErrors):
 
 def fine_W(args, eeChecks):
     """[(D, W in the DEM's units)] of the runs on cells of --ee-fine-dx that did not fail."""
-    return [(D, r["W"] / RATE_UNIT) for (kind, D, *rest), r in sorted(eeChecks.items())
-            if kind == "dx" and args.ee_fine_dx and abs(rest[0] - args.ee_fine_dx) < 1e-12 and "error" not in r]
+    return [(key[1], r["W"] / RATE_UNIT) for key, r in sorted(eeChecks.items())
+            if is_fine(args, key) and "error" not in r]
 
 
 def is_fine(args, key):
@@ -740,26 +740,13 @@ def euler_fine_mesh(args, dem, results, eeChecks):
              f"W on cells of {args.dx:g} d | change | CPU s | steps |", "|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|"]
     verdicts = []
     for D, r in sorted(runs.items()):
-        W = dem[D]["results"]["W"]["mean"]
         base = results.get((D, "ee"))
-        if "error" in r:
-            verdicts.append(False)
-            lines.append(f"| {D:g} | — | {W:.2f} | failed at t = {r['failedAt']:.4g} s: {r['error']} | — | NOT met | "
-                         f"— | — | — | {r['cpu']:.0f} | {r['timeStep']['steps']} |")
-            continue
-        We = r["W"] / RATE_UNIT
-        ok = abs(We / W - 1) <= euler_goal(D)
+        ok, cells = euler_W_cells(D, r, dem)
         verdicts.append(ok)
-        quarters = " / ".join(f"{100 * (q / r['demW'] - 1):+.0f}" for q in r.get("quarters", []))
-        coarse = ["—", "—"] if base is None or "error" in base else \
+        coarse = ["—", "—"] if base is None or "error" in base or "error" in r else \
             [f"{base['W'] / RATE_UNIT:.2f}", f"{100 * (r['W'] / base['W'] - 1):+.1f} %"]
-        lines.append(f"| {D:g} | {r['cellsAcrossOrifice']} ({r['orificeCell']:.3f}) | {W:.2f} ± "
-                     f"{dem[D]['results']['W']['stderr']:.2f} | {We:.2f} | {100 * (We / W - 1):+.1f} % | "
-                     f"{100 * euler_goal(D):g} %: {'met' if ok else 'NOT met'} | {quarters} % | {coarse[0]} | "
-                     f"{coarse[1]} | {r['cpu']:.0f} | {r['timeStep']['steps']} |")
-    return lines + ["", f"Goal (W within 10 % of the DEM at D >= 10 d, 15 % at 6-9 d) on cells of "
-                        f"{args.ee_fine_dx:.3g} d: {'met' if all(verdicts) else 'NOT met'} (met at {sum(verdicts)} "
-                        f"of {len(verdicts)} orifices)."]
+        lines.append(f"| {D:g} | {cells} | {coarse[0]} | {coarse[1]} | {r['cpu']:.0f} | {r['timeStep']['steps']} |")
+    return lines + euler_goal_line(verdicts, f" on cells of {args.ee_fine_dx:.3g} d")
 
 
 def observed_order(h, W):
@@ -791,11 +778,10 @@ def mesh_convergence(args, results, eeChecks):
         runs = runs[-3:]  # the three finest
         h, W = [r["orificeCell"] for r in runs], [r["W"] for r in runs]
         p = observed_order(h, W)
+        Winf = None if p is None else W[2] + (W[2] - W[1]) / ((h[1] / h[2]) ** p - 1)
         first = W[2] + (W[2] - W[1]) * h[2] / (h[1] - h[2])  # the two finest at order 1
-        if p is None:
-            rows.append((D, runs, None, None, first))
-            continue
-        rows.append((D, runs, p, W[2] + (W[2] - W[1]) / ((h[1] / h[2]) ** p - 1), first))
+        gci = 1.25 * abs(W[2] - W[1]) / (W[2] * (h[1] / h[2] - 1))
+        rows.append((D, runs, p, Winf, first, gci))
     if not rows:
         return []
     lines = ["", "**Convergence in the mesh.** W on three uniform meshes (cells of about h d; h the size across "
@@ -807,14 +793,12 @@ def mesh_convergence(args, results, eeChecks):
              "one where the observed order is far from the formal). Errors: against the DEM.", "",
              "| D [d] | W at h (error) | change between the two finest | observed order p | W_inf | W_inf error | "
              "W_1 | W_1 error | GCI_1 |", "|---:|---|---:|---:|---:|---:|---:|---:|---:|"]
-    for D, runs, p, Winf, first in rows:
+    for D, runs, p, Winf, first, gci in rows:
         demW = runs[0]["demW"]
         cells = ", ".join(f"{r['orificeCell']:.3g}: {r['W']:.4g} ({100 * (r['W'] / demW - 1):+.1f} %)" for r in runs)
-        h2, h3, W2, W3 = runs[1]["orificeCell"], runs[2]["orificeCell"], runs[1]["W"], runs[2]["W"]
-        gci = 1.25 * abs(W3 - W2) / (W3 * (h2 / h3 - 1))
         order = "none (not monotone, or outside (0.05, 8))" if p is None else f"{p:.2f}"
         extrapolation = "— | —" if p is None else f"{Winf:.4g} | {100 * (Winf / demW - 1):+.1f} %"
-        lines.append(f"| {D:g} | {cells} | {100 * (W3 / W2 - 1):+.1f} % | {order} | {extrapolation} | {first:.4g} | "
+        lines.append(f"| {D:g} | {cells} | {100 * (runs[2]['W'] / runs[1]['W'] - 1):+.1f} % | {order} | {extrapolation} | {first:.4g} | "
                      f"{100 * (first / demW - 1):+.1f} % | {100 * gci:.1f} % |")
     return lines
 
@@ -848,29 +832,34 @@ def euler_table(args, dem, results):
     for D in Ds:
         r = results[(D, "ee")]
         W = dem[D]["results"]["W"]["mean"]
-        if "error" in r:
-            verdicts.append(False)
-            lines.append(f"| {D:g} | — | {W:.2f} ± {dem[D]['results']['W']['stderr']:.2f} | failed at t = "
-                         f"{r['failedAt']:.4g} s: {r['error']} | — | NOT met | — | — | — | {r['cpu']:.0f} | "
-                         f"{r['timeStep']['steps']} | {r['timeStep']['meanDeltaT']:.3g} | {binding_line(r['timeStep'])} |")
-            continue
-        We = r["W"] / RATE_UNIT
-        error = We / W - 1
-        ok = abs(error) <= euler_goal(D)
+        ok, cells = euler_W_cells(D, r, dem)
         verdicts.append(ok)
         i = results.get((D, "fit"))
-        inter = ["—", "—"] if i is None else [f"{i['W'] / RATE_UNIT:.2f}", f"{100 * (i['W'] / RATE_UNIT / W - 1):+.1f} %"]
+        inter = ["—", "—"] if i is None or "error" in r else \
+            [f"{i['W'] / RATE_UNIT:.2f}", f"{100 * (i['W'] / RATE_UNIT / W - 1):+.1f} %"]
         ts = r["timeStep"]
-        quarters = " / ".join(f"{100 * (q / r['demW'] - 1):+.0f}" for q in r.get("quarters", []))
-        lines.append(f"| {D:g} | {r['cellsAcrossOrifice']} ({r['orificeCell']:.3f}) | {W:.2f} ± "
-                     f"{dem[D]['results']['W']['stderr']:.2f} | {We:.2f} | {100 * error:+.1f} % | "
-                     f"{100 * euler_goal(D):g} %: {'met' if ok else 'NOT met'} | "
-                     f"{quarters} % | "
-                     f"{inter[0]} | {inter[1]} | "
+        lines.append(f"| {D:g} | {cells} | {inter[0]} | {inter[1]} | "
                      f"{r['cpu']:.0f} | {ts['steps']} | {ts['meanDeltaT']:.3g} | {binding_line(ts)} |")
-    lines += ["", f"Goal (W within 10 % of the DEM at D >= 10 d, 15 % at 6-9 d): "
-              f"{'met' if all(verdicts) else 'NOT met'} (met at {sum(verdicts)} of {len(verdicts)} orifices)."]
-    return lines
+    return lines + euler_goal_line(verdicts)
+
+
+def euler_W_cells(D, r, dem):
+    """The columns every Euler-Euler W table shares (orifice cells, DEM W, W, error, goal, the window's
+    quarters) and whether the goal is met; a failed run's say so."""
+    W, se = dem[D]["results"]["W"]["mean"], dem[D]["results"]["W"]["stderr"]
+    if "error" in r:
+        return False, f"— | {W:.2f} ± {se:.2f} | failed at t = {r['failedAt']:.4g} s: {r['error']} | — | NOT met | —"
+    We = r["W"] / RATE_UNIT
+    ok = abs(We / W - 1) <= euler_goal(D)
+    quarters = " / ".join(f"{100 * (q / r['demW'] - 1):+.0f}" for q in r.get("quarters", []))
+    return ok, (f"{r['cellsAcrossOrifice']} ({r['orificeCell']:.3f}) | {W:.2f} ± {se:.2f} | {We:.2f} | "
+                f"{100 * (We / W - 1):+.1f} % | {100 * euler_goal(D):g} %: {'met' if ok else 'NOT met'} | {quarters} %")
+
+
+def euler_goal_line(verdicts, cells=""):
+    """The verdict of the goal on W over a table's orifices."""
+    return ["", f"Goal (W within 10 % of the DEM at D >= 10 d, 15 % at 6-9 d){cells}: "
+                f"{'met' if all(verdicts) else 'NOT met'} (met at {sum(verdicts)} of {len(verdicts)} orifices)."]
 
 
 def slot_mean(profile, D, key):
