@@ -326,13 +326,22 @@ Foam::scalar Foam::RASModels::ChialvoSunSundaresanPhaseStress::tangent
 }
 
 
+Foam::RASModels::ChialvoSunSundaresanPhaseStress::CellState
+Foam::RASModels::ChialvoSunSundaresanPhaseStress::cellState
+(
+    scalar alpha,
+    scalar gammaDot
+) const
+{
+    return {alpha, gammaDot, pressure(alpha, gammaDot), tangent(alpha, gammaDot)};
+}
+
+
 Foam::RASModels::ChialvoSunSundaresanPhaseStress::FaceSplit
 Foam::RASModels::ChialvoSunSundaresanPhaseStress::faceSplit
 (
-    scalar alphaOwn,
-    scalar alphaNei,
-    scalar gammaDotOwn,
-    scalar gammaDotNei
+    const CellState& own,
+    const CellState& nei
 ) const
 {
     // p_N - p_P = [P(alpha_N, g_l) - P(alpha_P, g_l)] + [P(alpha_h, g_h) -
@@ -340,26 +349,29 @@ Foam::RASModels::ChialvoSunSundaresanPhaseStress::faceSplit
     // two shear rates and alpha_h the solid fraction of the cell that shears
     // faster: a change with alpha at one shear rate (the secant, carried by
     // pPrime) and a change with the shear rate at one alpha (explicit).
-    const bool ownFaster = gammaDotOwn > gammaDotNei;
-    const scalar slow = min(gammaDotOwn, gammaDotNei);
-    const scalar alphaFast = ownFaster ? alphaOwn : alphaNei;
-    const scalar rateChange =
-        pressure(alphaFast, max(gammaDotOwn, gammaDotNei))
-      - pressure(alphaFast, slow);
+    // Of the four P, two are the cells' own p_s; the face needs only
+    // P(alpha_h, g_l).
+    const bool ownFaster = own.gammaDot > nei.gammaDot;
+    const CellState& fast = ownFaster ? own : nei;
+    const CellState& slow = ownFaster ? nei : own;
+    const scalar fastAtSlowRate = pressure(fast.alpha, slow.gammaDot);
+    const scalar rateChange = fast.p - fastAtSlowRate;
+    const scalar pNeiAtSlowRate = ownFaster ? nei.p : fastAtSlowRate;
+    const scalar pOwnAtSlowRate = ownFaster ? fastAtSlowRate : own.p;
 
     FaceSplit split;
-    split.dAlpha = alphaNei - alphaOwn;
+    split.dAlpha = nei.alpha - own.alpha;
     split.secant =
         mag(split.dAlpha) > SMALL
-      ? (pressure(alphaNei, slow) - pressure(alphaOwn, slow))/split.dAlpha
-      : tangent(0.5*(alphaOwn + alphaNei), slow);
+      ? (pNeiAtSlowRate - pOwnAtSlowRate)/split.dAlpha
+      : tangent(0.5*(own.alpha + nei.alpha), slow.gammaDot);
     split.rateChange = ownFaster ? -rateChange : rateChange;
 
     // The weight that makes w t_P + (1 - w) t_N the secant: the secant lies
     // between the tangents wherever the slope is monotone between the two
     // solid fractions; elsewhere the nearer tangent (the rest is explicit).
-    const scalar tOwn = tangent(alphaOwn, gammaDotOwn);
-    const scalar tNei = tangent(alphaNei, gammaDotNei);
+    const scalar tOwn = own.tangent;
+    const scalar tNei = nei.tangent;
     split.weight =
         mag(tOwn - tNei) > SMALL*max(tOwn, tNei)
       ? min(max((split.secant - tNei)/(tOwn - tNei), scalar(0)), scalar(1))
@@ -410,6 +422,70 @@ Foam::RASModels::ChialvoSunSundaresanPhaseStress::pressureSlope() const
 }
 
 
+const Foam::List<Foam::RASModels::ChialvoSunSundaresanPhaseStress::FaceSplit>&
+Foam::RASModels::ChialvoSunSundaresanPhaseStress::faceSplits() const
+{
+    const volScalarField::Boundary& alphaBf = alpha_.boundaryField();
+    const volScalarField::Boundary& rateBf = pressureShearRate_.boundaryField();
+    DynamicList<scalar> inputs(2*mesh_.nCells());
+    inputs.append(alpha_.primitiveField());
+    inputs.append(pressureShearRate_.primitiveField());
+    forAll(alphaBf, patchi)
+    {
+        if (mesh_.boundary()[patchi].coupled())
+        {
+            inputs.append(alphaBf[patchi].patchNeighbourField());
+            inputs.append(rateBf[patchi].patchNeighbourField());
+        }
+    }
+    if
+    (
+        inputs.size() == splitInputs_.size()
+     && std::equal(inputs.begin(), inputs.end(), splitInputs_.begin())
+    )
+    {
+        return splits_;
+    }
+
+    List<CellState> cells(mesh_.nCells());
+    forAll(cells, celli)
+    {
+        cells[celli] = cellState(alpha_[celli], pressureShearRate_[celli]);
+    }
+    DynamicList<FaceSplit> splits(mesh_.nFaces());
+    const labelUList& owner = mesh_.owner();
+    const labelUList& neighbour = mesh_.neighbour();
+    forAll(owner, facei)
+    {
+        splits.append(faceSplit(cells[owner[facei]], cells[neighbour[facei]]));
+    }
+    forAll(alphaBf, patchi)
+    {
+        if (!mesh_.boundary()[patchi].coupled())
+        {
+            continue;
+        }
+        const scalarField alphaOut(alphaBf[patchi].patchNeighbourField());
+        const scalarField rateOut(rateBf[patchi].patchNeighbourField());
+        const labelUList& faceCells = alphaBf[patchi].patch().faceCells();
+        forAll(alphaOut, facei)
+        {
+            splits.append
+            (
+                faceSplit
+                (
+                    cells[faceCells[facei]],
+                    cellState(alphaOut[facei], rateOut[facei])
+                )
+            );
+        }
+    }
+    splits_.transfer(splits);
+    splitInputs_.transfer(inputs);
+    return splits_;
+}
+
+
 template<class FaceFunction>
 Foam::tmp<Foam::surfaceScalarField>
 Foam::RASModels::ChialvoSunSundaresanPhaseStress::perFace
@@ -424,50 +500,24 @@ Foam::RASModels::ChialvoSunSundaresanPhaseStress::perFace
         surfaceScalarField::New(name, mesh_, dimensionedScalar(dims, Zero))
     );
     surfaceScalarField& field = tfield.ref();
-    const labelUList& owner = mesh_.owner();
-    const labelUList& neighbour = mesh_.neighbour();
-    forAll(owner, facei)
+    const List<FaceSplit>& splits = faceSplits();
+    label spliti = 0;
+    forAll(field, facei)
     {
-        const label own = owner[facei], nei = neighbour[facei];
-        field[facei] = value
-        (
-            faceSplit
-            (
-                alpha_[own], alpha_[nei],
-                pressureShearRate_[own], pressureShearRate_[nei]
-            ),
-            facei,
-            -1
-        );
+        field[facei] = value(splits[spliti++], facei, -1);
     }
-    const volScalarField::Boundary& alphaBf = alpha_.boundaryField();
     surfaceScalarField::Boundary& fieldBf = field.boundaryFieldRef();
     forAll(fieldBf, patchi)
     {
         fvsPatchScalarField& fieldp = fieldBf[patchi];
-        if (!fieldp.coupled())
+        if (!mesh_.boundary()[patchi].coupled())  // as faceSplits()
         {
             fieldp = 0;
             continue;
         }
-        const scalarField alphaIn(alphaBf[patchi].patchInternalField());
-        const scalarField alphaOut(alphaBf[patchi].patchNeighbourField());
-        const fvPatchScalarField& rate =
-            pressureShearRate_.boundaryField()[patchi];
-        const scalarField rateIn(rate.patchInternalField());
-        const scalarField rateOut(rate.patchNeighbourField());
         forAll(fieldp, facei)
         {
-            fieldp[facei] = value
-            (
-                faceSplit
-                (
-                    alphaIn[facei], alphaOut[facei], rateIn[facei],
-                    rateOut[facei]
-                ),
-                facei,
-                patchi
-            );
+            fieldp[facei] = value(splits[spliti++], facei, patchi);
         }
     }
     return tfield;

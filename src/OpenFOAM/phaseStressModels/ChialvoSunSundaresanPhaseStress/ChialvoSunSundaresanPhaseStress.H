@@ -284,13 +284,25 @@ class ChialvoSunSundaresanPhaseStress
             scalar weight;      // of the owner's tangent in the coefficient
             scalar coefficient; // w t_P + (1 - w) t_N
         };
-        FaceSplit faceSplit
-        (
-            scalar alphaOwn,
-            scalar alphaNei,
-            scalar gammaDotOwn,
-            scalar gammaDotNei
-        ) const;
+        //- A cell's solid fraction and shear rate, and p_s and its tangent
+        //  there (computed once per cell, shared by the cell's faces)
+        struct CellState
+        {
+            scalar alpha;
+            scalar gammaDot;
+            scalar p;           // pressure(alpha, gammaDot)
+            scalar tangent;     // tangent(alpha, gammaDot)
+        };
+        CellState cellState(scalar alpha, scalar gammaDot) const;
+        FaceSplit faceSplit(const CellState& own, const CellState& nei) const;
+
+        //- The splits of the internal faces, then of each coupled patch's,
+        //  and the inputs they came from (alpha and pressureShearRate_ in
+        //  the cells and across the coupled patches): the scheme's weights
+        //  and the rate-gradient force of one step share them
+        mutable List<FaceSplit> splits_;
+        mutable scalarField splitInputs_;
+        const List<FaceSplit>& faceSplits() const;
 
         //- A face field from the faceSplit of each internal and coupled
         //  face (0 on other patches): value(split, facei, patchi or -1)
