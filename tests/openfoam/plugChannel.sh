@@ -81,7 +81,10 @@ for i in $(seq 600); do  # until 50 steps have run (at most a minute)
     sleep 0.1
 done
 stepsBefore=$(grep -c '^Time = ' log.interFoam)
-foamDictionary -entry PIMPLE/momentumPredictor -set no system/fvSolution > /dev/null
+# edited beside and renamed over: interFoam must never re-read a half-written file
+cp system/fvSolution system/fvSolution.edit
+foamDictionary -entry PIMPLE/momentumPredictor -set no system/fvSolution.edit > /dev/null
+mv system/fvSolution.edit system/fvSolution
 wait $solver || { tail -20 log.interFoam; fail "runTime: interFoam failed"; }
 [ "$stepsBefore" -ge 50 ] || fail "runTime: only $stepsBefore steps before the change"
 n=$(grep -c "^$warning" log.interFoam || true)
