@@ -427,6 +427,9 @@ Foam::RASModels::ChialvoSunSundaresanPhaseStress::faceSplits() const
 {
     const volScalarField::Boundary& alphaBf = alpha_.boundaryField();
     const volScalarField::Boundary& rateBf = pressureShearRate_.boundaryField();
+    // the neighbour cells' alpha and rate across each coupled patch
+    PtrList<scalarField> alphaOut(alphaBf.size());
+    PtrList<scalarField> rateOut(alphaBf.size());
     DynamicList<scalar> inputs(2*mesh_.nCells());
     inputs.append(alpha_.primitiveField());
     inputs.append(pressureShearRate_.primitiveField());
@@ -434,8 +437,10 @@ Foam::RASModels::ChialvoSunSundaresanPhaseStress::faceSplits() const
     {
         if (mesh_.boundary()[patchi].coupled())
         {
-            inputs.append(alphaBf[patchi].patchNeighbourField());
-            inputs.append(rateBf[patchi].patchNeighbourField());
+            alphaOut.set(patchi, alphaBf[patchi].patchNeighbourField().ptr());
+            rateOut.set(patchi, rateBf[patchi].patchNeighbourField().ptr());
+            inputs.append(alphaOut[patchi]);
+            inputs.append(rateOut[patchi]);
         }
     }
     if
@@ -461,21 +466,19 @@ Foam::RASModels::ChialvoSunSundaresanPhaseStress::faceSplits() const
     }
     forAll(alphaBf, patchi)
     {
-        if (!mesh_.boundary()[patchi].coupled())
+        if (!alphaOut.set(patchi))  // not coupled
         {
             continue;
         }
-        const scalarField alphaOut(alphaBf[patchi].patchNeighbourField());
-        const scalarField rateOut(rateBf[patchi].patchNeighbourField());
         const labelUList& faceCells = alphaBf[patchi].patch().faceCells();
-        forAll(alphaOut, facei)
+        forAll(alphaOut[patchi], facei)
         {
             splits.append
             (
                 faceSplit
                 (
                     cells[faceCells[facei]],
-                    cellState(alphaOut[facei], rateOut[facei])
+                    cellState(alphaOut[patchi][facei], rateOut[patchi][facei])
                 )
             );
         }
