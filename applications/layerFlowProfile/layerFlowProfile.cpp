@@ -40,6 +40,24 @@ static RateWeakening validatedWeakening(double excess, double inertialNumber)
     return weakening;
 }
 
+// The flow-dependent amplitude of --resting-amplitude and --amplitude-inertial-number, checked likewise.
+static FlowDependentAmplitude validatedDependence(double resting, double inertialNumber, const NonLocalConstants& nonLocal)
+{
+    const FlowDependentAmplitude dependence{resting, inertialNumber};
+    try
+    {
+        validate(dependence, nonLocal);
+    }
+    catch (const InvalidParameter& e)
+    {
+        const std::string name = e.name() == "restingAmplitude"        ? "--resting-amplitude"
+                                 : e.name() == "amplitudeInertialNumber" ? "--amplitude-inertial-number"
+                                                                         : "--amplitude";
+        throw InvalidParameter(name, e.value(), e.allowedRange());
+    }
+    return dependence;
+}
+
 int main(int argc, char** argv)
 {
     CLI::App app{"Steady velocity profile of a granular layer from the Chialvo-Sun-Sundaresan law.\n"
@@ -155,6 +173,16 @@ int main(int argc, char** argv)
         sub->add_option("--weakening-inertial-number", weakeningI, "I_w of --weakening, (0, 1]")
             ->capture_default_str();
     }
+    double restingA = 0.0, amplitudeI = 1.0;
+    for (CLI::App* sub : {nonLocal})
+    {
+        sub->add_option("--resting-amplitude", restingA,
+                        "flow-dependent amplitude: A_rest in [A, 10] (0: off), D = d^2 (A^2 + (A_rest^2 - A^2) "
+                        "exp(-I_g / I_A)), I_g the fluidity's inertial number")
+            ->capture_default_str();
+        sub->add_option("--amplitude-inertial-number", amplitudeI, "I_A of --resting-amplitude, (0, 1]")
+            ->capture_default_str();
+    }
 
     CLI::App* stopping = app.add_subcommand(
         "stopping", "the non-local law's stopping height of a layer on a rough base (g = l_b dg/dz there, g = 0 "
@@ -173,6 +201,12 @@ int main(int argc, char** argv)
                          "threshold")
         ->capture_default_str();
     stopping->add_option("--weakening-inertial-number", weakeningI, "I_w of --weakening, (0, 1]")->capture_default_str();
+    stopping->add_option("--resting-amplitude", restingA,
+                         "flow-dependent amplitude, as non-local-chute's: then h_stop is the saddle-node of the "
+                         "flowing branch, as with --weakening, and hStart the linear threshold at A_rest")
+        ->capture_default_str();
+    stopping->add_option("--amplitude-inertial-number", amplitudeI, "I_A of --resting-amplitude, (0, 1]")
+        ->capture_default_str();
     double searchLower = 0.5, searchUpper = 80.0, searchTolerance = 1e-3;
     stopping->add_option("--search-lower", searchLower, "with --weakening: lowest h_stop searched [d], > 0")
         ->capture_default_str();
@@ -262,18 +296,20 @@ int main(int argc, char** argv)
                         nonLocalYieldRatio(constants), stoppingAmplitude, material.diameter,
                         continuumPressure.normalStressRatio, stoppingBaseLength);
             layer.weakening = validatedWeakening(weakening, weakeningI);
-            if (weakening > 0.0)
+            layer.amplitudeDependence = validatedDependence(restingA, amplitudeI, layer.nonLocal);
+            if (layerFlow::chuteIsBistable(layer))
             {
                 if (!stoppingHeights.empty())
                     throw InvalidParameter("--layer-height", stoppingHeights.front(),
-                                           "not with --weakening (no stopping angle computed)");
+                                           "not with --weakening or --resting-amplitude (no stopping angle computed)");
                 requirePositive("--search-lower", searchLower);
                 if (!(searchUpper > searchLower))
                     throw InvalidParameter("--search-upper", searchUpper, "(--search-lower, inf)");
                 requirePositive("--search-tolerance", searchTolerance);
-                std::printf("# rate weakening Delta = %.12g, I_w = %.12g: hStop = saddle-node of the flowing branch "
-                            "(%d nodes), hStart = linear threshold at mu_s + Delta\n",
-                            weakening, weakeningI, points);
+                std::printf("# rate weakening Delta = %.12g, I_w = %.12g; resting amplitude %.12g (0: off), I_A = "
+                            "%.12g: hStop = saddle-node of the flowing branch (%d nodes), hStart = linear threshold "
+                            "at mu_s + Delta and A_rest\n",
+                            weakening, weakeningI, restingA, amplitudeI, points);
                 std::printf("theta,hStop,hStart\n");
                 for (double angle : stoppingAngles)
                 {
@@ -317,10 +353,13 @@ int main(int argc, char** argv)
                 throw InvalidParameter("--base-length", baseLength,
                                        "(0, inf] grain diameters with --base-fluidity robin, else not given");
             layer.weakening = validatedWeakening(weakening, weakeningI);
-            if (weakening > 0.0)
-                std::printf("# rate weakening Delta = %.12g, I_w = %.12g: h_start = %.12g m (the h_stop below is "
-                            "the linear threshold at mu_s; the branch's own: layerFlowProfile stopping --weakening)\n",
-                            weakening, weakeningI, layerFlow::chuteStartingHeight(layer, material, constants));
+            layer.amplitudeDependence = validatedDependence(restingA, amplitudeI, layer.nonLocal);
+            if (layerFlow::chuteIsBistable(layer))
+                std::printf("# rate weakening Delta = %.12g, I_w = %.12g; resting amplitude %.12g (0: off), I_A = "
+                            "%.12g: h_start = %.12g m (the h_stop below is the linear threshold at mu_s and A; the "
+                            "branch's own: layerFlowProfile stopping with the same options)\n",
+                            weakening, weakeningI, restingA, amplitudeI,
+                            layerFlow::chuteStartingHeight(layer, material, constants));
             const double hStop = layerFlow::chuteStoppingHeight(layer, material, constants);
             std::printf("# mu = r tan theta = %.12g, mu_s = %.12g, h_stop = %.12g m (base fluidity %s",
                         layerFlow::chuteStressRatio(layer), nonLocalYieldRatio(constants), hStop,

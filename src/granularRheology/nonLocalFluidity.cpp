@@ -89,6 +89,40 @@ double restingYieldRatio(const ModelConstants& constants, const RateWeakening& w
     return nonLocalYieldRatio(constants) + weakening.excess;
 }
 
+void validate(const FlowDependentAmplitude& dependence, const NonLocalConstants& nonLocal)
+{
+    validate(nonLocal);
+    if (dependence.restingAmplitude == 0.0) return;
+    requireInRange("restingAmplitude", dependence.restingAmplitude, nonLocal.amplitude, 10.0);
+    if (!(dependence.inertialNumber > 0.0 && dependence.inertialNumber <= 1.0))
+        throw InvalidParameter("amplitudeInertialNumber", dependence.inertialNumber, "(0, 1] with restingAmplitude > 0");
+}
+
+double restingAmplitude(const NonLocalConstants& nonLocal, const FlowDependentAmplitude& dependence)
+{
+    validate(dependence, nonLocal);
+    return dependence.restingAmplitude > 0.0 ? dependence.restingAmplitude : nonLocal.amplitude;
+}
+
+FluidityDiffusion fluidityDiffusion(double fluidity, double stressRatio, double pressure,
+                                    const NonLocalConstants& nonLocal, const FlowDependentAmplitude& dependence,
+                                    const Material& material, const ContinuumPressure& continuumPressure)
+{
+    requireFluidityInput(fluidity, stressRatio);
+    validate(dependence, nonLocal);
+    const double d2 = material.diameter * material.diameter;
+    const double flowing = nonLocal.amplitude * nonLocal.amplitude * d2;
+    if (dependence.restingAmplitude == 0.0) return {flowing, 0.0};
+    const double excess = (dependence.restingAmplitude * dependence.restingAmplitude
+                           - nonLocal.amplitude * nonLocal.amplitude) * d2;
+    const double pMean = lawPressure(pressure, continuumPressure);
+    if (!(pMean > 0.0)) return {flowing, 0.0};  // I_g = inf for any g > 0; the g -> 0 limit taken after p -> 0
+    // I_g = k g, k = mu d sqrt(rho_s / p_mean) / I_A: D = flowing + excess exp(-k g), D' = -k excess exp(-k g).
+    const double k = inertialNumber(stressRatio, pMean, material) / dependence.inertialNumber;
+    const double term = excess * std::exp(-k * std::max(fluidity, 0.0));
+    return {flowing + term, -k * term};
+}
+
 double localFluidity(double stressRatio, double pressure, const Material& material, const ModelConstants& constants,
                      const WellPosedForm* wellPosed, const ContinuumPressure& continuumPressure)
 {

@@ -105,6 +105,45 @@ double rateWeakeningTerm(double inertialNumber, const RateWeakening& weakening);
 // mu_s + excess: the stress ratio above which g = 0 is linearly unstable.
 double restingYieldRatio(const ModelConstants& constants, const RateWeakening& weakening);
 
+// Optional: a cooperativity amplitude that falls as the fluidity flows faster
+// (off by default). The diffusion term of (1) becomes div(D(g) grad g) with
+//
+//     D(g) = d^2 (A^2 + (A_rest^2 - A^2) exp(-I_g / I_A)),                   (5)
+//
+// I_g = mu g d sqrt(rho_s / p_mean) the inertial number the fluidity carries
+// (inf at p_mean = 0): A_rest at rest, A in fast flow. Why: the DEM's
+// flowing chutes follow a short cooperativity length (A ~ 0.27) down to
+// their h_stop, which needs a long one at rest (A ~ 1.2 with A constant);
+// validation/nonLocal measures it. At g = 0 (5) is A_rest, so the linear
+// threshold of the rest state is (3) with A_rest (startingHeight: a layer at
+// rest starts above it); the flowing branch, whose base layer carries A_rest
+// and whose bulk A, ends at a saddle-node below it (h_stop, no closed form:
+// layerFlow's nonLocalChuteStoppingHeight) at a finite velocity. In the
+// divergence form the falling D also adds D'(g) |grad g|^2 <= 0, a sink of
+// fluidity where g varies steeply (at a rough base). A_rest = 0 (off) or
+// A_rest = A is (1) exactly. The local law is not changed.
+struct FlowDependentAmplitude
+{
+    double restingAmplitude;  // A_rest in [A, 10]; 0: off (D = A^2 d^2)
+    double inertialNumber;    // I_A in (0, 1] (any value when off)
+};
+// Throws InvalidParameter("restingAmplitude", ...) (0 or [A, 10]) or
+// ("amplitudeInertialNumber", ...).
+void validate(const FlowDependentAmplitude& dependence, const NonLocalConstants& nonLocal);
+// A_rest where the dependence is on, else A.
+double restingAmplitude(const NonLocalConstants& nonLocal, const FlowDependentAmplitude& dependence);
+// D(g) of (5) [m^2] and dD/dg [m^2 s] at a fluidity g >= 0 (< 0 taken as 0),
+// stress ratio mu and continuum pressure p (as for fluiditySource); A^2 d^2
+// and 0 where the dependence is off.
+struct FluidityDiffusion
+{
+    double value;       // D [m^2]
+    double derivative;  // dD/dg [m^2 s]
+};
+FluidityDiffusion fluidityDiffusion(double fluidity, double stressRatio, double pressure,
+                                    const NonLocalConstants& nonLocal, const FlowDependentAmplitude& dependence,
+                                    const Material& material, const ContinuumPressure& continuumPressure = {});
+
 // The local fluidity g_loc = gammaDot_loc / mu [1/s] at stress ratio mu =
 // |tau| / p_mean >= 0 and continuum pressure p [Pa] (the law's pressure is
 // meanPressure(max(p, 0))): gammaDot_loc from the core's inverse of the law

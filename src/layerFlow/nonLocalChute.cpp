@@ -25,9 +25,9 @@ struct Layer
     // = 0 itself any g > 0 has I = inf, which would make one node a sink of
     // fluidity and shift the stopping height by O(dz).
     std::vector<double> sourcePressure;
-    double mu, dz, diffusion;  // mu = r tan(theta); diffusion = A^2 d^2 / dz^2
+    double mu, dz;             // mu = r tan(theta)
     int first;                 // first unknown node: 1 with g = 0 at the base, 0 otherwise
-    double baseSink;           // node 0's extra diagonal weight (times diffusion): 2 dz / l_b (robin), else 0
+    double baseSink;           // node 0's extra diagonal weight (times its face's coefficient): 2 dz / l_b (robin), else 0
 };
 
 void validate(const NonLocalChute& chute, int points)
@@ -39,6 +39,7 @@ void validate(const NonLocalChute& chute, int points)
     granular::validate(chute.nonLocal);
     granular::validate(chute.continuumPressure);
     granular::validate(chute.weakening);
+    granular::validate(chute.amplitudeDependence, chute.nonLocal);
     if (chute.base == BaseFluidity::robin && !(chute.baseLength > 0.0))
         throw InvalidParameter("base length", chute.baseLength,
                                "(0, inf] grain diameters with a robin base (g = l_b dg/dz, l_b = base length x d)");
@@ -52,7 +53,6 @@ Layer layer(const NonLocalChute& chute, int points, const Material& material, co
     Layer l;
     l.mu = chuteStressRatio(chute);
     l.dz = chute.height / (points - 1);
-    l.diffusion = fluidityDiffusivity(chute.nonLocal, material) / (l.dz * l.dz);
     l.first = chute.base == BaseFluidity::zero && chute.nonLocal.amplitude > 0.0 ? 1 : 0;
     // g_-1 = g_1 - 2 dz g_0 / l_b: node 0 reads diffusion (2 g_1 - (2 + 2 dz / l_b) g_0).
     l.baseSink = chute.base == BaseFluidity::robin ? 2.0 * l.dz / (chute.baseLength * material.diameter) : 0.0;
@@ -88,6 +88,46 @@ void neighbours(const Layer& l, int i, double& lower, double& upper, double& sel
     lower = i == last ? 2.0 : (i == 0 ? 0.0 : 1.0);
     upper = i == last ? 0.0 : (i == 0 ? 2.0 : 1.0);
     self = i == 0 ? 2.0 + l.baseSink : 2.0;
+}
+
+// The diffusion coefficient (times 1 / dz^2) at every node and its slope in g:
+// A^2 d^2 / dz^2 and 0 without a flow-dependent amplitude.
+void nodeDiffusion(const NonLocalChute& chute, const Layer& l, const std::vector<double>& g, const Material& material,
+                   std::vector<double>& value, std::vector<double>& slope)
+{
+    const double scale = 1.0 / (l.dz * l.dz);
+    for (std::size_t i = 0; i < g.size(); ++i)
+    {
+        const FluidityDiffusion D = fluidityDiffusion(g[i], l.mu, l.sourcePressure[i], chute.nonLocal,
+                                                      chute.amplitudeDependence, material, chute.continuumPressure);
+        value[i] = D.value * scale;
+        slope[i] = D.derivative * scale;
+    }
+}
+
+// Node i's diffusion term (divergence form, a face's coefficient the mean of
+// its nodes'; with a constant coefficient the second difference of
+// `neighbours`) and its derivatives in g_{i-1}, g_i, g_{i+1}.
+struct DiffusionTerm
+{
+    double value, lower, self, upper;
+};
+DiffusionTerm diffusionTerm(const Layer& l, int i, const std::vector<double>& g, const std::vector<double>& D,
+                            const std::vector<double>& dD)
+{
+    double wl, wu, self;
+    neighbours(l, i, wl, wu, self);
+    const int last = static_cast<int>(g.size()) - 1;
+    const int below = std::max(i - 1, 0), above = std::min(i + 1, last);
+    const double Dl = 0.5 * (D[below] + D[i]), Du = 0.5 * (D[i] + D[above]);
+    const double gl = i > 0 ? g[i - 1] : 0.0, gu = i < last ? g[i + 1] : 0.0;
+    const double sink = self - wl - wu;  // node 0's robin sink (times its face's coefficient)
+    DiffusionTerm t;
+    t.value = wl * Dl * (gl - g[i]) + wu * Du * (gu - g[i]) - sink * Du * g[i];
+    t.lower = wl * (Dl + 0.5 * dD[below] * (gl - g[i]));
+    t.upper = wu * (Du + 0.5 * dD[above] * (gu - g[i])) - sink * 0.5 * dD[above] * g[i];
+    t.self = -wl * Dl - wu * Du - sink * Du + 0.5 * dD[i] * (wl * (gl - g[i]) + wu * (gu - g[i]) - sink * g[i]);
+    return t;
 }
 
 // Solves the tridiagonal system (a sub, b diagonal, c super) for r in place.
@@ -128,6 +168,11 @@ NonLocalProfile profileOf(const Layer& l, const std::vector<double>& g, const Ma
     return out;
 }
 }  // namespace
+
+bool chuteIsBistable(const NonLocalChute& chute)
+{
+    return chute.weakening.excess > 0.0 || chute.amplitudeDependence.restingAmplitude > 0.0;
+}
 
 double chuteStressRatio(const NonLocalChute& chute)
 {
@@ -187,8 +232,8 @@ NonLocalProfile solveSteady(const NonLocalChute& chute, int points, const Materi
 NonLocalProfile nonLocalChute(const NonLocalChute& chute, int points, const Material& material,
                               const ModelConstants& constants, const WellPosedForm* wellPosed)
 {
-    if (chute.weakening.excess == 0.0) return solveSteady(chute, points, material, constants, wellPosed, 1e12);
-    // A bistable (rate-weakening) source: Newton may end on an unstable state or wander where the flowing
+    if (!chuteIsBistable(chute)) return solveSteady(chute, points, material, constants, wellPosed, 1e12);
+    // A bistable (rate-weakening, or flow-dependent amplitude) layer: Newton may end on an unstable state or wander where the flowing
     // branch has just vanished; then follow the pseudo-time dynamics with a bounded step.
     NonLocalProfile out;
     out.stable = false;
@@ -229,28 +274,28 @@ NonLocalProfile solveSteady(const NonLocalChute& chute, int points, const Materi
     double dtau = 1.0, previousNorm = 0.0;
     int iteration = 0;
     const int maxIterations = stepCap < 1e12 ? 20000 : 2000;
-    std::vector<double> a(n), b(n), c(n), r(n), diagonal(n);
+    std::vector<double> a(n), b(n), c(n), r(n), diagonal(n), D(points), dD(points);
     for (; iteration < maxIterations; ++iteration)
     {
-        double norm = 0.0;
+        double norm = 0.0, largestDiffusion = 0.0;
+        nodeDiffusion(chute, l, g, material, D, dD);
         for (int k = 0; k < n; ++k)
         {
             const int i = k + l.first;
-            double lower, upper, self;
-            neighbours(l, i, lower, upper, self);
-            const double left = i > 0 ? g[i - 1] : 0.0, right = i + 1 < points ? g[i + 1] : 0.0;
+            const DiffusionTerm t = diffusionTerm(l, i, g, D, dD);
             const FluiditySource s = fluiditySource(g[i], l.mu, l.sourcePressure[i], material, constants, wellPosed,
                                                     chute.continuumPressure, chute.weakening);
-            r[k] = l.diffusion * (lower * left - self * g[i] + upper * right) + s.value;
-            a[k] = -l.diffusion * lower;
-            diagonal[k] = self * l.diffusion - s.derivative;
-            c[k] = -l.diffusion * upper;
+            r[k] = t.value + s.value;
+            a[k] = -t.lower;
+            diagonal[k] = -t.self - s.derivative;
+            c[k] = -t.upper;
             norm = std::max(norm, std::fabs(r[k]));
             sourceRate = std::max(sourceRate, std::fabs(s.derivative));
+            largestDiffusion = std::max(largestDiffusion, D[i]);
         }
         // Converged, to rounding: the second difference of g carries an error ~ diffusion eps g.
         const double largest = *std::max_element(g.begin(), g.end());
-        if (norm < std::max(1e-12 * scale, 64.0 * 2.2e-16 * l.diffusion * largest)) break;
+        if (norm < std::max(1e-12 * scale, 64.0 * 2.2e-16 * largestDiffusion * largest)) break;
         if (iteration > 0) dtau = std::min(dtau * std::min(previousNorm / norm, 2.0), 1e12);
         if (stepCap < 1e12) dtau = std::min(dtau, stepCap / std::max(sourceRate, 1e-12));
         previousNorm = norm;
@@ -277,26 +322,31 @@ NonLocalProfile solveSteady(const NonLocalChute& chute, int points, const Materi
     if (largest < 1e-9 * largestLocal) std::fill(g.begin(), g.end(), 0.0);
     NonLocalProfile out = profileOf(l, g, material, chute.continuumPressure);
     out.iterations = iteration;
-    // Stability of the end state: the Jacobian at it (diagonal -diagonal[k], off-diagonals -a, -c).
+    // Stability of the end state: the Jacobian at it. The Sturm count needs a[k+1] c[k] > 0 (the matrix
+    // similar to a symmetric one): always so with a constant coefficient; with a flow-dependent amplitude
+    // the slope terms could break it, and an end state whose inertia cannot be counted is not called stable.
+    nodeDiffusion(chute, l, g, material, D, dD);
+    bool symmetrisable = true;
     for (int k = 0; k < n; ++k)
     {
         const int i = k + l.first;
-        double lower, upper, self;
-        neighbours(l, i, lower, upper, self);
+        const DiffusionTerm t = diffusionTerm(l, i, g, D, dD);
         const FluiditySource s = fluiditySource(g[i], l.mu, l.sourcePressure[i], material, constants, wellPosed,
                                                 chute.continuumPressure, chute.weakening);
-        a[k] = l.diffusion * lower;
-        diagonal[k] = s.derivative - self * l.diffusion;
-        c[k] = l.diffusion * upper;
+        a[k] = t.lower;
+        diagonal[k] = s.derivative + t.self;
+        c[k] = t.upper;
+        if (k > 0 && !(a[k] * c[k - 1] > 0.0)) symmetrisable = false;
     }
-    out.stable = nonNegativeEigenvalues(a, diagonal, c) == 0;
+    out.stable = symmetrisable && nonNegativeEigenvalues(a, diagonal, c) == 0;
     return out;
 }
 }  // namespace
 
 double chuteStartingHeight(const NonLocalChute& chute, const Material& material, const ModelConstants& constants)
 {
-    return startingHeight(chuteStressRatio(chute), chute.nonLocal, material, constants, chute.weakening,
+    const NonLocalConstants resting{restingAmplitude(chute.nonLocal, chute.amplitudeDependence)};
+    return startingHeight(chuteStressRatio(chute), resting, material, constants, chute.weakening,
                           chuteBaseLength(chute));
 }
 
@@ -322,7 +372,7 @@ double nonLocalChuteStoppingHeight(const NonLocalChute& chute, int points, const
         }
         catch (const std::runtime_error&)
         {
-            if (c.weakening.excess == 0.0) throw;
+            if (!chuteIsBistable(c)) throw;
             return false;
         }
     };
@@ -354,7 +404,7 @@ FluidityEvolution evolveNonLocalChute(const NonLocalChute& chute, const std::vec
     if (l.first == 1) g[0] = 0.0;
     const double dt = duration / steps, rate = timeScale / dt;  // t0 / dt
     const int n = points - l.first;
-    std::vector<double> a(n), b(n), c(n), r(n);
+    std::vector<double> a(n), b(n), c(n), r(n), D(points), dD(points), noSlope(points, 0.0);
     FluidityEvolution out;
     auto record = [&](double t)
     {
@@ -366,17 +416,17 @@ FluidityEvolution evolveNonLocalChute(const NonLocalChute& chute, const std::vec
     record(0.0);
     for (int step = 1; step <= steps; ++step)
     {
-        // (t0/dt - Sp) g' - diffusion g'' = t0/dt g + Su: an M-matrix, g' >= 0.
+        // (t0/dt - Sp) g' - div(D grad g') = t0/dt g + Su, D at the old g (lagged): an M-matrix, g' >= 0.
+        nodeDiffusion(chute, l, g, material, D, dD);
         for (int k = 0; k < n; ++k)
         {
             const int i = k + l.first;
-            double lower, upper, self;
-            neighbours(l, i, lower, upper, self);
+            const DiffusionTerm t = diffusionTerm(l, i, g, D, noSlope);
             const FluiditySource s = fluiditySource(g[i], l.mu, l.sourcePressure[i], material, constants, wellPosed,
                                                     chute.continuumPressure, chute.weakening);
-            a[k] = -l.diffusion * lower;
-            b[k] = rate + self * l.diffusion - s.implicitCoefficient;
-            c[k] = -l.diffusion * upper;
+            a[k] = -t.lower;
+            b[k] = rate - t.self - s.implicitCoefficient;
+            c[k] = -t.upper;
             r[k] = rate * g[i] + s.explicitPart;
         }
         solveTridiagonal(a, b, c, r);

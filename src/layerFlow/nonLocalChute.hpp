@@ -40,7 +40,14 @@ struct NonLocalChute
     double baseLength = 0.0;  // l_b / d of the robin base, (0, inf] (InvalidParameter "base length")
     // The optional rate weakening of s(g) near rest ((4) of nonLocalFluidity.hpp); {0, 1}: off.
     RateWeakening weakening{0.0, 1.0};
+    // The optional flow-dependent amplitude ((5) of nonLocalFluidity.hpp: D(g), divergence form, the face's D
+    // the mean of its nodes'); {0, 1}: off.
+    FlowDependentAmplitude amplitudeDependence{0.0, 1.0};
 };
+
+// Whether the chute's source or diffusion makes the flowing branch end at a saddle-node (a weakening or a
+// flow-dependent amplitude): then h_stop has no closed form.
+bool chuteIsBistable(const NonLocalChute& chute);
 
 // The base's l_b / d as the core's closed form takes it: 0 (zero), inf
 // (zeroGradient), baseLength (robin).
@@ -67,7 +74,7 @@ struct NonLocalProfile
 NonLocalProfile nonLocalChute(const NonLocalChute& chute, int points, const Material& material,
                               const ModelConstants& constants, const WellPosedForm* wellPosed = nullptr);
 
-// With a rate weakening: the steady solve starts from the local fluidity
+// With a rate weakening or a flow-dependent amplitude (chuteIsBistable): the steady solve starts from the local fluidity
 // (above the flowing branch) and follows the pseudo-time dynamics down to the
 // flowing branch, the lowering protocol; if it ends on an unstable state it is
 // repeated with the pseudo-time step held at most 1 / max|ds/dg| (t0 = 1 s)
@@ -82,7 +89,8 @@ double nonLocalChuteStoppingHeight(const NonLocalChute& chute, int points, const
                                    const ModelConstants& constants, const WellPosedForm* wellPosed, double lower,
                                    double upper, double tolerance = 1e-4);
 // The height above which a layer at rest starts (the linear threshold of g =
-// 0: startingHeight of the core) [m]; +inf at mu <= mu_s + excess.
+// 0: startingHeight of the core, at A_rest with a flow-dependent amplitude)
+// [m]; +inf at mu <= mu_s + excess.
 double chuteStartingHeight(const NonLocalChute& chute, const Material& material, const ModelConstants& constants);
 
 // The time-dependent fluidity at the steady stresses (the layer's momentum

@@ -652,3 +652,43 @@ TEST(NonLocalFluidity, StartingHeightByHand)
     expectInvalid([&] { fluiditySource(1.0, 0.4, 1e3, glass, c, nullptr, {}, RateWeakening{0.1, -1.0}); },
                   "weakeningInertialNumber");
 }
+
+// The optional flow-dependent amplitude (5): off, or A_rest = A, is the
+// constant A^2 d^2; on, D is A_rest^2 d^2 at rest, A^2 d^2 in fast flow and
+// where there is no pressure, the closed form in between with I_g worked by
+// hand, dD/dg matches central differences; bad entries are named.
+TEST(NonLocalFluidity, FlowDependentAmplitudeByHand)
+{
+    const NonLocalConstants a{0.3};
+    const double d2 = 1e-6, A2 = 0.09, rest2 = 4.0;
+    const FlowDependentAmplitude on{2.0, 1e-3};
+    for (double g : {0.0, 1.0, 100.0})
+    {
+        const FluidityDiffusion off = fluidityDiffusion(g, 0.45, 500.0, a, FlowDependentAmplitude{0.0, 1e-3}, glass);
+        EXPECT_DOUBLE_EQ(off.value, A2 * d2);
+        EXPECT_EQ(off.derivative, 0.0);
+        const FluidityDiffusion equal = fluidityDiffusion(g, 0.45, 500.0, a, FlowDependentAmplitude{0.3, 1e-3}, glass);
+        EXPECT_NEAR(equal.value, A2 * d2, 1e-20);
+        EXPECT_NEAR(equal.derivative, 0.0, 1e-24);
+    }
+    EXPECT_NEAR(fluidityDiffusion(0.0, 0.45, 500.0, a, on, glass).value, rest2 * d2, 1e-18);
+    EXPECT_NEAR(fluidityDiffusion(1e6, 0.45, 500.0, a, on, glass).value, A2 * d2, 1e-18);
+    EXPECT_DOUBLE_EQ(fluidityDiffusion(1.0, 0.45, 0.0, a, on, glass).value, A2 * d2);  // no pressure: I_g = inf
+    // g = 2 /s, mu = 0.45, p = 500 Pa: I_g = mu g d sqrt(rho_s / p) = 0.9e-3 sqrt(5) = 2.0125e-3.
+    const double Ig = 0.45 * 2.0 * 1e-3 * std::sqrt(2500.0 / 500.0);
+    EXPECT_NEAR(Ig, 2.01246e-3, 1e-8);
+    const FluidityDiffusion D = fluidityDiffusion(2.0, 0.45, 500.0, a, on, glass);
+    EXPECT_NEAR(D.value, d2 * (A2 + (rest2 - A2) * std::exp(-Ig / 1e-3)), 1e-18);
+    const double h = 1e-6;
+    const double central = (fluidityDiffusion(2.0 + h, 0.45, 500.0, a, on, glass).value
+                            - fluidityDiffusion(2.0 - h, 0.45, 500.0, a, on, glass).value) / (2.0 * h);
+    EXPECT_NEAR(D.derivative, central, 1e-6 * std::fabs(central));
+    EXPECT_LT(D.derivative, 0.0);
+    EXPECT_EQ(restingAmplitude(a, on), 2.0);
+    EXPECT_EQ(restingAmplitude(a, FlowDependentAmplitude{0.0, 1.0}), 0.3);
+    expectInvalid([&] { validate(FlowDependentAmplitude{0.2, 1e-3}, a); }, "restingAmplitude");  // below A
+    expectInvalid([&] { validate(FlowDependentAmplitude{11.0, 1e-3}, a); }, "restingAmplitude");
+    expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 0.0}, a); }, "amplitudeInertialNumber");
+    expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 1.5}, a); }, "amplitudeInertialNumber");
+    expectInvalid([&] { fluidityDiffusion(std::nan(""), 0.45, 500.0, a, on, glass); }, "fluidity");
+}

@@ -392,3 +392,79 @@ TEST(NonLocalChute, WeakeningGivesASaddleNodeAndHysteresis)
     EXPECT_GT(ratioOn, 0.6) << ratioOn;
     EXPECT_LT(ratioOff, 0.3) << ratioOff;
 }
+
+// The flow-dependent amplitude ((5) of nonLocalFluidity.hpp) in the layer.
+namespace
+{
+NonLocalChute dependent(double height, double angleDegrees, double amplitude, double resting, double IA)
+{
+    NonLocalChute c = layer(height, angleDegrees, amplitude);
+    c.amplitudeDependence = {resting, IA};
+    return c;
+}
+}  // namespace
+
+// A_rest = A (on, through the divergence-form code path with its slope
+// terms) is the constant-A layer, node for node.
+TEST(NonLocalChute, FlowDependentAmplitudeEqualToAIsTheConstantLayer)
+{
+    const ModelConstants c = tableII(0.5);
+    for (double angle : {23.0, 26.0})
+    {
+        const NonLocalProfile constant = nonLocalChute(layer(0.01, angle, 0.6), 401, beads, c);
+        const NonLocalProfile equal = nonLocalChute(dependent(0.01, angle, 0.6, 0.6, 1e-3), 401, beads, c);
+        ASSERT_TRUE(constant.flowing);
+        for (std::size_t i = 0; i < constant.fluidity.size(); ++i)
+            EXPECT_NEAR(equal.fluidity[i], constant.fluidity[i], 1e-9 * constant.fluidity.back()) << i;
+    }
+}
+
+// On: the branch's saddle-node h_stop lies between the linear thresholds at
+// A (the flowing bulk's) and at A_rest (h_start), and the dynamics (implicit
+// Euler with the coefficient lagged, independent of the steady solver and
+// its bisection) agree: a flowing layer 3 % below h_stop comes to rest, 3 %
+// above it keeps flowing at the steady solve's speed; between h_stop and
+// h_start a small perturbation of rest decays while the flowing state
+// persists; just above h_stop the layer flows at a finite fraction of its
+// speed 2 % higher (a saddle-node, not a continuous branch).
+TEST(NonLocalChute, FlowDependentAmplitudeGivesASaddleNodeAndHysteresis)
+{
+    const ModelConstants c = tableII(0.5);
+    const int points = 201;
+    const NonLocalChute base = dependent(1.0, 24.0, 0.25, 3.0, 1e-3);
+    const double hStop = nonLocalChuteStoppingHeight(base, points, beads, c, nullptr, 0.5e-3, 0.1, 1e-4);
+    const double hStart = chuteStartingHeight(base, beads, c);
+    const double mu = std::tan(24.0 * pi / 180.0);
+    EXPECT_NEAR(hStart, 0.5 * pi * 3.0e-3 / std::sqrt(mu - c.etaS), 1e-12);
+    EXPECT_GT(hStop, chuteStoppingHeight(layer(1.0, 24.0, 0.25), beads, c));
+    ASSERT_LT(hStop, 0.8 * hStart);
+    for (double ratio : {0.97, 1.03})
+    {
+        NonLocalChute nl = base;
+        nl.height = ratio * hStop;
+        const NonLocalProfile local = nonLocalChute(layer(nl.height, 24.0, 0.0), points, beads, c);
+        const FluidityEvolution e = evolveNonLocalChute(nl, local.fluidity, 1.0, 2e4, 10000, beads, c);
+        if (ratio < 1.0)
+            EXPECT_LT(e.maximumFluidity.back(), 1e-3 * e.maximumFluidity.front()) << ratio;
+        else
+        {
+            const NonLocalProfile steady = nonLocalChute(nl, points, beads, c);
+            ASSERT_TRUE(steady.flowing && steady.stable);
+            EXPECT_NEAR(e.surfaceVelocity.back(), surfaceVelocity(steady), 1e-3 * surfaceVelocity(steady));
+        }
+    }
+    NonLocalChute between = base;
+    between.height = std::sqrt(hStop * hStart);
+    std::vector<double> start(points);
+    for (int i = 0; i < points; ++i) start[i] = 1e-3 * std::sin(0.5 * pi * i / (points - 1));
+    const FluidityEvolution rest = evolveNonLocalChute(between, start, 1.0, 3000.0, 3000, beads, c);
+    EXPECT_LT(rest.maximumFluidity.back(), 1e-2 * rest.maximumFluidity.front());
+    EXPECT_TRUE(nonLocalChute(between, points, beads, c).flowing);
+    const auto us = [&](double h)
+    {
+        NonLocalChute nl = base;
+        nl.height = h;
+        return surfaceVelocity(nonLocalChute(nl, points, beads, c));
+    };
+    EXPECT_GT(us(1.002 * hStop) / us(1.02 * hStop), 0.6);
+}
