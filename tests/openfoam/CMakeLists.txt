@@ -78,9 +78,10 @@ endforeach()
 
 # The model's nonLocal option on an inclined layer (nonLocalChute.sh): a layer
 # above h_stop against the 1-D reference of the same equations (with a rough or
-# a Robin base), one below it stops, amplitude 0 and the option absent give the
+# a Robin base, or the flow-dependent amplitude), one below it stops, amplitude 0
+# and the option absent give the
 # local law, and a restart continues from the written fluidity.
-foreach(mode flowing robin stopping local restart)
+foreach(mode flowing robin dependent stopping local restart)
     add_case_test(nonLocalChute.${mode} nonLocalChute.sh ${mode})
 endforeach()
 
@@ -99,6 +100,10 @@ endforeach()
 # The non-local layer (its fluidity solved across the processor faces).
 add_case_test(parallelMatchesSerial.nonLocalChute parallelMatchesSerial.sh ../tests/openfoam/cases/nonLocalChute 0.2)
 set_tests_properties(openfoam.parallelMatchesSerial.nonLocalChute PROPERTIES PROCESSORS 2)
+# ... and with the flow-dependent amplitude (its face coefficients cross the processor faces)
+add_case_test(parallelMatchesSerial.nonLocalChuteDependent parallelMatchesSerial.sh ../tests/openfoam/cases/nonLocalChute 0.2)
+set_tests_properties(openfoam.parallelMatchesSerial.nonLocalChuteDependent PROPERTIES PROCESSORS 2
+    ENVIRONMENT "GRANULAR_PROJECT_DIR=${PROJECT_SOURCE_DIR};CASE_PARAMETERS=amplitude 0.3,restingAmplitude 2.5,amplitudeInertialNumber 3e-3")
 # The Euler-Euler silo's first 20 steps: round-off differences between the ranks
 # grow by ~45 % per step in its static zones, so a longer run agrees in its rate
 # only (eulerSiloMesh checks that).

@@ -13,6 +13,10 @@
 #       l_b = 1 d (the fluidity's bottom patch of type mixed, baseLength 1):
 #       against the reference with --base-fluidity robin --base-length 1
 #       (h_stop = xi atan(xi/l_b) = 4.44 d)
+#   nonLocalChute.sh <work> dependent as flowing with the flow-dependent amplitude
+#       (A = 0.3 in flow, restingAmplitude 2.5, I_A = 3e-3: h_stop = 7.4 d,
+#       h_start = 13.5 d; the 1-D reference flows at 0.101 m/s, 43 % below
+#       the constant A = 0.3's 0.178: a run that ignored the dependence fails)
 #   nonLocalChute.sh <work> stopping  h = 4 d < h_stop: the layer stops,
 #       max |U| over the grains < 1e-3 m/s at t = 2 s (from the local law's
 #       0.055 m/s), and still flows at t = 0.05 s (it stops by the
@@ -66,6 +70,16 @@ robin)
         "$work/0.orig/fluidity.nu1" > /dev/null
     runCase "$work" --expect flowing --tolerance 0.03
     grep -q "1 mixed (Robin) patches g = l_b dg/dn, l_b 0.001 m" "$work/log.interFoam" || fail "the Robin patch not reported"
+    ;;
+dependent)
+    copyCase "$GRANULAR_PROJECT_DIR/tests/openfoam/cases/nonLocalChute" "$work"
+    for entry in "amplitude 0.3" "restingAmplitude 2.5" "amplitudeInertialNumber 3e-3"; do
+        foamDictionary -entry ${entry% *} -set ${entry#* } "$work/constant/caseParameters" > /dev/null
+    done
+    # the branch relaxes more slowly than the constant-A layer: run to 5 s
+    foamDictionary -entry endTime -set 5 "$work/system/controlDict" > /dev/null
+    runCase "$work" --expect flowing --tolerance 0.03
+    grep -q "A_rest 2.5 at rest (I_A 0.003)" "$work/log.interFoam" || fail "the flow-dependent amplitude not reported"
     ;;
 stopping)
     copyCase "$GRANULAR_PROJECT_DIR/tests/openfoam/cases/nonLocalChute" "$work"

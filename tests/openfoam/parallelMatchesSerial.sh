@@ -7,6 +7,8 @@
 # shear rates cross the processor faces), and both runs must also set the
 # same corrector counts.
 # Usage: parallelMatchesSerial.sh <work> <tutorial> <endTime> [shearRateFraction]
+# With CASE_PARAMETERS="entry value,entry value" in the environment, both runs
+# set those entries of constant/caseParameters first.
 . "$(dirname "$0")/caseTestFunctions.sh"
 work=$1 tutorial=$2 endTime=$3 fraction=${4:-}
 
@@ -17,6 +19,10 @@ for mode in serial parallel; do
         set +u  # RunFunctions expects unset variables to be empty
         . "$WM_PROJECT_DIR/bin/tools/RunFunctions"
         foamDictionary -entry endTime -set "$endTime" system/controlDict > /dev/null
+        IFS=, read -r -a entries <<< "${CASE_PARAMETERS:-}"
+        for entry in "${entries[@]}"; do
+            foamDictionary -entry "${entry% *}" -set "${entry#* }" constant/caseParameters > /dev/null
+        done
         foamDictionary -entry writeInterval -set "$endTime" system/controlDict > /dev/null
         # Tight tolerances: the ranks' preconditioners differ from the serial
         # one, so loose tolerances alone would separate the runs.

@@ -15,6 +15,7 @@
 #include "fvcDiv.H"
 #include "mixedFvPatchFields.H"
 #include "zeroGradientFvPatchFields.H"
+#include "calculatedFvPatchFields.H"
 #include "granularEntries.H"
 #include "granularFields.H"
 
@@ -121,7 +122,7 @@ void Foam::viscosityModels::ChialvoSunSundaresan::readNonLocal
     (
         dict,
         {"amplitude", "timeScale", "baseLength", "initialFluidity",
-         "materialFraction"}
+         "materialFraction", "restingAmplitude", "amplitudeInertialNumber"}
     );
     nonLocalConstants_.amplitude = granularEntries::required
     (
@@ -129,6 +130,15 @@ void Foam::viscosityModels::ChialvoSunSundaresan::readNonLocal
         "non-local amplitude A, in [0, 10] (0.3-0.9 for glass beads)"
     );
     granularEntries::check(dict, [&]{ granular::validate(nonLocalConstants_); });
+    amplitudeDependence_.restingAmplitude =
+        granularEntries::optional(dict, "restingAmplitude", dimless, 0);
+    amplitudeDependence_.inertialNumber =
+        granularEntries::optional(dict, "amplitudeInertialNumber", dimless, 1);
+    granularEntries::check
+    (
+        dict,
+        [&]{ granular::validate(amplitudeDependence_, nonLocalConstants_); }
+    );
     timeScale_ = granularEntries::required
     (
         dict, "timeScale", dimTime,
@@ -268,7 +278,14 @@ void Foam::viscosityModels::ChialvoSunSundaresan::createFluidity
         << ": A " << nonLocalConstants_.amplitude << ", t0 " << timeScale_
         << " s, diffusivity A^2 d^2 "
         << granular::fluidityDiffusivity(nonLocalConstants_, material_)
-        << " m2, yield ratio mu_s "
+        << " m2";
+    if (amplitudeDependence_.restingAmplitude > 0)
+    {
+        Info<< " in fast flow, A_rest "
+            << amplitudeDependence_.restingAmplitude << " at rest (I_A "
+            << amplitudeDependence_.inertialNumber << ")";
+    }
+    Info<< ", yield ratio mu_s "
         << granular::nonLocalYieldRatio(constants_) << ", mu bounded by "
         << maxStressRatio_ << nl
         << "    boundary conditions "
@@ -527,6 +544,72 @@ Foam::viscosityModels::ChialvoSunSundaresan::materialFlux() const
 }
 
 
+Foam::tmp<Foam::surfaceScalarField>
+Foam::viscosityModels::ChialvoSunSundaresan::fluidityDiffusion
+(
+    const scalarField& mu,
+    const volScalarField& p
+) const
+{
+    const fvMesh& mesh = U_.mesh();
+    const volScalarField& g = fluidity_();
+    const scalar constant =
+        granular::fluidityDiffusivity(nonLocalConstants_, material_);
+    if (!(amplitudeDependence_.restingAmplitude > 0))
+    {
+        return tmp<surfaceScalarField>::New
+        (
+            IOobject("fluidityDiffusivity", U_.time().timeName(), mesh),
+            mesh, dimensionedScalar("fluidityDiffusivity", dimArea, constant)
+        );
+    }
+    // D(g) of the old g (lagged: the matrix stays an M-matrix), per cell at
+    // the cell's mu and p; a face takes the mean of its two sides, and a
+    // non-coupled patch face the mean of its cell's and its own (g_b, the
+    // cell's mu, the face's p): the 1-D reference's rule, the wall a node.
+    volScalarField Dcell
+    (
+        IOobject("fluidityDiffusivityCells", U_.time().timeName(), mesh),
+        mesh, dimensionedScalar("fluidityDiffusivity", dimArea, constant),
+        calculatedFvPatchScalarField::typeName
+    );
+    auto diffusion = [&](scalar fluidity, scalar stressRatio, scalar pressure)
+    {
+        return granular::fluidityDiffusion
+        (
+            max(fluidity, 0.0), stressRatio,
+            max(pressure, regularisation_.pressureMin), nonLocalConstants_,
+            amplitudeDependence_, material_, continuumPressure_
+        ).value;
+    };
+    forAll(Dcell, celli)
+    {
+        Dcell[celli] = diffusion(g[celli], mu[celli], p[celli]);
+    }
+    forAll(Dcell.boundaryField(), patchi)
+    {
+        fvPatchScalarField& Dp = Dcell.boundaryFieldRef()[patchi];
+        if (Dp.coupled())
+        {
+            continue;
+        }
+        const labelUList& cells = mesh.boundary()[patchi].faceCells();
+        const fvPatchScalarField& gp = g.boundaryField()[patchi];
+        const fvPatchScalarField& pp = p.boundaryField()[patchi];
+        forAll(Dp, facei)
+        {
+            const label celli = cells[facei];
+            Dp[facei] = 0.5*
+            (
+                Dcell[celli] + diffusion(gp[facei], mu[celli], pp[facei])
+            );
+        }
+    }
+    Dcell.correctBoundaryConditions();  // the coupled patches; the others keep their values
+    return fvc::interpolate(Dcell);
+}
+
+
 void Foam::viscosityModels::ChialvoSunSundaresan::solveFluidity
 (
     const scalarField& mu,
@@ -593,11 +676,7 @@ void Foam::viscosityModels::ChialvoSunSundaresan::solveFluidity
     meanStressRatio_ = volume > 0 ? muSum/volume : 0;
 
     const dimensionedScalar t0("timeScale", dimTime, timeScale_);
-    const dimensionedScalar D
-    (
-        "fluidityDiffusivity", dimArea,
-        granular::fluidityDiffusivity(nonLocalConstants_, material_)
-    );
+    const tmp<surfaceScalarField> D = fluidityDiffusion(mu, p);
     // The fluidity is the material's: it moves with it and diffuses only
     // through it. Per unit volume of the mixture, with w the phase fraction
     // (1 without one) and F the material's volumetric flux,
@@ -620,7 +699,7 @@ void Foam::viscosityModels::ChialvoSunSundaresan::solveFluidity
     fvScalarMatrix gEqn
     (
         t0*(weight*fvm::ddt(g))
-      - fvm::laplacian(D*faceFraction, g)
+      - fvm::laplacian(D()*faceFraction, g)
      ==
         Su + fvm::Sp(Sp, g)
     );
@@ -1207,6 +1286,7 @@ Foam::viscosityModels::ChialvoSunSundaresan::ChialvoSunSundaresan
     setUpCheck_(U_, viscosityProperties.dictName()),
     nonLocal_(false),
     nonLocalConstants_{0},
+    amplitudeDependence_{0, 1},
     timeScale_(1),
     baseLength_(0),
     materialFraction_(0),

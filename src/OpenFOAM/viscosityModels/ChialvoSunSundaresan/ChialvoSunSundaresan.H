@@ -146,6 +146,8 @@ Usage
             amplitude   0.5;    // A: diffusion coefficient A^2 d^2 of the fluidity
             timeScale   5e-3;   // t0 [s]: how fast g relaxes (not where to)
             baseLength  0;      // l_b/d of the mixed (Robin) patches of the fluidity
+            restingAmplitude 0; // A_rest: the amplitude at rest (0: A everywhere)
+            amplitudeInertialNumber 1e-3; // I_A: the fluidity's I over which A_rest fades to A
             initialFluidity local; // local: from the local model's viscosity; read: the field file's values
         }
     }
@@ -155,6 +157,8 @@ Usage
         amplitude      | non-local amplitude A (0: the local law's steady states) | yes | | [0, 10]
         timeScale      | t0 of the fluidity equation [s]          | yes      |               | (0, inf)
         baseLength     | l_b/d: g = l_b dg/dn on the fluidity's mixed patches | no | 0 | [0, inf)
+        restingAmplitude | A_rest: D = d^2 (A^2 + (A_rest^2 - A^2) exp(-I_g/I_A)), I_g = mu g d sqrt(rhoS/p) (0: off) | no | 0 | 0 or [amplitude, 10]
+        amplitudeInertialNumber | I_A of restingAmplitude | with restingAmplitude > 0 | 1 | (0, 1]
         initialFluidity | local: g = p/(rho nu_local) at the start (a written, non-uniform field is read: a restart); read: the file's field | no | read if the file exists, else local | local, read
         materialFraction | phase fraction (interFoam) below which a cell takes the local model's nu, not the fluidity's (0: none) | no | 0 | [0, 1]
     \endtable
@@ -167,6 +171,12 @@ Usage
         t0 (w ddt(g) + div(F g) - g div(F)) - div(A^2 d^2 w_f grad g)
             = w (Su + Sp g),
 
+    (with restingAmplitude > 0, A^2 d^2 becomes D(g) = d^2 (A^2 + (A_rest^2
+    - A^2) exp(-I_g/I_A)) of the old g, I_g = mu g d sqrt(rhoS/p): the core's
+    (5); each face the mean of its two sides', a wall face of its cell's
+    and its own: a long cooperativity length at rest, a short one in flow,
+    so the flowing branch ends at a saddle-node h_stop below h_start and
+    the rest state starts only above h_start; validation/nonLocal fits it),
     i.e. t0 w Dg/Dt: the fluidity is the material's, moved by its
     volumetric flux F (interFoam: alphaPhi0.<phase>; else alpha_f phi, or
     phi in single-phase solvers; upwind) and diffused only through it.
@@ -252,7 +262,9 @@ Usage
     changes by ~1.8 xi/L > 5 %).
     Tested (tests/openfoam/nonLocalChute.sh, interFoam, h = 10 d at 25
     degrees, A = 1): u_s within 1.1 % of the 1-D reference on 32 cells
-    (0.5 % on 64), with a Robin base as well; h = 4 d < h_stop stops; A = 0
+    (0.5 % on 64), with a Robin base as well, and with restingAmplitude 2.5
+    (A = 0.3, I_A = 3e-3) within 2.1 % of its reference (the 1-D layer on
+    33 nodes is 2.1 % off its 4001); h = 4 d < h_stop stops; A = 0
     within 0.3 % of the option absent; 2 ranks = serial. The stability
     suite's hard cases with it (tests/openfoam/hardCase.sh <case> nonLocal,
     A = 1.23): the same layer from rest within 1.1 % of the reference
@@ -393,6 +405,8 @@ class ChialvoSunSundaresan
         //  initialFluidity local, the bound of mu
         bool nonLocal_;
         granular::NonLocalConstants nonLocalConstants_;
+        //- The optional flow-dependent amplitude (restingAmplitude 0: off)
+        granular::FlowDependentAmplitude amplitudeDependence_;
         scalar timeScale_;
         scalar baseLength_;
 
@@ -515,6 +529,14 @@ class ChialvoSunSundaresan
         //- The material's volumetric flux (interFoam: alphaPhi0.<phase>;
         //  else alpha_f phi, or phi); invalid if the solver has no phi
         tmp<surfaceScalarField> materialFlux() const;
+
+        //- The fluidity's diffusion coefficient on the faces [m2]: A^2 d^2,
+        //  or with restingAmplitude D(g) of the old g
+        tmp<surfaceScalarField> fluidityDiffusion
+        (
+            const scalarField& mu,
+            const volScalarField& p
+        ) const;
 
         //- One implicit update of the fluidity at stress ratio mu
         void solveFluidity
