@@ -117,10 +117,13 @@ FluidityDiffusion fluidityDiffusion(double fluidity, double stressRatio, double 
                            - nonLocal.amplitude * nonLocal.amplitude) * d2;
     const double pMean = lawPressure(pressure, continuumPressure);
     if (!(pMean > 0.0)) return {flowing, 0.0};  // I_g = inf for any g > 0; the g -> 0 limit taken after p -> 0
-    // I_g = k g, k = mu d sqrt(rho_s / p_mean) / I_A: D = flowing + excess exp(-k g), D' = -k excess exp(-k g).
+    // x = I_g / I_A = k g, k = mu d sqrt(rho_s / p_mean) / I_A: D = flowing + excess exp(-x), D' = -k excess
+    // exp(-x). I_g from inertialNumber itself (0 at g = 0, inf where p_mean / rho_s underflows): no inf * 0.
+    const double g = std::max(fluidity, 0.0);
     const double k = inertialNumber(stressRatio, pMean, material) / dependence.inertialNumber;
-    const double term = excess * std::exp(-k * std::max(fluidity, 0.0));
-    return {flowing + term, -k * term};
+    const double term = excess * std::exp(-inertialNumber(stressRatio * g, pMean, material) / dependence.inertialNumber);
+    // Where k is infinite, D drops from A_rest^2 d^2 at g = 0 to A^2 d^2 at any g > 0: no finite slope, 0 given.
+    return {flowing + term, term > 0.0 && std::isfinite(k) ? -k * term : 0.0};
 }
 
 double localFluidity(double stressRatio, double pressure, const Material& material, const ModelConstants& constants,

@@ -134,7 +134,9 @@ void validate(const FlowDependentAmplitude& dependence, const NonLocalConstants&
 double restingAmplitude(const NonLocalConstants& nonLocal, const FlowDependentAmplitude& dependence);
 // D(g) of (5) [m^2] and dD/dg [m^2 s] at a fluidity g >= 0 (< 0 taken as 0),
 // stress ratio mu and continuum pressure p (as for fluiditySource); A^2 d^2
-// and 0 where the dependence is off.
+// and 0 where the dependence is off or p_mean = 0; finite for every finite
+// input (where p_mean is so small that I_g is infinite for any g > 0, D is
+// A_rest^2 d^2 at g = 0 and A^2 d^2 above, with slope 0).
 struct FluidityDiffusion
 {
     double value;       // D [m^2]

@@ -691,4 +691,18 @@ TEST(NonLocalFluidity, FlowDependentAmplitudeByHand)
     expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 0.0}, a); }, "amplitudeInertialNumber");
     expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 1.5}, a); }, "amplitudeInertialNumber");
     expectInvalid([&] { fluidityDiffusion(std::nan(""), 0.45, 500.0, a, on, glass); }, "fluidity");
+    // FOAM_SIGFPE: no invalid operation or overflow where p_mean / rho_s underflows (I_g infinite for any g > 0;
+    // an interFoam case's air held such pressures), down to the smallest denormal pressure, for stress ratios
+    // up to 2 (the model bounds mu by the law's largest) and fluidities up to 1e6 /s.
+    for (double p : {1e-300, 1e-320, 4.9e-324})
+        for (double g : {0.0, 1e-300, 1.0, 1e6})
+            for (double mu : {0.0, 0.45, 2.0})
+            {
+                std::feclearexcept(FE_ALL_EXCEPT);
+                const FluidityDiffusion t = fluidityDiffusion(g, mu, p, a, on, glass);
+                EXPECT_EQ(std::fetestexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW), 0) << p << " " << g << " " << mu;
+                EXPECT_TRUE(std::isfinite(t.value) && std::isfinite(t.derivative)) << p << " " << g << " " << mu;
+                EXPECT_GE(t.value, A2 * d2 * (1 - 1e-12));
+                EXPECT_LE(t.value, rest2 * d2 * (1 + 1e-12));
+            }
 }
