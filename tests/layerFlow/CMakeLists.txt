@@ -40,7 +40,15 @@ if(TARGET layerFlowProfile)
         "theta,hStop\n25,0.0027049[0-9]*\nheight,thetaStop\n0.00270493,25\\.0000")
     add_test(NAME layerFlow.cli.amplitudeRange COMMAND layerFlowProfile non-local-chute --amplitude 20)
     set_tests_properties(layerFlow.cli.amplitudeRange PROPERTIES PASS_REGULAR_EXPRESSION
-        "invalid amplitude = 20: allowed range is \\[0, 10\\]")
+        "invalid --amplitude = 20: allowed range is \\[0, 10\\]")
+    add_test(NAME layerFlow.cli.restingAmplitudeRange COMMAND layerFlowProfile non-local-chute --amplitude 0.5
+             --resting-amplitude 0.2)
+    set_tests_properties(layerFlow.cli.restingAmplitudeRange PROPERTIES PASS_REGULAR_EXPRESSION
+        "invalid --resting-amplitude = 0.2: allowed range is \\[0.5, 10\\]")
+    add_test(NAME layerFlow.cli.amplitudeInertialNumberRange COMMAND layerFlowProfile stopping --amplitude 0.5
+             --resting-amplitude 2 --amplitude-inertial-number 0 --angle 25)
+    set_tests_properties(layerFlow.cli.amplitudeInertialNumberRange PROPERTIES PASS_REGULAR_EXPRESSION
+        "invalid --amplitude-inertial-number = 0: allowed range is \\(0, 1\\]")
     add_test(NAME layerFlow.cli.nonLocalRefusesCap COMMAND layerFlowProfile --nu-max 1 non-local-chute)
     set_tests_properties(layerFlow.cli.nonLocalRefusesCap PROPERTIES PASS_REGULAR_EXPRESSION
         "invalid --nu-max = 1: allowed range is inf with non-local-chute")
