@@ -18,7 +18,9 @@
      the brackets and the chain's steady surface velocities, the trade-off between
      the two at fixed l_b, and the DEM's lowest flowing layers against the model;
   7. a rate-weakening fluidity law near rest (weakening.py): (A, Delta, I_w) fitted
-     likewise, h_stop as the saddle-node of the flowing branch, h_start, the abrupt stop.
+     likewise, h_stop as the saddle-node of the flowing branch, h_start, the abrupt stop;
+  8. a flow-dependent cooperativity amplitude (amplitude.py): (A, A_rest, I_A) and with mu_s
+     fitted likewise, h_stop, h_start, the abrupt stop.
 Model numbers come from layerFlowProfile (the core), never from here.
 """
 
@@ -50,6 +52,15 @@ COEFFS = os.path.join(chainDir, "fit", "granularRheologyCoeffs")
 
 def constants():
     return chain.read_coefficients(COEFFS)
+
+
+def etaS_error():
+    """The fit's standard error of etaS (the '// +- ' comment of its line in the coefficients file)."""
+    for line in open(COEFFS):
+        m = re.match(r"^etaS\s+[-+0-9.eE]+;\s*//\s*\+-\s*([-+0-9.eE]+)", line)
+        if m:
+            return float(m.group(1))
+    raise ValueError(f"{COEFFS}: no error of etaS")
 
 
 def chain_ratios():
@@ -425,11 +436,19 @@ def main():
         J = R["joint"][0]
         x["branch"] = [layer(dict(J["consts"], _rho=x["rho"]), rMean, f * x["model"][1]["hStop"], x["angle"], J["A"],
                              baseLength=J["lb"])["surface"] / V for f in (1.02, 1.15)]
+        # The laws that fit the flowing states, at the same layer: the local law and the velocities' A.
+        x["local"] = layer(dict(consts, _rho=x["rho"]), rMean, x["height"], x["angle"], 0.0)["surface"] / V
+        x["velocityFit"] = layer(dict(consts, _rho=x["rho"]), rMean, x["height"], x["angle"],
+                                 F["Avelocity"])["surface"] / V
+    R["Avelocity"] = F["Avelocity"]
 
     # A rate-weakening fluidity law near rest (weakening.py): joint fits, the abrupt stop, weakening.png.
     import weakening
     W = weakening.run(consts, rMean, closed, b, rows, states, inputs, F, chainDir, demDir)
     R["weakening"] = W
+    # A flow-dependent amplitude (amplitude.py): joint fits, h_start, the abrupt stop, amplitude.png.
+    import amplitude
+    R["amplitude"] = amplitude.run(consts, rMean, closed, b, rows, inputs)
 
     p = json.load(open(os.path.join(demDir, "protocol.json")))
     protocol = dict(lowering=p["lowering"], prep=p["prep_time"], trial=p["trial_time"], rest=p["rest_energy"],
@@ -438,6 +457,7 @@ def main():
     write_report(b, closed, P, F, rMean, states, hModel, rows, consts, protocol, R)
     plots(b, P, F, rMean, states, consts, R)
     weakening.plot(W, rows, states, here, F)
+    amplitude.plot(R["amplitude"], rows, states, here, rMean)
     print(f"analysis: done in {time.time() - started:.0f} s; {here}/results.md", file=sys.stderr)
 
 
@@ -583,6 +603,8 @@ def write_report(b, closed, P, F, rMean, states, hModel, rows, consts, args, R):
     write_robin(w, R, closed, states, rMean)
     import weakening
     weakening.write(w, R["weakening"], closed, b, state_inputs(chain_ratios()), F, rMean, consts["etaS"])
+    import amplitude
+    amplitude.write(w, R["amplitude"], closed, state_inputs(chain_ratios()), rMean, consts["etaS"], etaS_error())
     w("![h_stop and the flow rule](hstop.png)\n\n![profiles](profiles.png)\n\n![fluidity](fluidity.png)\n")
     with open(os.path.join(here, "results.md.tmp"), "w") as f:
         f.write("\n".join(lines) + "\n")
@@ -653,12 +675,21 @@ def write_robin(w, R, closed, states, rMean):
     names = ["g = 0, A = %.3f" % R["A0"]] + [
         f"robin (A, l_b{', mu_s' if J['muSFree'] else ''})" for J in R["joint"]]
     w("| theta | DEM bracket [d] | flowing layer h [d] | DEM u_s | " + " | ".join(
-        f"{n}: u_s (h/h_stop)" for n in names) + " | robin (A, l_b): u_s at 1.02, 1.15 h_stop |")
-    w("|---|---|---|---|" + "---|" * (len(names) + 1))
+        f"{n}: u_s (h/h_stop)" for n in names) + " | robin (A, l_b): u_s at 1.02, 1.15 h_stop | local law: u_s "
+      f"(DEM / it) | A = {R['Avelocity']:.3f} (the velocities'): u_s (DEM / it) |")
+    w("|---|---|---|---|" + "---|" * (len(names) + 3))
     for x in R["near"]:
         w(f"| {x['angle']:g} | {x['lo']:.2f}–{x['hi']:.2f} | {x['height']:.2f} | {x['us']:.3g} | " + " | ".join(
             f"{m['us']:.3g} ({m['hOverHStop']:.2f})" for m in x["model"]) + " | "
-          + ", ".join(f"{u:.3g}" for u in x["branch"]) + " |")
+          + ", ".join(f"{u:.3g}" for u in x["branch"])
+          + f" | {x['local']:.3g} ({x['us'] / x['local']:.2f}) | {x['velocityFit']:.3g} ({x['us'] / x['velocityFit']:.2f}) |")
+    toLocal = [x["us"] / x["local"] for x in R["near"]]
+    toFit = [x["us"] / x["velocityFit"] for x in R["near"]]
+    w(f"\nOne bisection step above h_stop the DEM's layers flow at {min(toLocal):.2f}–{max(toLocal):.2f} of the local "
+      f"law's surface velocity and at {min(toFit):.2f}–{max(toFit):.2f} of the non-local layer's at the velocities' "
+      f"A = {R['Avelocity']:.3f} (whose own h_stop is far lower): down to its h_stop the DEM keeps a finite fraction "
+      "of the speeds of the laws that fit its flowing states, and then stops, rather than slowing to rest along a "
+      "branch.\n")
     ok = [all(abs(x) <= GOAL_H for x in J["misfit"]) and
           all(abs(s["metrics"]["surfaceError"]) <= GOAL_U for s in J["states"]) for J in R["joint"]]
     best = min(R["tradeoff"], key=lambda t: t["rmsAtAh"])

@@ -30,8 +30,28 @@ COEFFS = os.path.join(root, "validation", "demToContinuum", "chute", "fit", "gra
 SOURCE = os.path.join(root, "tests", "openfoam", "cases", "slopeDeposit")
 
 
-def prepare(case, angle, amplitude, block_height, block_length, rho_bulk, ratio, end_time, dx, material_fraction):
-    """A fresh copy of the test case at these parameters (amplitude None: the local law)."""
+def parse_model(token):
+    """'local' -> None; 'A' -> (A, 0, 1); 'A:A_rest:I_A' -> the flow-dependent amplitude."""
+    if token == "local":
+        return None
+    parts = [float(x) for x in token.split(":")]
+    if len(parts) == 1:
+        return (parts[0], 0.0, 1.0)
+    if len(parts) != 3:
+        raise SystemExit(f"--amplitudes: '{token}' is not 'local', A, or A:A_rest:I_A")
+    return tuple(parts)
+
+
+def model_label(model):
+    if model is None:
+        return "local"
+    A, resting, IA = model
+    return f"A{A:g}" + (f"-rest{resting:g}-IA{IA:g}" if resting > 0 else "")
+
+
+def prepare(case, angle, model, block_height, block_length, rho_bulk, ratio, end_time, dx, material_fraction):
+    """A fresh copy of the test case at these parameters (model None: the local law)."""
+    amplitude = model[0] if model else None
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(SOURCE, case)
     values = dict(d=D, rhoS=RHO_S, k=K_SI, angle=angle, rhoBulk=rho_bulk, normalStressRatio=ratio,
@@ -47,9 +67,13 @@ def prepare(case, angle, amplitude, block_height, block_length, rho_bulk, ratio,
         text, n = re.subn(r"\n\s*nonLocal\s*\{[^}]*\}", "", text)
         assert n == 1
         os.remove(os.path.join(case, "0.orig", "fluidity.nu1"))
-    elif material_fraction:
-        text, n = re.subn(r"(\n(\s*)initialFluidity\s+local;[^\n]*)", rf"\1\n\2materialFraction {material_fraction:g};", text)
-        assert n == 1
+    else:
+        extra = {"materialFraction": material_fraction} if material_fraction else {}
+        if model[1] > 0:
+            extra.update(restingAmplitude=model[1], amplitudeInertialNumber=model[2])
+        for key, value in extra.items():
+            text, n = re.subn(r"(\n(\s*)initialFluidity\s+local;[^\n]*)", rf"\1\n\2{key} {value:.10g};", text)
+            assert n == 1
     open(tp, "w").write(text)
     set_entries(os.path.join(case, "system", "controlDict"), {"endTime": f"{end_time:g}"})
 
@@ -57,7 +81,8 @@ def prepare(case, angle, amplitude, block_height, block_length, rho_bulk, ratio,
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--angle", type=float, default=23.0)
-    parser.add_argument("--amplitudes", default="local,1.231", help="comma-separated: 'local' or an amplitude A")
+    parser.add_argument("--amplitudes", default="local,1.231",
+                        help="comma-separated: 'local', an amplitude A, or A:A_rest:I_A (the flow-dependent amplitude)")
     parser.add_argument("--block-height", type=float, required=True, help="the DEM block's mass height in d")
     parser.add_argument("--block-length", type=float, default=40.0, help="in d")
     parser.add_argument("--phi", type=float, required=True, help="the DEM block's bulk solid fraction")
@@ -70,9 +95,10 @@ def main():
     args = parser.parse_args()
     env = openfoam_environment(root)
     os.makedirs(args.work, exist_ok=True)
-    amplitudes = [None if a == "local" else float(a) for a in args.amplitudes.split(",")]
-    for n, amplitude in enumerate(amplitudes):
-        label = "local" if amplitude is None else f"A{amplitude:g}"
+    models = [parse_model(a) for a in args.amplitudes.split(",")]
+    for n, model in enumerate(models):
+        amplitude = model[0] if model else None
+        label = model_label(model)
         if amplitude is not None and args.material_fraction:
             label += f"-materialFraction{args.material_fraction:g}"
         case = os.path.join(args.work, f"a{args.angle:g}-{label}-dx{args.dx:g}")
@@ -85,9 +111,9 @@ def main():
             end_time = min(end_time, 1.0)
         if not os.path.exists(done):
             if not os.path.exists(os.path.join(case, "constant", "polyMesh")):
-                prepare(case, args.angle, amplitude, args.block_height, args.block_length, RHO_S * args.phi,
+                prepare(case, args.angle, model, args.block_height, args.block_length, RHO_S * args.phi,
                         args.ratio, end_time, args.dx, args.material_fraction)
-            print(f"[{n + 1}/{len(amplitudes)}] OpenFOAM {label} at {args.angle:g} deg, to {end_time:g} s "
+            print(f"[{n + 1}/{len(models)}] OpenFOAM {label} at {args.angle:g} deg, to {end_time:g} s "
                   f"(started {time.strftime('%H:%M')}; ~{100 * end_time / args.dx ** 3:.0f} s CPU; log {case}/log.interFoam)",
                   flush=True)
             before = children_cpu()
@@ -96,6 +122,7 @@ def main():
             cpu = children_cpu() - before
             deposit = json.load(open(os.path.join(case, "deposit.json")))
             deposit.update(cpu_s=cpu, amplitude=amplitude, angle=args.angle, dx=args.dx,
+                           resting_amplitude=model[1] if model else 0.0, amplitude_inertial_number=model[2] if model else 1.0,
                            material_fraction=args.material_fraction if amplitude is not None else None,
                            check=open(os.path.join(case, "log.checkDeposit")).read().strip())
             write_json(done, deposit)

@@ -21,14 +21,16 @@ COEFFS = os.path.join(root, "validation", "demToContinuum", "chute", "fit", "gra
 BRACKETS = os.path.join(root, "validation", "nonLocal", "dem", "hstop.csv")
 
 
-def model_hstop(angle, amplitude, ratio):
-    """The core's closed form through layerFlowProfile stopping (g = 0 base), in d."""
+def model_hstop(angle, amplitude, ratio, resting=0.0, IA=1.0):
+    """The model's h_stop through layerFlowProfile stopping (g = 0 base), in d: the core's closed form, or with
+    the flow-dependent amplitude (resting > 0) the saddle-node of the 1-D layer's flowing branch."""
     c = read_coefficients(COEFFS)
     sets = ",".join(f"{k},{c[k]:.10g}" for k in ("phiC", "etaS", "alphaQS", "alphaInert", "alphaInt", "I0",
                                                   "alpha1", "beta1"))
     out = subprocess.run([os.path.join(root, "platforms", "bin", "layerFlowProfile"), "--k", "2568", "--set", sets,
-                          "--normal-stress-ratio", str(ratio), "stopping", "--amplitude", str(amplitude),
-                          "--angle", str(angle)], capture_output=True, text=True, check=True).stdout
+                          "--normal-stress-ratio", str(ratio), "--points", "1001", "stopping",
+                          "--amplitude", str(amplitude), "--resting-amplitude", str(resting),
+                          "--amplitude-inertial-number", str(IA), "--angle", str(angle)], capture_output=True, text=True, check=True).stdout
     rows = [line for line in out.splitlines() if line and line[0].isdigit()]
     return float(rows[0].split(",")[1]) / D
 
@@ -46,6 +48,8 @@ def dem_bracket(angle):
 def run_label(s):
     """An OpenFOAM run's model, as the table and the plot name it."""
     label = "local" if s["amplitude"] is None else f"nonLocal A = {s['amplitude']:g}"
+    if s.get("resting_amplitude"):
+        label += f", A_rest = {s['resting_amplitude']:g}, I_A = {s['amplitude_inertial_number']:g}"
     if s.get("material_fraction"):
         label += f", materialFraction {s['material_fraction']:g}"
     return label
@@ -82,7 +86,8 @@ def main():
              "DEM block; the block of the DEM's mass height rounded to whole cells and its length; rough floor "
              "(no slip; fluidity fixedValue 0), air above. Its thickness: sum of alpha dy per column, the same two "
              "measures. The non-local model's own h_stop: the core's closed form (pi/2) A d/sqrt(r tan theta - "
-             "mu_s) (`layerFlowProfile stopping`).", ""]
+             "mu_s) (`layerFlowProfile stopping`); with the flow-dependent amplitude (A_rest, I_A) the saddle-node of "
+             "the 1-D layer's flowing branch (the same tool, 1001 nodes, rho = 1500 kg/m3).", ""]
 
     lines += ["## DEM", "",
               "| theta | spheres (mobile) | block [d] | at rest from [sqrt(d/g)] | spheres faster than 0.01 sqrt(g d): "
@@ -105,13 +110,14 @@ def main():
               "extent [d] | thickness, middle third [d] | against the DEM deposit | largest 10 d mean [d] | "
               "model h_stop [d] | thickness / model h_stop | CPU [s] |",
               "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for s in sorted(runs, key=lambda s: (s["angle"], s["amplitude"] or 0, s.get("material_fraction") or 0)):
+    for s in sorted(runs, key=lambda s: (s["angle"], s["amplitude"] or 0, s.get("resting_amplitude") or 0,
+                                         s.get("material_fraction") or 0)):
         angle = s["angle"]
         label = run_label(s)
         thick = s["thickness_middle_third"] / D
         ref = dem.get(angle)
         against = f"{100 * (thick / ref['deposit']['thickness_middle_third'] - 1):+.1f} %" if ref else "-"
-        hs = model_hstop(angle, s["amplitude"], args.ratio) if s["amplitude"] else None
+        hs = model_hstop(angle, s["amplitude"], args.ratio, s.get("resting_amplitude", 0.0), s.get("amplitude_inertial_number", 1.0)) if s["amplitude"] else None
         if s.get("at_wall"):
             lines.append(f"| {angle:g} | {label} | {s['time']:g} | no: the grains reach an end wall |"
                          f" {s['u_max']:.2e} | {s['ke_end_over_peak']:.1e} | - | - | - | - | - | - | "
@@ -146,8 +152,9 @@ def main():
             label = run_label(s)
             ax.plot([x - x0 for x in xs], hs, label=f"OpenFOAM {label}, t = {s['time']:g} s")
             if s["amplitude"]:
-                ax.axhline(model_hstop(angle, s["amplitude"], args.ratio), ls=":", lw=0.8,
-                           label=f"model h_stop (A = {s['amplitude']:g})")
+                ax.axhline(model_hstop(angle, s["amplitude"], args.ratio, s.get("resting_amplitude", 0.0),
+                                              s.get("amplitude_inertial_number", 1.0)), ls=":", lw=0.8,
+                           label=f"model h_stop ({run_label(s)[9:]})")
         bracket = dem_bracket(angle)
         if bracket:
             ax.axhspan(*bracket, color="C3", alpha=0.2, label="DEM h_stop bracket (lowered layers)")

@@ -1,0 +1,275 @@
+"""A flow-dependent cooperativity amplitude: a short length in the flowing bulk, a long one at rest, tested in 1-D
+(called by analysis.py; a section of results.md and amplitude.png).
+
+The core's optional diffusion ((5) of nonLocalFluidity.hpp): div(D(g) grad g), D = d^2 (A^2 + (A_rest^2 - A^2)
+exp(-I_g / I_A)), I_g = mu g d sqrt(rho_s / p) the inertial number the fluidity carries. h_stop is the saddle-node
+of the flowing branch (layerFlowProfile stopping --resting-amplitude: bisection in h of 1-D layers started from
+the local profile, the lowering protocol), h_start the linear threshold of the rest state at A_rest. Fitted:
+(A, A_rest, I_A) jointly to the closed brackets and the chain's 8 steady surface velocities (as the robin and
+weakening joint fits), once at mu_s = etaS of the chain's fit and once with mu_s free (etaS of the law itself:
+the local law changes with it). Model numbers come from layerFlowProfile, never from here.
+"""
+
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+from scipy.optimize import least_squares
+
+import analysis as an  # noqa: E402  (the caller: units, chain, the 1-D layers, the brackets)
+
+chain = an.chain
+D, V = an.D, an.V
+FIT_POINTS = 401
+TABLE_POINTS = 1001
+SEARCH = (0.5, 80.0)  # h_stop searched in [0.5, 80] d
+
+
+def options(A, resting, IA):
+    return ["--amplitude", A, "--resting-amplitude", resting, "--amplitude-inertial-number", IA]
+
+
+def stopping(consts, A, resting, IA, ratio, angles, points=FIT_POINTS, tolerance=1e-3, rho=1450.0):
+    """h_stop (saddle-node) and h_start [d] at the angles."""
+    command = [os.path.join(an.BIN, "layerFlowProfile"), "--d", D, "--rhoS", chain.RHO_S, "--k", chain.K_SI,
+               "--mu", chain.MU, "--set", ",".join(f"{k},{v:.10g}" for k, v in consts.items()),
+               "--normal-stress-ratio", ratio, "--points", points, "--rho", rho, "stopping",
+               *options(A, resting, IA), "--angle", ",".join(f"{a:.10g}" for a in angles),
+               "--search-lower", SEARCH[0], "--search-upper", SEARCH[1], "--search-tolerance", tolerance]
+    out = subprocess.run([str(c) for c in command], check=True, capture_output=True, text=True).stdout
+    lines = [l for l in out.splitlines() if not l.startswith("#")]
+    i = lines.index("theta,hStop,hStart")
+    rows = [l.split(",") for l in lines[i + 1:lines.index("height,thetaStop")]]
+    return [float(r[1]) / D for r in rows], [float(r[2]) / D for r in rows]
+
+
+def surface(consts, rho, ratio, height, angle, A, resting, IA, points=FIT_POINTS):
+    """The 1-D layer's surface velocity [sqrt(g d)] (nan if the solve fails)."""
+    try:
+        rows, _, _ = chain.layer_flow(an.BIN, consts, "--rho", rho, "--gravity", chain.G, "--height", height * D,
+                                      "--points", points, "--normal-stress-ratio", ratio, "non-local-chute",
+                                      "--angle", angle, *options(A, resting, IA))
+    except subprocess.CalledProcessError:
+        return float("nan")
+    return rows[-1]["u"] / V
+
+
+def unpack(x, consts):
+    """(ln A, ln(A_rest / A), ln I_A[, mu_s]) -> A, A_rest, I_A, the constants (etaS = mu_s where free)."""
+    A = math.exp(x[0])
+    return A, A * math.exp(x[1]), math.exp(x[2]), (dict(consts, etaS=x[3]) if len(x) > 3 else consts)
+
+
+def residuals(consts, ratio, closed, inputs, x, points=FIT_POINTS):
+    A, resting, IA, c = unpack(x, consts)
+    theta, y, sigma = an.bracket_data(closed)
+    h, _ = stopping(c, A, resting, IA, ratio, theta, points=points)
+    out = [(math.log(v) - yi) / s if math.isfinite(v) else 1e2 for v, yi, s in zip(h, y, sigma)]
+    for s in inputs:
+        u = surface(c, s["rho"], s["ratio"], s["height"], s["angle"], A, resting, IA, points)
+        out.append((u / s["us"] - 1) / an.VELOCITY_SIGMA if math.isfinite(u) else 1e2)
+    return np.array(out)
+
+
+def fit(consts, ratio, closed, inputs, muSFree):
+    """Least squares from the best of a coarse grid; errors 1 sigma from the Jacobian, scaled by sqrt(chi^2/dof)."""
+    grid = [(math.log(A), math.log(Ar / A), math.log(IA)) + ((consts["etaS"],) if muSFree else ())
+            for A in (0.25, 0.35) for Ar in (2.0, 4.0) for IA in (5e-4, 2e-3)]
+    start = min(grid, key=lambda x: float(np.sum(residuals(consts, ratio, closed, inputs, x) ** 2)))
+    lower = [math.log(0.05), 0.0, math.log(1e-5)] + ([0.33] if muSFree else [])
+    upper = [math.log(3.0), math.log(40.0), math.log(0.1)] + ([0.40] if muSFree else [])
+
+    def cost(x):
+        r = residuals(consts, ratio, closed, inputs, x)
+        A, resting, IA, c = unpack(x, consts)
+        print(f"amplitude fit: A, A_rest, I_A, mu_s = {A:.4f}, {resting:.4f}, {IA:.3e}, {c['etaS']:.4f}, "
+              f"chi2 {np.sum(r ** 2):.1f}", file=sys.stderr)
+        return r
+
+    best = least_squares(cost, np.array(start), bounds=(lower, upper), diff_step=1e-2, max_nfev=40)
+    chi2 = float(np.sum(best.fun ** 2))
+    dof = max(len(best.fun) - len(best.x), 1)
+    cov = np.linalg.pinv(best.jac.T @ best.jac) * max(1.0, chi2 / dof)
+    err = np.sqrt(np.diag(cov))
+    A, resting, IA, c = unpack(best.x, consts)
+    atBound = [n for n, v, lo, hi in zip(["A", "A_rest / A", "I_A", "mu_s"], best.x, lower, upper)
+               if abs(v - lo) < 1e-6 * max(1.0, abs(lo)) or abs(v - hi) < 1e-6 * max(1.0, abs(hi))]
+    # Errors: A, I_A relative (ln), A_rest from ln A_rest = x0 + x1 with the covariance of both.
+    errRest = resting * math.sqrt(max(cov[0, 0] + cov[1, 1] + 2 * cov[0, 1], 0.0))
+    return dict(x=best.x, A=A, resting=resting, IA=IA, muS=c["etaS"], consts=c, errA=A * err[0], errRest=errRest,
+                errIA=IA * err[2], errMuS=err[3] if muSFree else 0.0, chi2=chi2, dof=dof, muSFree=muSFree,
+                atBound=atBound)
+
+
+def evaluate(F, ratio, closed, inputs, b, near):
+    theta = [a for a, _, _ in closed]
+    c = F["consts"]
+    F["angles"] = list(b)
+    F["hStopAll"], F["hStartAll"] = stopping(c, F["A"], F["resting"], F["IA"], ratio, list(b), TABLE_POINTS, 1e-4)
+    F["hStop"] = [F["hStopAll"][list(b).index(a)] for a in theta]
+    F["misfit"] = [an.bracket_misfit(h, lo, hi) if math.isfinite(h) else math.inf
+                   for h, (_, lo, hi) in zip(F["hStop"], closed)]
+    F["open"] = [(a, F["hStopAll"][list(b).index(a)], x["flow"]) for a, x in b.items() if x["stop"] is None]
+    F["us"] = [surface(c, s["rho"], s["ratio"], s["height"], s["angle"], F["A"], F["resting"], F["IA"], TABLE_POINTS)
+               for s in inputs]
+    F["uErr"] = [u / s["us"] - 1 for u, s in zip(F["us"], inputs)]
+    # The local law at these constants (it changes with mu_s).
+    F["localErr"] = [an.layer(dict(c, _rho=s["rho"]), s["ratio"], s["height"], s["angle"], 0.0)["surface"] / V
+                     / s["us"] - 1 for s in inputs]
+    F["near"] = []
+    for x in near:
+        hs = F["hStop"][theta.index(x["angle"])]
+        F["near"].append(dict(hStop=hs, atDEM=surface(c, x["rho"], ratio, x["height"], x["angle"], F["A"],
+                                                      F["resting"], F["IA"], TABLE_POINTS),
+                              at102=surface(c, x["rho"], ratio, 1.02 * hs, x["angle"], F["A"], F["resting"],
+                                            F["IA"], TABLE_POINTS) if math.isfinite(hs) else math.nan))
+
+
+def rms(v):
+    return math.sqrt(sum(e * e for e in v) / len(v))
+
+
+def run(consts, rMean, closed, b, rows, inputs):
+    near = an.near_threshold(rows, b, rMean)
+    M = dict(near=near, fits=[fit(consts, rMean, closed, inputs, free) for free in (False, True)])
+    for F in M["fits"]:
+        evaluate(F, rMean, closed, inputs, b, near)
+    return M
+
+
+def name(F):
+    return "(A, A_rest, I_A, mu_s)" if F["muSFree"] else "(A, A_rest, I_A), mu_s = etaS"
+
+
+def write(w, M, closed, inputs, rMean, etaS, etaSErr):
+    pct = an.pct
+    w("\n## A flow-dependent cooperativity amplitude: a short length in flow, a long one at rest?\n")
+    w("The DEM's lowest flowing layers keep a finite fraction of the speeds of the laws that fit its flowing states "
+      "(above), and those states want A ~ 0.27 while its stops want A ~ 1.2: the cooperativity length seems to "
+      "depend on the state of flow. The core's optional diffusion (nonLocalFluidity.hpp (5)) div(D(g) grad g), "
+      "D = d^2 (A^2 + (A_rest^2 - A^2) exp(-I_g / I_A)), I_g = mu g d sqrt(rho_s / p) the inertial number the "
+      "fluidity carries, puts A_rest at rest and A in fast flow. The rest state's threshold is the closed form at "
+      "A_rest (h_start); the flowing branch, whose base layer (g = 0 at the base) carries the long length and whose "
+      "bulk the short one, ends at a saddle-node below it (h_stop: `layerFlowProfile stopping --resting-amplitude`, "
+      "bisection of 1-D layers started from the local profile, the lowering protocol). In the divergence form the "
+      "falling D also adds D'(g) |grad g|^2 <= 0, a sink of fluidity where g varies steeply, at the base.\n")
+    w("Fits by least squares in (ln A, ln(A_rest / A) >= 0, ln I_A[, mu_s]) to the 6 closed brackets and the 8 "
+      "steady surface velocities (weights as the robin and weakening joint fits), r = %.3f, g = 0 at the base, "
+      "layers of %d nodes in the fits and %d in the tables. mu_s free means etaS of the law itself: the local law "
+      "changes with it (its surface-velocity errors at that etaS: column 'local law').\n"
+      % (rMean, FIT_POINTS, TABLE_POINTS))
+    w("| fit | A | A_rest | I_A | mu_s | chi^2 brackets + velocities | h_stop: worst misfit, within 10 % | "
+      "u_s: r.m.s., worst, within 5 % | local law at this mu_s: u_s r.m.s. |")
+    w("|---|---|---|---|---|---|---|---|---|")
+    for F in M["fits"]:
+        chi2h = sum(((math.log(h) - y) / s) ** 2 for h, y, s in zip(F["hStop"], *an.bracket_data(closed)[1:]))
+        chi2u = sum((e / an.VELOCITY_SIGMA) ** 2 for e in F["uErr"])
+        worstH = max(F["misfit"], key=abs)
+        worstU = max(F["uErr"], key=abs)
+        mu = f"{F['muS']:.4f} ± {F['errMuS']:.4f}" if F["muSFree"] else f"{F['muS']:.4f} (etaS)"
+        w(f"| {name(F)} | {F['A']:.3f} ± {F['errA']:.3f} | {F['resting']:.2f} ± {F['errRest']:.2f} | "
+          f"{F['IA']:.2e} ± {F['errIA']:.1e} | {mu} | {chi2h:.1f} + {chi2u:.1f} | {pct(worstH)}, "
+          f"{sum(abs(m) <= an.GOAL_H for m in F['misfit'])} of {len(F['misfit'])} | {100 * rms(F['uErr']):.1f} %, "
+          f"{pct(worstU)}, {sum(abs(e) <= an.GOAL_U for e in F['uErr'])} of {len(F['uErr'])} | "
+          f"{100 * rms(F['localErr']):.1f} % |")
+    bound = [f"{name(F)}: {', '.join(F['atBound'])}" for F in M["fits"] if F["atBound"]]
+    if bound:
+        w("\nAt a bound of the search: " + "; ".join(bound) + ".\n")
+    w("")
+    w("| theta | DEM h_stop bracket [d] | " + " | ".join(f"{name(F)}: h_stop (misfit), h_start [d]"
+                                                   for F in M["fits"]) + " |")
+    w("|---|---|" + "---|" * len(M["fits"]))
+    for k, (a, lo, hi) in enumerate(closed):
+        w(f"| {a:g} | {lo:.2f}–{hi:.2f} | " + " | ".join(
+            f"{F['hStop'][k]:.2f} ({pct(F['misfit'][k])}), {F['hStartAll'][F['angles'].index(a)]:.2f}"
+            for F in M["fits"]) + " |")
+    for F in M["fits"]:
+        w(f"\n{name(F)} at the open brackets (the DEM flows at " + ", ".join(
+            f"{a:g}°: {hi:.2f} d" for a, _, hi in F["open"]) + "): h_stop " + ", ".join(
+            f"{h:.2f} d" for _, h, _ in F["open"]) + ".")
+    w("")
+    w("| h | theta | DEM u_s | " + " | ".join(f"{name(F)}: u_s (error)" for F in M["fits"]) + " |")
+    w("|---|---|---|" + "---|" * len(M["fits"]))
+    for k, s in enumerate(inputs):
+        w(f"| {s['h']} | {s['angle']} | {s['us']:.3g} | " + " | ".join(
+            f"{F['us'][k]:.3g} ({pct(F['uErr'][k])})" for F in M["fits"]) + " |")
+    w("\n**Abrupt?** The DEM's lowest flowing layer per closed bracket against the model at the same height and "
+      "angle, and the model's own branch 2 % above its h_stop [sqrt(g d)]:\n")
+    w("| theta | flowing DEM layer h [d] | DEM u_s | " + " | ".join(
+        f"{name(F)}: h_stop, u_s at the DEM's h, at 1.02 h_stop" for F in M["fits"]) + " |")
+    w("|---|---|---|" + "---|" * len(M["fits"]))
+    for k, x in enumerate(M["near"]):
+        w(f"| {x['angle']:g} | {x['height']:.2f} | {x['us']:.3g} | " + " | ".join(
+            f"{F['near'][k]['hStop']:.2f}, {F['near'][k]['atDEM']:.3g}, {F['near'][k]['at102']:.3g}"
+            for F in M["fits"]) + " |")
+    for F in M["fits"]:
+        meets = all(abs(m) <= an.GOAL_H for m in F["misfit"]) and all(abs(e) <= an.GOAL_U for e in F["uErr"])
+        F["meets"] = meets
+    best = min(M["fits"], key=lambda F: F["chi2"])
+    fixed = M["fits"][0]
+    toDEM = [F["near"][k]["at102"] / x["us"] for F in (best,) for k, x in enumerate(M["near"])]
+    verdict = ("**Answer: the flow-dependent amplitude meets both goals** (" + name(best) + ")." if best["meets"] else
+               "**Answer: closer than any constant-amplitude family above, but not within the goals.**")
+    w(f"\n{verdict} With mu_s = etaS ({etaS:.4f} ± {etaSErr:.4f}, the chain's simple-shear fit) the joint fit "
+      f"reaches h_stop within 10 % at {sum(abs(m) <= an.GOAL_H for m in fixed['misfit'])} of {len(closed)} "
+      f"brackets with surface velocities {100 * rms(fixed['uErr']):.0f} % r.m.s. off (the constant A: 50.7 %; the "
+      f"robin base 38 %; the weakening 33 %). With mu_s free it reaches "
+      f"{sum(abs(m) <= an.GOAL_H for m in best['misfit'])} of {len(closed)} brackets and "
+      f"{100 * rms(best['uErr']):.0f} % r.m.s. ({sum(abs(e) <= an.GOAL_U for e in best['uErr'])} of "
+      f"{len(inputs)} states within 5 %), at mu_s = {best['muS']:.4f}, "
+      f"{abs(best['muS'] - etaS) / etaSErr:.0f} standard errors from the simple-shear etaS: the local law itself "
+      f"moves (alone it is {100 * rms(best['localErr']):.0f} % r.m.s. off there, against 17.6 % at etaS), so that "
+      "fit is a recalibration of the yield ratio against chutes, not a prediction from simple shear. The stop is "
+      f"abrupter than the weakening's: 2 % above h_stop its layers flow at {min(toDEM):.2f}–{max(toDEM):.2f} of "
+      "the DEM's lowest flowing layers (one bisection step, 15 %, above the DEM's h_stop). What the model predicts "
+      "and the DEM campaign has not measured: h_start (from rest) "
+      f"{min(h / s for h, s in zip(best['hStartAll'], best['hStopAll']) if math.isfinite(h) and math.isfinite(s)):.1f}"
+      f"–{max(h / s for h, s in zip(best['hStartAll'], best['hStopAll']) if math.isfinite(h) and math.isfinite(s)):.1f}"
+      " times h_stop (Pouliquen 1999 measured 1.2–2 for glass beads): a DEM trial from rest would test it. "
+      "The OpenFOAM model has the option too (nonLocal { restingAmplitude; amplitudeInertialNumber; }: its "
+      "flowing layer within 2.1 % of the 1-D reference, tests/openfoam/nonLocalChute.sh dependent); its deposits "
+      "at the mu_s = etaS fit: [deposit](deposit/results.md).\n")
+    w("![u_s against h: DEM and the flow-dependent amplitude](amplitude.png)\n")
+
+
+def curves(M, rMean, angles, heights):
+    out = {}
+    for a in angles:
+        out[a] = [[surface(F["consts"], 1450.0, rMean, h, a, F["A"], F["resting"], F["IA"]) for h in heights]
+                  for F in M["fits"]]
+    return out
+
+
+def plot(M, rows, states, here, rMean):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    angles, heights = [21.0, 22.0, 24.0], list(np.geomspace(2.0, 30.0, 40))
+    C = curves(M, rMean, angles, heights)
+    fig, axes = plt.subplots(1, len(angles), figsize=(5 * len(angles), 4.5))
+    for ax, a in zip(axes, angles):
+        fl = [r for r in rows if float(r["angle"]) == a]
+        ax.plot([float(r["mass_height"]) for r in fl if r["verdict"] == "flows"],
+                [float(r["surface_velocity"]) for r in fl if r["verdict"] == "flows"], "g^", label="DEM trial: flows")
+        ax.plot([float(r["mass_height"]) for r in fl if r["verdict"] == "stops"],
+                [0.0 for r in fl if r["verdict"] == "stops"], "rv", label="DEM trial: stops")
+        st = [c for c in states if c["angle"] == a]
+        ax.plot([c["height"] for c in st], [c["summary"]["results"]["surface_velocity"] for c in st], "ko",
+                label="DEM steady chute (chain)")
+        for u, F, style in zip(C[a], M["fits"], ("m-", "c--")):
+            ax.plot(heights, [v if math.isfinite(v) else np.nan for v in u], style,
+                    label=f"{name(F)}: A = {F['A']:.2f}, A_rest = {F['resting']:.2f}, I_A = {F['IA']:.1e}, "
+                          f"mu_s = {F['muS']:.4f}")
+        dem = [float(r["surface_velocity"]) for r in fl if r["verdict"] == "flows"] + [
+            c["summary"]["results"]["surface_velocity"] for c in st]
+        ax.set_ylim(-0.1, 1.6 * max(dem))
+        ax.set_xscale("log")
+        ax.set_xlabel("h [d] (mass height)")
+        ax.set_ylabel("u_s [sqrt(g d)]")
+        ax.set_title(f"theta = {a:g}°")
+    axes[0].legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(os.path.join(here, "amplitude.png"), dpi=100)
+    plt.close(fig)
