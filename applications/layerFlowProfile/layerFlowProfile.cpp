@@ -163,7 +163,7 @@ int main(int argc, char** argv)
         ->check(CLI::IsMember({"local", "perturbation"}))
         ->capture_default_str();
 
-    double weakening = 0.0, weakeningI = 1.0;
+    double weakening = 0.0, weakeningI = 1.0, restingA = 0.0, amplitudeI = 1.0;
     for (CLI::App* sub : {nonLocal})
     {
         sub->add_option("--weakening", weakening,
@@ -172,10 +172,6 @@ int main(int argc, char** argv)
             ->capture_default_str();
         sub->add_option("--weakening-inertial-number", weakeningI, "I_w of --weakening, (0, 1]")
             ->capture_default_str();
-    }
-    double restingA = 0.0, amplitudeI = 1.0;
-    for (CLI::App* sub : {nonLocal})
-    {
         sub->add_option("--resting-amplitude", restingA,
                         "flow-dependent amplitude: A_rest in [A, 10] (0: off), D = d^2 (A^2 + (A_rest^2 - A^2) "
                         "exp(-I_g / I_A)), I_g the fluidity's inertial number")

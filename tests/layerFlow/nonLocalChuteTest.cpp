@@ -313,6 +313,43 @@ NonLocalChute weakened(double height, double angleDegrees, double amplitude, dou
     c.weakening = {excess, Iw};
     return c;
 }
+
+// A bistable layer's saddle-node h_stop against the dynamics (implicit Euler,
+// t0 = 1 s, `duration` in `steps`; independent of the steady solver and its
+// bisection): started from the local profile, 3 % below h_stop it comes to
+// rest, 3 % above it flows on at the steady solve's speed.
+void expectSaddleNodeOfTheDynamics(const NonLocalChute& base, double hStop, const ModelConstants& c, int points,
+                                   double duration, int steps)
+{
+    for (double ratio : {0.97, 1.03})
+    {
+        NonLocalChute nl = base;
+        nl.height = ratio * hStop;
+        const NonLocalProfile local = nonLocalChute(layer(nl.height, base.angle * 180.0 / pi, 0.0), points, beads, c);
+        const FluidityEvolution e = evolveNonLocalChute(nl, local.fluidity, 1.0, duration, steps, beads, c);
+        if (ratio < 1.0)
+            EXPECT_LT(e.maximumFluidity.back(), 1e-3 * e.maximumFluidity.front()) << ratio;
+        else
+        {
+            const NonLocalProfile steady = nonLocalChute(nl, points, beads, c);
+            ASSERT_TRUE(steady.flowing && steady.stable);
+            EXPECT_NEAR(e.surfaceVelocity.back(), surfaceVelocity(steady), 1e-3 * surfaceVelocity(steady));
+        }
+    }
+}
+
+// Hysteresis: between h_stop and h_start (their geometric mean) a small
+// perturbation of rest decays while the flowing state persists.
+void expectHysteresis(const NonLocalChute& base, double hStop, double hStart, const ModelConstants& c, int points)
+{
+    NonLocalChute between = base;
+    between.height = std::sqrt(hStop * hStart);
+    std::vector<double> start(points);
+    for (int i = 0; i < points; ++i) start[i] = 1e-3 * std::sin(0.5 * pi * i / (points - 1));
+    const FluidityEvolution rest = evolveNonLocalChute(between, start, 1.0, 3000.0, 3000, beads, c);
+    EXPECT_LT(rest.maximumFluidity.back(), 1e-2 * rest.maximumFluidity.front());
+    EXPECT_TRUE(nonLocalChute(between, points, beads, c).flowing);
+}
 }  // namespace
 
 // Off, the bisection of the steady solver finds the closed form's h_stop (the
@@ -350,22 +387,8 @@ TEST(NonLocalChute, WeakeningGivesASaddleNodeAndHysteresis)
     EXPECT_TRUE(std::isinf(chuteStartingHeight(base, beads, c)));  // mu < mu_s + Delta: never starts
     const double hStopOff = chuteStoppingHeight(layer(1.0, 24.0, 0.5), beads, c);
     EXPECT_GT(hStop, hStopOff);  // etaG >= eta: the weakening only removes flowing states
-    for (double ratio : {0.97, 1.03})
-    {
-        NonLocalChute nl = base;
-        nl.height = ratio * hStop;
-        const NonLocalProfile local = nonLocalChute(layer(nl.height, 24.0, 0.0), points, beads, c);
-        // t0 = 1 s; the slowest rate near the saddle-node is small: 2e5 s, steps of 20 s.
-        const FluidityEvolution e = evolveNonLocalChute(nl, local.fluidity, 1.0, 2e5, 10000, beads, c);
-        if (ratio < 1.0)
-            EXPECT_LT(e.maximumFluidity.back(), 1e-3 * e.maximumFluidity.front()) << ratio;
-        else
-        {
-            const NonLocalProfile steady = nonLocalChute(nl, points, beads, c);
-            ASSERT_TRUE(steady.flowing && steady.stable);
-            EXPECT_NEAR(e.surfaceVelocity.back(), surfaceVelocity(steady), 1e-3 * surfaceVelocity(steady));
-        }
-    }
+    // The slowest rate near the saddle-node is small: 2e5 s, steps of 20 s.
+    expectSaddleNodeOfTheDynamics(base, hStop, c, points, 2e5, 10000);
     // Hysteresis at 26 deg (mu = 0.4877, mu_s + Delta = 0.482 < mu: h_start finite) between h_stop and h_start.
     const NonLocalChute steep = weakened(1.0, 26.0, 0.5, 0.1, 0.003);
     const double hStart = chuteStartingHeight(steep, beads, c);
@@ -373,13 +396,7 @@ TEST(NonLocalChute, WeakeningGivesASaddleNodeAndHysteresis)
                 1e-12);
     const double hStopSteep = nonLocalChuteStoppingHeight(steep, points, beads, c, nullptr, 0.5e-3, 0.1, 1e-4);
     ASSERT_LT(hStopSteep, 0.8 * hStart);
-    NonLocalChute between = steep;
-    between.height = std::sqrt(hStopSteep * hStart);
-    std::vector<double> start(points);
-    for (int i = 0; i < points; ++i) start[i] = 1e-3 * std::sin(0.5 * pi * i / (points - 1));
-    const FluidityEvolution rest = evolveNonLocalChute(between, start, 1.0, 3000.0, 3000, beads, c);
-    EXPECT_LT(rest.maximumFluidity.back(), 1e-2 * rest.maximumFluidity.front());
-    EXPECT_TRUE(nonLocalChute(between, points, beads, c).flowing);
+    expectHysteresis(steep, hStopSteep, hStart, c, points);
     // Abrupt: u_s at 1.002 h_stop over u_s at 1.02 h_stop. A saddle-node has u_s = u* + O(sqrt(h - h_stop)),
     // u* > 0: the ratio is near 1; the continuous branch without weakening has u_s ~ (h - h_stop): 0.1.
     const auto us = [&](NonLocalChute nl, double h)
@@ -438,28 +455,8 @@ TEST(NonLocalChute, FlowDependentAmplitudeGivesASaddleNodeAndHysteresis)
     EXPECT_NEAR(hStart, 0.5 * pi * 3.0e-3 / std::sqrt(mu - c.etaS), 1e-12);
     EXPECT_GT(hStop, chuteStoppingHeight(layer(1.0, 24.0, 0.25), beads, c));
     ASSERT_LT(hStop, 0.8 * hStart);
-    for (double ratio : {0.97, 1.03})
-    {
-        NonLocalChute nl = base;
-        nl.height = ratio * hStop;
-        const NonLocalProfile local = nonLocalChute(layer(nl.height, 24.0, 0.0), points, beads, c);
-        const FluidityEvolution e = evolveNonLocalChute(nl, local.fluidity, 1.0, 2e4, 10000, beads, c);
-        if (ratio < 1.0)
-            EXPECT_LT(e.maximumFluidity.back(), 1e-3 * e.maximumFluidity.front()) << ratio;
-        else
-        {
-            const NonLocalProfile steady = nonLocalChute(nl, points, beads, c);
-            ASSERT_TRUE(steady.flowing && steady.stable);
-            EXPECT_NEAR(e.surfaceVelocity.back(), surfaceVelocity(steady), 1e-3 * surfaceVelocity(steady));
-        }
-    }
-    NonLocalChute between = base;
-    between.height = std::sqrt(hStop * hStart);
-    std::vector<double> start(points);
-    for (int i = 0; i < points; ++i) start[i] = 1e-3 * std::sin(0.5 * pi * i / (points - 1));
-    const FluidityEvolution rest = evolveNonLocalChute(between, start, 1.0, 3000.0, 3000, beads, c);
-    EXPECT_LT(rest.maximumFluidity.back(), 1e-2 * rest.maximumFluidity.front());
-    EXPECT_TRUE(nonLocalChute(between, points, beads, c).flowing);
+    expectSaddleNodeOfTheDynamics(base, hStop, c, points, 2e4, 10000);
+    expectHysteresis(base, hStop, hStart, c, points);
     const auto us = [&](double h)
     {
         NonLocalChute nl = base;

@@ -250,25 +250,12 @@ def plot(M, rows, states, here, rMean):
     C = curves(M, rMean, angles, heights)
     fig, axes = plt.subplots(1, len(angles), figsize=(5 * len(angles), 4.5))
     for ax, a in zip(axes, angles):
-        fl = [r for r in rows if float(r["angle"]) == a]
-        ax.plot([float(r["mass_height"]) for r in fl if r["verdict"] == "flows"],
-                [float(r["surface_velocity"]) for r in fl if r["verdict"] == "flows"], "g^", label="DEM trial: flows")
-        ax.plot([float(r["mass_height"]) for r in fl if r["verdict"] == "stops"],
-                [0.0 for r in fl if r["verdict"] == "stops"], "rv", label="DEM trial: stops")
-        st = [c for c in states if c["angle"] == a]
-        ax.plot([c["height"] for c in st], [c["summary"]["results"]["surface_velocity"] for c in st], "ko",
-                label="DEM steady chute (chain)")
+        dem = an.plot_dem_layers(ax, rows, states, a)
         for u, F, style in zip(C[a], M["fits"], ("m-", "c--")):
             ax.plot(heights, [v if math.isfinite(v) else np.nan for v in u], style,
                     label=f"{name(F)}: A = {F['A']:.2f}, A_rest = {F['resting']:.2f}, I_A = {F['IA']:.1e}, "
                           f"mu_s = {F['muS']:.4f}")
-        dem = [float(r["surface_velocity"]) for r in fl if r["verdict"] == "flows"] + [
-            c["summary"]["results"]["surface_velocity"] for c in st]
         ax.set_ylim(-0.1, 1.6 * max(dem))
-        ax.set_xscale("log")
-        ax.set_xlabel("h [d] (mass height)")
-        ax.set_ylabel("u_s [sqrt(g d)]")
-        ax.set_title(f"theta = {a:g}°")
     axes[0].legend(fontsize=6)
     fig.tight_layout()
     fig.savefig(os.path.join(here, "amplitude.png"), dpi=100)

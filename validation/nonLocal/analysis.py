@@ -365,6 +365,25 @@ def near_threshold(rows, b, ratio):
     return out
 
 
+def plot_dem_layers(ax, rows, states, angle):
+    """One angle's DEM against h: the trials (flows, stops) and the chain's steady chutes; axes and title.
+    Returns the DEM's surface velocities drawn (for the caller's y range)."""
+    fl = [r for r in rows if float(r["angle"]) == angle]
+    ax.plot([float(r["mass_height"]) for r in fl if r["verdict"] == "flows"],
+            [float(r["surface_velocity"]) for r in fl if r["verdict"] == "flows"], "g^", label="DEM trial: flows")
+    ax.plot([float(r["mass_height"]) for r in fl if r["verdict"] == "stops"],
+            [0.0 for r in fl if r["verdict"] == "stops"], "rv", label="DEM trial: stops")
+    st = [c for c in states if c["angle"] == angle]
+    ax.plot([c["height"] for c in st], [c["summary"]["results"]["surface_velocity"] for c in st], "ko",
+            label="DEM steady chute (chain)")
+    ax.set_xscale("log")
+    ax.set_xlabel("h [d] (mass height)")
+    ax.set_ylabel("u_s [sqrt(g d)]")
+    ax.set_title(f"theta = {angle:g}°")
+    return [float(r["surface_velocity"]) for r in fl if r["verdict"] == "flows"] + [
+        c["summary"]["results"]["surface_velocity"] for c in st]
+
+
 def pct(x):
     return f"{100 * x:+.1f} %"
 

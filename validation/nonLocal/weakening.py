@@ -345,27 +345,14 @@ def plot(W, rows, states, here, F0):
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, len(W["angles"]), figsize=(5 * len(W["angles"]), 4.5))
     for ax, a in zip(axes, W["angles"]):
-        fl = [r for r in rows if float(r["angle"]) == a]
-        ax.plot([float(r["mass_height"]) for r in fl if r["verdict"] == "flows"],
-                [float(r["surface_velocity"]) for r in fl if r["verdict"] == "flows"], "g^", label="DEM trial: flows")
-        ax.plot([float(r["mass_height"]) for r in fl if r["verdict"] == "stops"],
-                [0.0 for r in fl if r["verdict"] == "stops"], "rv", label="DEM trial: stops")
-        st = [c for c in states if c["angle"] == a]
-        ax.plot([c["height"] for c in st], [c["summary"]["results"]["surface_velocity"] for c in st], "ko",
-                label="DEM steady chute (chain)")
+        dem = an.plot_dem_layers(ax, rows, states, a)
         C = W["curves"][a]
         ax.plot(W["heights"], C["old"], "b-", label=f"g = 0 base, A = {F0['A']:.2f} (h_stop fit)")
         for u, F, style, name in zip(C["new"], (W["joint"], W["brackets"], W["atVelocityA"]), ("m-", "c--", "y:"),
                                      ("joint", "brackets", "A of the velocities")):
             ax.plot(W["heights"], u, style, label=f"weakened: A = {F['A']:.2f}, Delta = {F['excess']:.3f}, "
                                                   f"I_w = {F['Iw']:.2g} ({name})")
-        dem = [float(r["surface_velocity"]) for r in fl if r["verdict"] == "flows"] + [
-            c["summary"]["results"]["surface_velocity"] for c in st]
         ax.set_ylim(-0.1, 1.6 * max(dem))
-        ax.set_xscale("log")
-        ax.set_xlabel("h [d] (mass height)")
-        ax.set_ylabel("u_s [sqrt(g d)]")
-        ax.set_title(f"theta = {a:g}°")
     axes[0].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(here, "weakening.png"), dpi=100)
