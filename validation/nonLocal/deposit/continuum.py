@@ -87,7 +87,9 @@ def main():
     parser.add_argument("--block-length", type=float, default=40.0, help="in d")
     parser.add_argument("--phi", type=float, required=True, help="the DEM block's bulk solid fraction")
     parser.add_argument("--ratio", type=float, default=1.051, help="normal-stress ratio r (the chain's mean)")
-    parser.add_argument("--end-time", type=float, default=6.0, help="[s]")
+    parser.add_argument("--end-time", type=float, default=6.0,
+                        help="[s]; a mass still moving then (not at an end wall) goes on by as much again")
+    parser.add_argument("--max-time", type=float, default=18.0, help="[s]: the latest it goes on to")
     parser.add_argument("--dx", type=float, default=1.0, help="cell size in d")
     parser.add_argument("--material-fraction", type=float, default=0.0,
                         help="the nonLocal option's materialFraction (0: its default)")
@@ -117,10 +119,18 @@ def main():
                   f"(started {time.strftime('%H:%M')}; ~{100 * end_time / args.dx ** 3:.0f} s CPU; log {case}/log.interFoam)",
                   flush=True)
             before = children_cpu()
-            subprocess.run(["nice", "-n", "10", "./Allrun", "--no-plot"], cwd=case, env=env,
-                           stdout=open(os.path.join(case, "log.Allrun"), "w"), stderr=subprocess.STDOUT)
+            while True:
+                subprocess.run(["nice", "-n", "10", "./Allrun", "--no-plot"], cwd=case, env=env,
+                               stdout=open(os.path.join(case, "log.Allrun"), "w"), stderr=subprocess.STDOUT)
+                deposit = json.load(open(os.path.join(case, "deposit.json")))
+                if deposit["u_max"] < 1e-3 or deposit.get("at_wall") or end_time + args.end_time > args.max_time + 1e-9:
+                    break
+                # still moving: on from the last write (startFrom latestTime) by another --end-time
+                end_time += args.end_time
+                print(f"    still moving at {deposit['time']:g} s (max |U| {deposit['u_max']:.2e} m/s): on to "
+                      f"{end_time:g} s", flush=True)
+                set_entries(os.path.join(case, "system", "controlDict"), {"endTime": f"{end_time:g}"})
             cpu = children_cpu() - before
-            deposit = json.load(open(os.path.join(case, "deposit.json")))
             deposit.update(cpu_s=cpu, amplitude=amplitude, angle=args.angle, dx=args.dx,
                            resting_amplitude=model[1] if model else 0.0, amplitude_inertial_number=model[2] if model else 1.0,
                            material_fraction=args.material_fraction if amplitude is not None else None,
