@@ -41,7 +41,8 @@ static RateWeakening validatedWeakening(double excess, double inertialNumber)
 }
 
 // The flow-dependent amplitude of --resting-amplitude and --amplitude-inertial-number, checked likewise.
-static FlowDependentAmplitude validatedDependence(double resting, double inertialNumber, const NonLocalConstants& nonLocal)
+static FlowDependentAmplitude validatedDependence(double resting, double inertialNumber,
+                                                  const NonLocalConstants& nonLocal)
 {
     const FlowDependentAmplitude dependence{resting, inertialNumber};
     try

@@ -95,7 +95,8 @@ void validate(const FlowDependentAmplitude& dependence, const NonLocalConstants&
     if (dependence.restingAmplitude == 0.0) return;
     requireInRange("restingAmplitude", dependence.restingAmplitude, nonLocal.amplitude, 10.0);
     if (!(dependence.inertialNumber > 0.0 && dependence.inertialNumber <= 1.0))
-        throw InvalidParameter("amplitudeInertialNumber", dependence.inertialNumber, "(0, 1] with restingAmplitude > 0");
+        throw InvalidParameter("amplitudeInertialNumber", dependence.inertialNumber,
+                               "(0, 1] with restingAmplitude > 0");
 }
 
 double restingAmplitude(const NonLocalConstants& nonLocal, const FlowDependentAmplitude& dependence)
@@ -121,7 +122,8 @@ FluidityDiffusion fluidityDiffusion(double fluidity, double stressRatio, double 
     // exp(-x). I_g from inertialNumber itself (0 at g = 0, inf where p_mean / rho_s underflows): no inf * 0.
     const double g = std::max(fluidity, 0.0);
     const double k = inertialNumber(stressRatio, pMean, material) / dependence.inertialNumber;
-    const double term = excess * std::exp(-inertialNumber(stressRatio * g, pMean, material) / dependence.inertialNumber);
+    const double x = inertialNumber(stressRatio * g, pMean, material) / dependence.inertialNumber;
+    const double term = excess * std::exp(-x);
     // Where k is infinite, D drops from A_rest^2 d^2 at g = 0 to A^2 d^2 at any g > 0: no finite slope, 0 given.
     return {flowing + term, term > 0.0 && std::isfinite(k) ? -k * term : 0.0};
 }

@@ -27,7 +27,8 @@ struct Layer
     std::vector<double> sourcePressure;
     double mu, dz;             // mu = r tan(theta)
     int first;                 // first unknown node: 1 with g = 0 at the base, 0 otherwise
-    double baseSink;           // node 0's extra diagonal weight (times its face's coefficient): 2 dz / l_b (robin), else 0
+    double baseSink;           // node 0's extra diagonal weight (times its face's coefficient): 2 dz / l_b
+                               // (robin), else 0
 };
 
 void validate(const NonLocalChute& chute, int points)
@@ -233,8 +234,8 @@ NonLocalProfile nonLocalChute(const NonLocalChute& chute, int points, const Mate
                               const ModelConstants& constants, const WellPosedForm* wellPosed)
 {
     if (!chuteIsBistable(chute)) return solveSteady(chute, points, material, constants, wellPosed, 1e12);
-    // A bistable (rate-weakening, or flow-dependent amplitude) layer: Newton may end on an unstable state or wander where the flowing
-    // branch has just vanished; then follow the pseudo-time dynamics with a bounded step.
+    // A bistable layer (rate weakening, or flow-dependent amplitude): Newton may end on an unstable state or
+    // wander where the flowing branch has just vanished; then follow the pseudo-time dynamics with a bounded step.
     NonLocalProfile out;
     out.stable = false;
     try
