@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace granular
 {
@@ -92,11 +93,15 @@ double restingYieldRatio(const ModelConstants& constants, const RateWeakening& w
 void validate(const FlowDependentAmplitude& dependence, const NonLocalConstants& nonLocal)
 {
     validate(nonLocal);
-    if (dependence.restingAmplitude == 0.0) return;
-    requireInRange("restingAmplitude", dependence.restingAmplitude, nonLocal.amplitude, 10.0);
+    requireInRange("restingAmplitude", dependence.restingAmplitude, 0.0, 10.0);
     if (!(dependence.inertialNumber > 0.0 && dependence.inertialNumber <= 1.0))
-        throw InvalidParameter("amplitudeInertialNumber", dependence.inertialNumber,
-                               "(0, 1] with restingAmplitude > 0");
+        throw InvalidParameter("amplitudeInertialNumber", dependence.inertialNumber, "(0, 1]");
+    if (dependence.restingAmplitude > 0.0 && dependence.restingAmplitude < nonLocal.amplitude)
+    {
+        std::ostringstream range;
+        range << "[" << nonLocal.amplitude << ", 10] (at least the amplitude A; 0: off)";
+        throw InvalidParameter("restingAmplitude", dependence.restingAmplitude, range.str());
+    }
 }
 
 double restingAmplitude(const NonLocalConstants& nonLocal, const FlowDependentAmplitude& dependence)

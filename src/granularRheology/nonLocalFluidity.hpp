@@ -125,10 +125,10 @@ double restingYieldRatio(const ModelConstants& constants, const RateWeakening& w
 struct FlowDependentAmplitude
 {
     double restingAmplitude;  // A_rest in [A, 10]; 0: off (D = A^2 d^2)
-    double inertialNumber;    // I_A in (0, 1] (any value when off)
+    double inertialNumber;    // I_A in (0, 1]
 };
-// Throws InvalidParameter("restingAmplitude", ...) (0 or [A, 10]) or
-// ("amplitudeInertialNumber", ...).
+// Throws InvalidParameter("restingAmplitude", ...) outside [0, 10] or in
+// (0, A), or ("amplitudeInertialNumber", ...) outside (0, 1], on or off.
 void validate(const FlowDependentAmplitude& dependence, const NonLocalConstants& nonLocal);
 // A_rest where the dependence is on, else A.
 double restingAmplitude(const NonLocalConstants& nonLocal, const FlowDependentAmplitude& dependence);

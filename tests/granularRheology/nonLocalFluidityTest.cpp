@@ -690,6 +690,8 @@ TEST(NonLocalFluidity, FlowDependentAmplitudeByHand)
     expectInvalid([&] { validate(FlowDependentAmplitude{11.0, 1e-3}, a); }, "restingAmplitude");
     expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 0.0}, a); }, "amplitudeInertialNumber");
     expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 1.5}, a); }, "amplitudeInertialNumber");
+    expectInvalid([&] { validate(FlowDependentAmplitude{0.0, 0.0}, a); }, "amplitudeInertialNumber");  // off too
+    expectInvalid([&] { validate(FlowDependentAmplitude{-1.0, 1e-3}, a); }, "restingAmplitude");
     expectInvalid([&] { fluidityDiffusion(std::nan(""), 0.45, 500.0, a, on, glass); }, "fluidity");
     // FOAM_SIGFPE: no invalid operation or overflow where p_mean / rho_s underflows (I_g infinite for any g > 0;
     // an interFoam case's air held such pressures), down to the smallest denormal pressure, for stress ratios

@@ -271,6 +271,18 @@ else:
         if not m or not abs(float(m.group(1)) - want) <= 1e-12:
             failures.append(f"nonLocal: default of materialFraction: the table says {want:g}, the report "
                             f"{m.group(1) if m else 'does not say'}")
+        # restingAmplitude 0 (off): the report names no A_rest; alone, on, it prints the default I_A.
+        want = float(nonLocalDefaults.get("restingAmplitude", "nan"))
+        if want != 0 or "A_rest" in report:
+            failures.append(f"nonLocal: default of restingAmplitude: the table says {want:g}, the report "
+                            f"{'names an A_rest' if 'A_rest' in report else 'none'}")
+        with_sub_entry("restingAmplitude", 2)
+        code, dependent = run("simpleFoam", case, "log.nonLocalDefaultsResting")
+        m = re.search(r"A_rest 2 at rest \(I_A (\S+)\)", dependent)
+        want = float(nonLocalDefaults.get("amplitudeInertialNumber", "nan"))
+        if code != 0 or not m or not abs(float(m.group(1)) - want) <= 1e-12:
+            failures.append(f"nonLocal: default of amplitudeInertialNumber: the table says {want:g}, the report "
+                            f"{m.group(1) if m else 'does not say: ' + dependent[-300:]}")
         want = nonLocalDefaults.get("initialFluidity", "")
         if want != "read if the file exists, else local":
             failures.append(f"nonLocal: default of initialFluidity: the table says '{want}', the test knows "
@@ -290,8 +302,8 @@ else:
                 failures.append("nonLocal: default of initialFluidity with a fluidity file: not read: "
                                 + withFile[-400:])
             else:
-                print("ok: nonLocal defaults of the table in the start-up report (baseLength, materialFraction; initialFluidity "
-                      "without and with a fluidity file)")
+                print("ok: nonLocal defaults of the table in the start-up report (baseLength, materialFraction, "
+                      "restingAmplitude, amplitudeInertialNumber; initialFluidity without and with a fluidity file)")
 
     def without_sub_entry(name):
         with_sub_entry(None, None)

@@ -157,8 +157,8 @@ Usage
         amplitude      | non-local amplitude A (0: the local law's steady states) | yes | | [0, 10]
         timeScale      | t0 of the fluidity equation [s]          | yes      |               | (0, inf)
         baseLength     | l_b/d: g = l_b dg/dn on the fluidity's mixed patches | no | 0 | [0, inf)
-        restingAmplitude | A_rest: D = d^2 (A^2 + (A_rest^2 - A^2) exp(-I_g/I_A)), I_g = mu g d sqrt(rhoS/p) (0: off) | no | 0 | 0 or [amplitude, 10]
-        amplitudeInertialNumber | I_A of restingAmplitude | with restingAmplitude > 0 | 1 | (0, 1]
+        restingAmplitude | A_rest, 0 (off) or at least amplitude: D = d^2 (A^2 + (A_rest^2 - A^2) exp(-I_g/I_A)), I_g = mu g d sqrt(rhoS/p) | no | 0 | [0, 10]
+        amplitudeInertialNumber | I_A of restingAmplitude | no | 1 | (0, 1]
         initialFluidity | local: g = p/(rho nu_local) at the start (a written, non-uniform field is read: a restart); read: the file's field | no | read if the file exists, else local | local, read
         materialFraction | phase fraction (interFoam) below which a cell takes the local model's nu, not the fluidity's (0: none) | no | 0 | [0, 1]
     \endtable
