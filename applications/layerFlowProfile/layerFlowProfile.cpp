@@ -16,27 +16,40 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <iostream>
 #include <limits>
 #include <map>
+#include <string>
+#include <utility>
 #include <vector>
 
 using namespace granular;
 
-// The rate weakening of --weakening and --weakening-inertial-number, checked:
-// a bad value is named by its option.
-static RateWeakening validatedWeakening(double excess, double inertialNumber)
+// Runs check(); an InvalidParameter it throws is named by its command-line
+// option (names: the core's entry name -> the option), so that a bad value is
+// named as the user typed it.
+template <class Check>
+static void namedByOption(Check check, std::initializer_list<std::pair<std::string, std::string>> names)
 {
-    const RateWeakening weakening{excess, inertialNumber};
     try
     {
-        validate(weakening);
+        check();
     }
     catch (const InvalidParameter& e)
     {
-        throw InvalidParameter(e.name() == "weakening" ? "--weakening" : "--weakening-inertial-number", e.value(),
-                               e.allowedRange());
+        for (const auto& n : names)
+            if (e.name() == n.first) throw InvalidParameter(n.second, e.value(), e.allowedRange());
+        throw;
     }
+}
+
+// The rate weakening of --weakening and --weakening-inertial-number, checked.
+static RateWeakening validatedWeakening(double excess, double inertialNumber)
+{
+    const RateWeakening weakening{excess, inertialNumber};
+    namedByOption([&] { validate(weakening); },
+                  {{"weakening", "--weakening"}, {"weakeningInertialNumber", "--weakening-inertial-number"}});
     return weakening;
 }
 
@@ -45,17 +58,9 @@ static FlowDependentAmplitude validatedDependence(double resting, double inertia
                                                   const NonLocalConstants& nonLocal)
 {
     const FlowDependentAmplitude dependence{resting, inertialNumber};
-    try
-    {
-        validate(dependence, nonLocal);
-    }
-    catch (const InvalidParameter& e)
-    {
-        const std::string name = e.name() == "restingAmplitude"        ? "--resting-amplitude"
-                                 : e.name() == "amplitudeInertialNumber" ? "--amplitude-inertial-number"
-                                                                         : "--amplitude";
-        throw InvalidParameter(name, e.value(), e.allowedRange());
-    }
+    namedByOption([&] { validate(dependence, nonLocal); },
+                  {{"restingAmplitude", "--resting-amplitude"},
+                   {"amplitudeInertialNumber", "--amplitude-inertial-number"}, {"amplitude", "--amplitude"}});
     return dependence;
 }
 

@@ -116,11 +116,9 @@ FluidityDiffusion fluidityDiffusion(double fluidity, double stressRatio, double 
 {
     requireFluidityInput(fluidity, stressRatio);
     validate(dependence, nonLocal);
-    const double d2 = material.diameter * material.diameter;
-    const double flowing = nonLocal.amplitude * nonLocal.amplitude * d2;
+    const double flowing = fluidityDiffusivity(nonLocal, material);
     if (dependence.restingAmplitude == 0.0) return {flowing, 0.0};
-    const double excess = (dependence.restingAmplitude * dependence.restingAmplitude
-                           - nonLocal.amplitude * nonLocal.amplitude) * d2;
+    const double excess = fluidityDiffusivity({dependence.restingAmplitude}, material) - flowing;
     const double pMean = lawPressure(pressure, continuumPressure);
     if (!(pMean > 0.0)) return {flowing, 0.0};  // I_g = inf for any g > 0; the g -> 0 limit taken after p -> 0
     // x = I_g / I_A = k g, k = mu d sqrt(rho_s / p_mean) / I_A: D = flowing + excess exp(-x), D' = -k excess

@@ -577,7 +577,7 @@ Foam::viscosityModels::ChialvoSunSundaresan::fluidityDiffusion
     {
         return granular::fluidityDiffusion
         (
-            max(fluidity, 0.0), stressRatio,
+            fluidity, stressRatio,
             max(pressure, regularisation_.pressureMin), nonLocalConstants_,
             amplitudeDependence_, material_, continuumPressure_
         ).value;
