@@ -33,16 +33,7 @@ def options(A, resting, IA):
 
 def stopping(consts, A, resting, IA, ratio, angles, points=FIT_POINTS, tolerance=1e-3, rho=1450.0):
     """h_stop (saddle-node) and h_start [d] at the angles."""
-    command = [os.path.join(an.BIN, "layerFlowProfile"), "--d", D, "--rhoS", chain.RHO_S, "--k", chain.K_SI,
-               "--mu", chain.MU, "--set", ",".join(f"{k},{v:.10g}" for k, v in consts.items()),
-               "--normal-stress-ratio", ratio, "--points", points, "--rho", rho, "stopping",
-               *options(A, resting, IA), "--angle", ",".join(f"{a:.10g}" for a in angles),
-               "--search-lower", SEARCH[0], "--search-upper", SEARCH[1], "--search-tolerance", tolerance]
-    out = subprocess.run([str(c) for c in command], check=True, capture_output=True, text=True).stdout
-    lines = [l for l in out.splitlines() if not l.startswith("#")]
-    i = lines.index("theta,hStop,hStart")
-    rows = [l.split(",") for l in lines[i + 1:lines.index("height,thetaStop")]]
-    return [float(r[1]) / D for r in rows], [float(r[2]) / D for r in rows]
+    return an.saddle_node_stopping(consts, ratio, angles, options(A, resting, IA), points, tolerance, rho, SEARCH)
 
 
 def surface(consts, rho, ratio, height, angle, A, resting, IA, points=FIT_POINTS):

@@ -365,6 +365,22 @@ def near_threshold(rows, b, ratio):
     return out
 
 
+def saddle_node_stopping(consts, ratio, angles, model, points, tolerance, rho, search):
+    """h_stop (the saddle-node of the flowing branch) and h_start [d] at the angles, from layerFlowProfile
+    stopping with a bistable model's options (model: --amplitude ... and --weakening or --resting-amplitude
+    ...; search: the (lowest, highest) h_stop searched [d])."""
+    command = [os.path.join(BIN, "layerFlowProfile"), "--d", D, "--rhoS", chain.RHO_S, "--k", chain.K_SI,
+               "--mu", chain.MU, "--set", ",".join(f"{k},{v:.10g}" for k, v in consts.items()),
+               "--normal-stress-ratio", ratio, "--points", points, "--rho", rho, "stopping", *model,
+               "--angle", ",".join(f"{a:.10g}" for a in angles), "--search-lower", search[0],
+               "--search-upper", search[1], "--search-tolerance", tolerance]
+    out = subprocess.run([str(c) for c in command], check=True, capture_output=True, text=True).stdout
+    lines = [l for l in out.splitlines() if not l.startswith("#")]
+    i = lines.index("theta,hStop,hStart")
+    rows = [l.split(",") for l in lines[i + 1:lines.index("height,thetaStop")]]
+    return [float(r[1]) / D for r in rows], [float(r[2]) / D for r in rows]
+
+
 def plot_dem_layers(ax, rows, states, angle):
     """One angle's DEM against h: the trials (flows, stops) and the chain's steady chutes; axes and title.
     Returns the DEM's surface velocities drawn (for the caller's y range)."""
