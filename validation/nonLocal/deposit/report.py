@@ -4,6 +4,7 @@ OpenFOAM cases' summary.json (continuum.py); called by ./run."""
 
 import argparse
 import csv
+import functools
 import glob
 import json
 import os
@@ -21,6 +22,7 @@ COEFFS = os.path.join(root, "validation", "demToContinuum", "chute", "fit", "gra
 BRACKETS = os.path.join(root, "validation", "nonLocal", "dem", "hstop.csv")
 
 
+@functools.lru_cache(maxsize=None)  # the table and the plot ask for the same ones (a bisection each)
 def model_hstop(angle, amplitude, ratio, resting=0.0, IA=1.0):
     """The model's h_stop through layerFlowProfile stopping (g = 0 base), in d: the core's closed form, or with
     the flow-dependent amplitude (resting > 0) the saddle-node of the 1-D layer's flowing branch."""
