@@ -18,6 +18,16 @@ fail()
     exit 1
 }
 
+# setEntries <dictionary file> "entry value"...: foamDictionary -set of each
+setEntries()
+{
+    local file=$1 entry
+    shift
+    for entry in "$@"; do
+        foamDictionary -entry "${entry% *}" -set "${entry#* }" "$file" > /dev/null
+    done
+}
+
 # The silo tutorial without its fall region (no baffles: quicker), for the
 # function-object tests: siloWithoutFallRegion <work> copies it there and
 # enters it; after the test's own settings, meshSilo meshes and fills it and

@@ -11,9 +11,7 @@ siloWithoutFallRegion "$1"
 foamDictionary -entry grains -set '{ transportModel Newtonian; nu 10; rho 1500; }' \
     constant/transportProperties > /dev/null
 foamDictionary -entry PIMPLE/momentumPredictor -set yes system/fvSolution > /dev/null
-for entry in "adjustTimeStep no" "deltaT 2e-4" "endTime 0.001" "writeControl timeStep" "writeInterval 5"; do
-    foamDictionary -entry ${entry% *} -set ${entry#* } system/controlDict > /dev/null
-done
+setEntries system/controlDict "adjustTimeStep no" "deltaT 2e-4" "endTime 0.001" "writeControl timeStep" "writeInterval 5"
 meshSilo
 
 # addCorrectors <entries>

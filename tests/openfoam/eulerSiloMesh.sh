@@ -22,10 +22,8 @@ small()  # small <folder> <dx> [parallel|refined]
      params=constant/caseParameters
      # the start at the discharge's step: a comparison of meshes at one protocol (the
      # tutorial's smaller start step would double the fine run's cost)
-     for entry in "orifice 0.008" "width 0.02" "fill 0.04" "height 0.045" "fallHeight 0.01" "dx $2" \
-                  "startUpMaxCo 0.2"; do
-         foamDictionary -entry ${entry% *} -set ${entry#* } $params > /dev/null
-     done
+     setEntries $params "orifice 0.008" "width 0.02" "fill 0.04" "height 0.045" "fallHeight 0.01" "dx $2" \
+         "startUpMaxCo 0.2"
      foamDictionary -entry endTime -set 0.27 system/controlDict > /dev/null
      [ "${3:-}" = refined ] && foamDictionary -entry orificeRefinement -set 1 $params > /dev/null
      if [ "${3:-}" = parallel ]; then

@@ -163,9 +163,7 @@ chuteFromRest|chuteFromRestStopping)
     expect=flowing
     if [ $name = chuteFromRestStopping ]; then
         expect=stopped
-        for entry in "height 0.004" "airHeight 0.001" "nCells 16" "nAirCells 4"; do
-            foamDictionary -entry ${entry% *} -set ${entry#* } constant/caseParameters > /dev/null
-        done
+        setEntries constant/caseParameters "height 0.004" "airHeight 0.001" "nCells 16" "nAirCells 4"
     fi
     ./Allrun.pre > log.Allrun.pre 2>&1 || { cat log.Allrun.pre; fail "Allrun.pre"; }
     cp 0.orig/U 0/U  # from rest, not from initialProfile's local steady profile

@@ -73,9 +73,7 @@ robin)
     ;;
 dependent)
     copyCase "$GRANULAR_PROJECT_DIR/tests/openfoam/cases/nonLocalChute" "$work"
-    for entry in "amplitude 0.3" "restingAmplitude 2.5" "amplitudeInertialNumber 3e-3"; do
-        foamDictionary -entry ${entry% *} -set ${entry#* } "$work/constant/caseParameters" > /dev/null
-    done
+    setEntries "$work/constant/caseParameters" "amplitude 0.3" "restingAmplitude 2.5" "amplitudeInertialNumber 3e-3"
     # the branch relaxes more slowly than the constant-A layer: run to 5 s
     foamDictionary -entry endTime -set 5 "$work/system/controlDict" > /dev/null
     runCase "$work" --expect flowing --tolerance 0.03
@@ -83,9 +81,7 @@ dependent)
     ;;
 stopping)
     copyCase "$GRANULAR_PROJECT_DIR/tests/openfoam/cases/nonLocalChute" "$work"
-    for entry in "height 0.004" "airHeight 0.001" "nCells 16" "nAirCells 4"; do
-        foamDictionary -entry ${entry% *} -set ${entry#* } "$work/constant/caseParameters" > /dev/null
-    done
+    setEntries "$work/constant/caseParameters" "height 0.004" "airHeight 0.001" "nCells 16" "nAirCells 4"
     foamDictionary -entry writeInterval -set 0.05 "$work/system/controlDict" > /dev/null
     runCase "$work" --expect stopped
     # It stops by the fluidity's decay, not because g started at 0 (then nu =
@@ -145,9 +141,8 @@ restart)
         foamDictionary -entry endTime -set 0.5 system/controlDict > /dev/null
         ./Allrun.pre > log.Allrun.pre 2>&1 || { cat log.Allrun.pre; fail "Allrun.pre"; }
         interFoam > log.interFoam.1 2>&1 || { tail -30 log.interFoam.1; fail "interFoam stopped"; }
-        for entry in "startFrom latestTime" "endTime 0.5001" "writeInterval 1e-4" "adjustTimeStep no" "deltaT 1e-4"; do
-            foamDictionary -entry ${entry% *} -set ${entry#* } system/controlDict > /dev/null
-        done
+        setEntries system/controlDict "startFrom latestTime" "endTime 0.5001" "writeInterval 1e-4" "adjustTimeStep no" \
+            "deltaT 1e-4"
         interFoam > log.interFoam.2 2>&1 || { tail -30 log.interFoam.2; fail "interFoam stopped on restart"; }
         grep -q "is a written state (non-uniform): continued from it" log.interFoam.2 \
             || fail "the restart did not report continuing from the written fluidity"

@@ -20,9 +20,7 @@ for mode in serial parallel; do
         . "$WM_PROJECT_DIR/bin/tools/RunFunctions"
         foamDictionary -entry endTime -set "$endTime" system/controlDict > /dev/null
         IFS=, read -r -a entries <<< "${CASE_PARAMETERS:-}"
-        for entry in "${entries[@]}"; do
-            foamDictionary -entry "${entry% *}" -set "${entry#* }" constant/caseParameters > /dev/null
-        done
+        setEntries constant/caseParameters "${entries[@]}"
         foamDictionary -entry writeInterval -set "$endTime" system/controlDict > /dev/null
         # Tight tolerances: the ranks' preconditioners differ from the serial
         # one, so loose tolerances alone would separate the runs.
