@@ -16,7 +16,8 @@
 #   nonLocalChute.sh <work> dependent as flowing with the flow-dependent amplitude
 #       (A = 0.3 in flow, restingAmplitude 2.5, I_A = 3e-3: h_stop = 7.4 d,
 #       h_start = 13.5 d; the 1-D reference flows at 0.101 m/s, 43 % below
-#       the constant A = 0.3's 0.178: a run that ignored the dependence fails)
+#       the constant A = 0.3's 0.178: a run that ignored the dependence fails);
+#       the start-up report's h_start is the closed form at A_rest
 #   nonLocalChute.sh <work> stopping  h = 4 d < h_stop: the layer stops,
 #       max |U| over the grains < 1e-3 m/s at t = 2 s (from the local law's
 #       0.055 m/s), and still flows at t = 0.05 s (it stops by the
@@ -78,6 +79,24 @@ dependent)
     foamDictionary -entry endTime -set 5 "$work/system/controlDict" > /dev/null
     runCase "$work" --expect flowing --tolerance 0.03
     grep -q "A_rest 2.5 at rest (I_A 0.003)" "$work/log.interFoam" || fail "the flow-dependent amplitude not reported"
+    # The start-up report's rest state: h_start is the closed form at A_rest
+    # (layerFlowProfile stopping --amplitude 2.5) at the report's stress ratio.
+    report=$(grep -A1 "non-local at t = 5:" "$work/log.interFoam" | tail -2 | tr '\n' ' ')
+    echo "$report"
+    mu=$(echo "$report" | sed -n 's/.*mean stress ratio \([-0-9.e+]*\) in fast flow.*/\1/p')
+    hStart=$(echo "$report" | sed -n 's/.*h_start = \([-0-9.e+]*\) m.*/\1/p')
+    [ -n "$mu" ] && [ -n "$hStart" ] || fail "no rest state (h_start) in the start-up report at t = 5"
+    param() { foamDictionary -entry "$1" -value "$work/constant/caseParameters"; }
+    ratio=$(/usr/bin/python3 -c "import math; print(repr($mu / math.tan(math.radians($(param angle)))))")
+    expected=$(layerFlowProfile --d "$(param d)" --rhoS "$(param rhoS)" --k "$(param k)" --mu "$(param mu)" \
+                   --normal-stress-ratio "$ratio" stopping --amplitude "$(param restingAmplitude)" --angle "$(param angle)" \
+               | awk -F, '$1 ~ /^[0-9]/ && NF == 2 && !done { print $2; done = 1 }')
+    /usr/bin/python3 -c "
+import sys
+h, e = $hStart, $expected
+ok = abs(h / e - 1) < 1e-6
+print(f'report h_start {h:.6g} m against layerFlowProfile stopping at A_rest {e:.6g} m: {\"PASS\" if ok else \"FAIL\"}')
+sys.exit(0 if ok else 1)" || fail "h_start of the report"
     ;;
 stopping)
     copyCase "$GRANULAR_PROJECT_DIR/tests/openfoam/cases/nonLocalChute" "$work"

@@ -994,6 +994,8 @@ Foam::viscosityModels::ChialvoSunSundaresan::setUpLaw() const
         [this](const scalar p){ return capInertialNumber(p); },
         nullptr,
         nullptr,
+        nullptr,
+        nullptr,
         nullptr
     };
     if (nonLocal_)
@@ -1013,6 +1015,30 @@ Foam::viscosityModels::ChialvoSunSundaresan::setUpLaw() const
             );
         };
         model.meanStressRatio = [this](){ return meanStressRatio_; };
+        if (amplitudeDependence_.restingAmplitude > 0)
+        {
+            // The rest state is the constant-amplitude law at A_rest
+            granular::NonLocalConstants atRest = nonLocalConstants_;
+            atRest.amplitude =
+                granular::restingAmplitude
+                (
+                    nonLocalConstants_, amplitudeDependence_
+                );
+            model.restingCooperativityLength = [this, atRest](const scalar mu)
+            {
+                return granular::cooperativityLength
+                (
+                    mu, atRest, material_, constants_
+                );
+            };
+            model.startingHeight = [this, atRest](const scalar mu)
+            {
+                return granular::stoppingHeight
+                (
+                    mu, atRest, material_, constants_, baseLength_
+                );
+            };
+        }
     }
     return model;
 }

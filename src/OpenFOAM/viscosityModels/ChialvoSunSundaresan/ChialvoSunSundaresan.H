@@ -259,7 +259,8 @@ Usage
     time the model prints the loaded region's extent L along g (else its
     largest extent) over xi at the mean stress ratio, and whether the
     non-local term matters there (L/xi < 40: a layer's surface velocity
-    changes by ~1.8 xi/L > 5 %).
+    changes by ~1.8 xi/L > 5 %); with restingAmplitude also the rest
+    state's xi and L/xi at A_rest and h_start (its closed form).
     Tested (tests/openfoam/nonLocalChute.sh, interFoam, h = 10 d at 25
     degrees, A = 1): u_s within 1.1 % of the 1-D reference on 32 cells
     (0.5 % on 64), with a Robin base as well, and with restingAmplitude 2.5

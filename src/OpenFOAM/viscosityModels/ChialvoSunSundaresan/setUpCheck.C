@@ -234,11 +234,15 @@ void Foam::viscosityModels::setUpCheck::reportNonLocal
         return;
     }
     const scalar hStop = model.stoppingHeight(mu);
+    // With restingAmplitude the closed form at A is not the flowing
+    // branch's end (a saddle-node between it and h_start): say so.
+    const bool dependent = bool(model.restingCooperativityLength);
     Info<< "ChialvoSunSundaresan: non-local at t = " << U_.time().timeName()
         << ": the scene's length L = " << L
         << " m (" << along.c_str() << " of the loaded cells) is L/xi = "
         << L/xi << " cooperativity lengths (xi = " << xi
-        << " m at the mean stress ratio " << mu << "; h_stop "
+        << " m at the mean stress ratio " << mu
+        << (dependent ? " in fast flow; h_stop at A alone " : "; h_stop ")
         << hStop << " m): "
         << (
                L/xi < mattersBelow
@@ -248,6 +252,15 @@ void Foam::viscosityModels::setUpCheck::reportNonLocal
                " surface velocity by ~1.8 xi/L < 5 %); the local law may do"
            )
         << endl;
+    if (dependent)
+    {
+        const scalar xiRest = model.restingCooperativityLength(mu);
+        Info<< "    at rest (restingAmplitude): xi = " << xiRest
+            << " m, L/xi = " << L/xiRest << "; a layer at rest starts above"
+            << " h_start = " << model.startingHeight(mu) << " m, a flowing"
+            << " one stops between the two heights (the saddle-node of"
+            << " layerFlowProfile stopping --resting-amplitude)" << endl;
+    }
 }
 
 

@@ -79,10 +79,14 @@ public:
 
         //- The non-local option (empty functions when off): the
         //  cooperativity length [m] and the stopping height [m] at a stress
-        //  ratio, the mean stress ratio of the loaded cells
+        //  ratio, the mean stress ratio of the loaded cells; with
+        //  restingAmplitude also the rest state's (at A_rest: its length
+        //  and the height above which a layer at rest starts, h_start)
         std::function<scalar(scalar)> cooperativityLength;
         std::function<scalar(scalar)> stoppingHeight;
         std::function<scalar()> meanStressRatio;
+        std::function<scalar(scalar)> restingCooperativityLength;
+        std::function<scalar(scalar)> startingHeight;
     };
 
 
