@@ -174,14 +174,15 @@ def fit_amplitude(consts, ratio, closed):
                 err2=np.sqrt(np.diag(cov2)), chi2two=chi2two, dof2=len(closed) - 2)
 
 
-def layer(consts, ratio, height, angle, amplitude, points=4001, baseLength=0.0):
+def layer(consts, ratio, height, angle, amplitude, points=4001, baseLength=0.0, model=()):
     """The 1-D layer (layerFlowProfile non-local-chute; amplitude 0 = the local law): z [m], u [m/s];
-    baseLength > 0: the robin base g = l_b dg/dz, l_b = baseLength d."""
+    baseLength > 0: the robin base g = l_b dg/dz, l_b = baseLength d; model: more options of
+    non-local-chute (e.g. the flow-dependent amplitude's)."""
     rho = consts.pop("_rho")
     base = ["--base-fluidity", "robin", "--base-length", baseLength] if baseLength > 0 and amplitude > 0 else []
     rows, comments, cpu = chain.layer_flow(BIN, consts, "--rho", rho, "--gravity", G, "--height", height * D,
                                            "--points", points, "--normal-stress-ratio", ratio, "non-local-chute",
-                                           "--angle", angle, "--amplitude", amplitude, *base)
+                                           "--angle", angle, "--amplitude", amplitude, *base, *model)
     consts["_rho"] = rho
     z = [r["z"] for r in rows]
     u = [r["u"] for r in rows]
@@ -484,6 +485,20 @@ def main():
     # A flow-dependent amplitude (amplitude.py): joint fits, h_start, the abrupt stop, amplitude.png.
     import amplitude
     R["amplitude"] = amplitude.run(consts, rMean, closed, b, rows, inputs)
+    # The layer-at-rest protocols (hstop.py --from-rest, --raise): h_start brackets, one set per protocol
+    # (a protocol's tables may be split by angle: hraise-24.csv, ...).
+    starts = {}
+    for table in sorted(glob.glob(os.path.join(demDir, "hstart*.csv")) + glob.glob(os.path.join(demDir, "hraise*.csv"))):
+        stem = os.path.splitext(os.path.basename(table))[0]
+        p = json.load(open(os.path.join(demDir, f"protocol-{stem}.json")))
+        kind = f"from {p['from_rest']:g}°" if "from_rest" in p else f"raised by {p['raise_by']:g}°"
+        entry = starts.setdefault(kind, dict(rows=[], protocol=p))
+        entry["rows"] += list(csv.DictReader(open(table)))
+    if starts:
+        R["amplitude"].update(starts={k: dict(brackets=brackets(v["rows"]), protocol=v["protocol"])
+                                      for k, v in starts.items()}, lowered=b)
+
+    write_calibration(os.path.join(here, "calibration.json"), rMean, A, F["Avelocity"], P, R["amplitude"])
 
     p = json.load(open(os.path.join(demDir, "protocol.json")))
     protocol = dict(lowering=p["lowering"], prep=p["prep_time"], trial=p["trial_time"], rest=p["rest_energy"],
@@ -494,6 +509,17 @@ def main():
     weakening.plot(W, rows, states, here, F)
     amplitude.plot(R["amplitude"], rows, states, here, rMean)
     print(f"analysis: done in {time.time() - started:.0f} s; {here}/results.md", file=sys.stderr)
+
+
+def write_calibration(path, rMean, A, Avelocity, P, M):
+    """The fitted constants, for the studies that use them (thinLayers/, deposit/): atomic write."""
+    data = dict(normalStressRatio=rMean, amplitudeBrackets=A, amplitudeVelocities=Avelocity,
+                pouliquen=dict(A_P=P["x"][0], tanTheta1=P["x"][1], tanTheta2=P["x"][2]) if P else None,
+                flowDependent=[dict(amplitude=F["A"], restingAmplitude=F["resting"], amplitudeInertialNumber=F["IA"],
+                                    etaS=F["muS"], etaSFree=F["muSFree"]) for F in M["fits"]])
+    with open(path + ".tmp", "w") as f:
+        json.dump(data, f, indent=1)
+    os.replace(path + ".tmp", path)
 
 
 def machine():

@@ -60,11 +60,17 @@ POINTS = 4001        # nodes of the 1-D layers (as ../results.md's table)
 
 
 def amplitudes():
-    """A from the brackets and A from the velocities, as ../results.md (the calibration) gives them."""
-    text = open(os.path.join(nonLocalDir, "results.md")).read()
-    brackets = float(re.search(r"\*\*A = ([0-9.]+) ±", text).group(1))
-    velocities = float(re.search(r"alone would want \(.*?\): A = ([0-9.]+)", text).group(1))
-    return brackets, velocities
+    """A from the brackets, A from the velocities and the flow-dependent amplitude (A, A_rest, I_A) fitted with
+    mu_s = etaS, as the calibration wrote them (../calibration.json, validation/nonLocal/run --analysis)."""
+    path = os.path.join(nonLocalDir, "calibration.json")
+    if not os.path.exists(path):
+        raise SystemExit(f"openFoamChain: {path} is missing: run validation/nonLocal/run --analysis first")
+    c = json.load(open(path))
+    F = next(F for F in c["flowDependent"] if not F["etaSFree"])
+    # rounded as the calibration's report prints them (the runs use what a user would read there)
+    g3 = lambda x: float(f"{x:.3g}")  # noqa: E731
+    return (round(c["amplitudeBrackets"], 3), round(c["amplitudeVelocities"], 3),
+            (g3(F["amplitude"]), g3(F["restingAmplitude"]), g3(F["amplitudeInertialNumber"])))
 
 
 def states(only=None):
@@ -88,9 +94,14 @@ def states(only=None):
     return out
 
 
-def layer1d(consts, s, amplitude):
+def flow_options(flow):
+    """non-local-chute's options of the flow-dependent amplitude (A_rest, I_A); none for None."""
+    return () if flow is None else ("--resting-amplitude", flow[0], "--amplitude-inertial-number", flow[1])
+
+
+def layer1d(consts, s, amplitude, flow=None, points=POINTS):
     return analysis.layer(dict(consts, _rho=s["rho"]), s["ratio"], s["height"], s["angle"], amplitude,
-                          points=POINTS)
+                          points=points, model=flow_options(flow))
 
 
 def reference(layer, z):
@@ -128,9 +139,9 @@ def surface_velocity(case, timeDir, z, height):
     return u2 + (u2 - u1) * (height - z2) / (z2 - z1), cells
 
 
-def openfoam(work, s, model, amplitude, consts, start, endTime, env, log=print, cells=N_CELLS):
-    """One OpenFOAM run of state s with the model (amplitude None: the local law) on `cells` cells across
-    the layer; returns its result."""
+def openfoam(work, s, model, amplitude, consts, start, endTime, env, log=print, cells=N_CELLS, flow=None):
+    """One OpenFOAM run of state s with the model (amplitude None: the local law; flow: (A_rest, I_A) of the
+    flow-dependent amplitude) on `cells` cells across the layer; returns its result."""
     case = os.path.join(work, f"{s['name']}-{model}" + ("" if cells == N_CELLS else f"-{cells}"))
     if os.path.exists(case):
         shutil.rmtree(case)
@@ -139,7 +150,8 @@ def openfoam(work, s, model, amplitude, consts, start, endTime, env, log=print, 
     set_entries(os.path.join(case, "constant", "caseParameters"), dict(
         d=f"{D:.10g}", rhoS=f"{chain.RHO_S:.10g}", k=f"{chain.K_SI:.10g}", mu=f"{chain.MU:.10g}",
         rhoBulk=f"{s['rho']:.10g}", angle=f"{s['angle']:.10g}", height=f"{H:.10g}", airHeight=f"{H / 4:.10g}",
-        amplitude=f"{amplitude or 0:.10g}", gravity=f"{G:.10g}", nCells=cells, nAirCells=cells * N_AIR // N_CELLS))
+        amplitude=f"{amplitude or 0:.10g}", gravity=f"{G:.10g}", nCells=cells, nAirCells=cells * N_AIR // N_CELLS,
+        **({} if flow is None else dict(restingAmplitude=f"{flow[0]:.10g}", amplitudeInertialNumber=f"{flow[1]:.10g}"))))
     shutil.copy(analysis.COEFFS, os.path.join(case, "constant", "granularRheologyCoeffs"))
     tp = os.path.join(case, "constant", "transportProperties")
     text = open(tp).read()
@@ -192,15 +204,20 @@ def openfoam(work, s, model, amplitude, consts, start, endTime, env, log=print, 
         gMin = min(foamCase.read_internal_field(os.path.join(latest, "fluidity.nu1"), len(z)))
     for _, d in foamCase.time_directories(case)[1:-1]:  # keep the case small: mesh, 0 and the last time
         shutil.rmtree(d)
-    return dict(state=s["name"], model=model, amplitude=amplitude, ratio=s["ratio"], height=H, angle=s["angle"],
+    return dict(state=s["name"], model=model, amplitude=amplitude, flow=flow, ratio=s["ratio"], height=H, angle=s["angle"],
                 rho=s["rho"], z=[zc for zc, _ in grains], u=[u for _, u in grains], surface=us,
                 change=change, tPrev=tPrev, t=t, history=history, cpu=cpu, cpuMesh=cpuMesh, cells=cells,
                 warnings=warnings, fluidityMin=gMin, restarts=restarts)
 
 
+MODELS = ("local", "nonLocal", "nonLocalVelocity", "nonLocalFlowDependent")
+
+
 def models(A):
-    Ah, Av = A
-    return [("local", None), ("nonLocal", Ah), ("nonLocalVelocity", Av)]
+    """(name, A, (A_rest, I_A) or None) of each model."""
+    Ah, Av, (Af, rest, IA) = A
+    return [("local", None, None), ("nonLocal", Ah, None), ("nonLocalVelocity", Av, None),
+            ("nonLocalFlowDependent", Af, (rest, IA))]
 
 
 def end_time(s):
@@ -210,21 +227,21 @@ def end_time(s):
 def compute(runsDir, work, only, modelList, log):
     consts = analysis.constants()
     A = amplitudes()
-    todo = [(s, m, a) for s in states(only) for m, a in models(A) if m in modelList]
+    todo = [(s, m, a, f) for s in states(only) for m, a, f in models(A) if m in modelList]
     estimate = lambda s: 15.0 if s["h"] <= 10 else 40.0  # noqa: E731  (s per run, measured ~; scaled by the ETA)
-    progress = Progress([(f"{s['name']} {m}", estimate(s)) for s, m, _ in todo])
+    progress = Progress([(f"{s['name']} {m}", estimate(s)) for s, m, _, _ in todo])
     env = openfoam_environment(root)
     os.makedirs(runsDir, exist_ok=True)
-    for s, m, a in todo:
+    for s, m, a, f in todo:
         path = os.path.join(runsDir, f"{s['name']}-{m}.json")
         progress.begin(f"{s['name']} (h = {s['h']} d, theta = {s['angle']} deg) {m}" +
                        (f" A = {a:g}" if a is not None else ""))
         if os.path.exists(path):
             progress.end(skipped=True)
             continue
-        own = layer1d(consts, s, a or 0.0)
+        own = layer1d(consts, s, a or 0.0, f)
         start = layer1d(consts, s, A[0] if a is None else 0.0)
-        result = openfoam(work, s, m, a, consts, start, end_time(s), env, log=log)
+        result = openfoam(work, s, m, a, consts, start, end_time(s), env, log=log, flow=f)
         result["reference"] = reference(own, result["z"])
         result["startSurface"] = start["surface"]
         result["meshError"] = result["surface"] / own["surface"] - 1
@@ -236,15 +253,19 @@ def compute(runsDir, work, only, modelList, log):
     return A
 
 
+REFINED = ("nonLocal", "nonLocalFlowDependent")  # the models whose worst run is refined
+
+
 def refine(runsDir, work, log, levels=(2 * N_CELLS, 4 * N_CELLS, 8 * N_CELLS)):
-    """The run with the largest |mesh error| again on 2, 4 and 8 times the cells (runs/<state>-<model>-<cells>.json):
-    does the mesh error fall as a discretisation error would?"""
-    for cells in levels:
-        refine_one(runsDir, work, log, cells)
+    """Each refined model's run with the largest |mesh error| again on 2, 4 and 8 times the cells
+    (runs/<state>-<model>-<cells>.json): does the mesh error fall as a discretisation error would?"""
+    for model in REFINED:
+        for cells in levels:
+            refine_one(runsDir, work, log, cells, model)
 
 
-def refine_one(runsDir, work, log, cells):
-    R = load(runsDir)
+def refine_one(runsDir, work, log, cells, model):
+    R = {k: x for k, x in load(runsDir).items() if k[1] == model}
     if not R:
         return
     (name, m), x = max(R.items(), key=lambda kv: abs(kv[1]["meshError"]))
@@ -253,11 +274,12 @@ def refine_one(runsDir, work, log, cells):
         return
     consts, A = analysis.constants(), amplitudes()
     s = next(s for s in states() if s["name"] == name)
-    a = x["amplitude"]
+    a, f = x["amplitude"], x.get("flow")
     log(f"refine: {name} {m} on {cells} cells (on {N_CELLS}: {100 * x['meshError']:+.2f} %)")
     start = layer1d(consts, s, A[0] if a is None else 0.0)
-    result = openfoam(work, s, m, a, consts, start, end_time(s), openfoam_environment(root), log=log, cells=cells)
-    result["reference"] = reference(layer1d(consts, s, a or 0.0), result["z"])
+    result = openfoam(work, s, m, a, consts, start, end_time(s), openfoam_environment(root), log=log, cells=cells,
+                      flow=f)
+    result["reference"] = reference(layer1d(consts, s, a or 0.0, f), result["z"])
     result["startSurface"] = start["surface"]
     result["meshError"] = result["surface"] / x["reference"]["surface"] - 1
     write_json(path, result)
@@ -265,10 +287,21 @@ def refine_one(runsDir, work, log, cells):
         f"{100 * result['change']:+.4f} % over {result['tPrev']:g}-{result['t']:g} s; CPU {result['cpu']:.1f} s")
 
 
+def model_h_stop(s, amplitude, flow):
+    """The 1-D model's h_stop [d] at the state's angle: the closed form, or the flow-dependent amplitude's
+    saddle-node."""
+    consts = analysis.constants()
+    if flow is None:
+        return analysis.stopping(consts, amplitude, s["ratio"], angles=[s["angle"]])[0][0]
+    import amplitude as flowDependent
+    return flowDependent.stopping(consts, amplitude, flow[0], flow[1], s["ratio"], [s["angle"]], points=1001,
+                                  tolerance=1e-4)[0][0]
+
+
 def load(runsDir, only=None):
     out = {}
     for s in states(only):
-        for m in ("local", "nonLocal", "nonLocalVelocity"):
+        for m in MODELS:
             path = os.path.join(runsDir, f"{s['name']}-{m}.json")
             if os.path.exists(path):
                 out[(s["name"], m)] = json.load(open(path))
@@ -289,8 +322,10 @@ def report(runsDir, outDir):
     A = amplitudes()
     ss = states()
     R = load(runsDir)
-    names = dict(local="local", nonLocal=f"non-local A = {A[0]:g} (brackets)",
-                 nonLocalVelocity=f"non-local A = {A[1]:g} (velocities)")
+    names = dict(local="local", nonLocal=f"non-local A = {A[0]:.3f} (brackets)",
+                 nonLocalVelocity=f"non-local A = {A[1]:.3f} (velocities)",
+                 nonLocalFlowDependent=f"flow-dependent A = {A[2][0]:.3g}, A_rest = {A[2][1]:.3g}, "
+                                       f"I_A = {A[2][2]:.3g}")
     lines = []
     w = lines.append
     w("# The chain's steady DEM chutes in OpenFOAM: local and non-local\n")
@@ -307,12 +342,14 @@ def report(runsDir, outDir):
       f"`normalStressRatio` r = the chain's sigma_zz/p per state), layer height = the DEM's mass height, rho = "
       f"rhoS x the DEM's bulk phi, d = 1 mm, k = {chain.K_SI:.4g} N/m. Models: local (no `nonLocal` "
       f"sub-dictionary), non-local at A = {A[0]:g} (the DEM's stop/flow brackets) and A = {A[1]:g} (the "
-      f"velocities' least squares), both read from `../results.md`. Start: the non-local runs from the 1-D "
+      f"velocities' least squares), and the flow-dependent amplitude (`restingAmplitude` {A[2][1]:g}, "
+      f"`amplitudeInertialNumber` {A[2][2]:g}, A = {A[2][0]:g}: the joint fit with mu_s = etaS), all from "
+      f"`../calibration.json` (the calibration's fits, rounded as `../results.md` prints them). Start: the non-local runs from the 1-D "
       f"local layer, the local runs from the 1-D non-local layer at A = {A[0]:g} (each run goes through a "
       f"transient; air at rest, `initialFluidity local`). Steady: run to T = 2 s (h = 10 d) or 4 s (h = 20 d), "
       f"written every T/8, continued by T while u_s changed by more than {100 * STEADY:g} % over the last "
       f"write interval (at most {MAX_END} T). 1-D: `layerFlowProfile non-local-chute` on {POINTS} nodes at the "
-      f"same constants, r and A (A = 0: the local law), the numbers of `../results.md`. u_s of OpenFOAM: the "
+      f"same constants, r and model (A = 0: the local law). u_s of OpenFOAM: the "
       f"granular cells' u extrapolated to the free surface (as the case's `checkProfile`). CPU: interFoam's "
       f"(blockMesh, setFields excluded).\n")
     w("## u_s against the DEM: OpenFOAM and 1-D side by side\n")
@@ -363,16 +400,15 @@ def report(runsDir, outDir):
     w("\nLargest |mesh error|: " + ", ".join(f"{names[m]} {100 * v:.2f} %" for m, v in worst.items()) +
       f"; largest |change of u_s| over the last interval {100 * worstChange:.3f} %; {len(R)} runs, "
       f"{cpuAll:.0f} s of interFoam CPU in all.\n")
-    fine = [json.load(open(os.path.join(runsDir, f))) for f in os.listdir(runsDir)
+    fine = [json.load(open(os.path.join(runsDir, f))) for f in sorted(os.listdir(runsDir))
             if re.match(r"^h\d+a\d+-\w+-\d+\.json$", f)]
-    if fine:
-        y0 = fine[0]
-        series = [R[(y0["state"], y0["model"])]] + sorted((y for y in fine if (y["state"], y["model"]) ==
-                                                           (y0["state"], y0["model"])), key=lambda y: y["cells"])
+    for key in sorted({(y["state"], y["model"]) for y in fine}, key=lambda k: list(names).index(k[1])):
+        y0 = next(y for y in fine if (y["state"], y["model"]) == key)
+        series = [R[key]] + sorted((y for y in fine if (y["state"], y["model"]) == key), key=lambda y: y["cells"])
         s0 = next(s for s in ss if s["name"] == y0["state"])
-        fine1d = analysis.layer(dict(analysis.constants(), _rho=s0["rho"]), s0["ratio"], s0["height"], s0["angle"],
-                                y0["amplitude"] or 0.0, points=16 * POINTS - 15)["surface"]
-        w(f"**Mesh refinement** of the largest mesh error ({y0['state']}, {names[y0['model']]}): OpenFOAM u_s against "
+        fine1d = layer1d(analysis.constants(), s0, y0["amplitude"] or 0.0, y0.get("flow"),
+                         points=16 * POINTS - 15)["surface"]
+        w(f"**Mesh refinement** of the model's largest mesh error ({y0['state']}, {names[y0['model']]}): OpenFOAM u_s against "
           f"the 1-D layer's (the 1-D u_s itself changes by {100 * (fine1d / y0['reference']['surface'] - 1):+.3f} % "
           f"from {POINTS} to {16 * POINTS - 15} nodes), the difference from the next coarser mesh, the change of "
           "u_s over the last interval, CPU:\n")
@@ -389,8 +425,7 @@ def report(runsDir, outDir):
             if ratio > 1:
                 p = math.log(ratio) / math.log(2)
                 limit = e[2] - (e[1] - e[2]) / (ratio - 1)
-                hOver = s0["height"] / analysis.stopping(analysis.constants(), y0["amplitude"], s0["ratio"],
-                                                         angles=[s0["angle"]])[0][0]
+                hOver = s0["height"] / model_h_stop(s0, y0["amplitude"], y0.get("flow"))
                 verdict = ("so the mesh solution converges to the 1-D reference" if abs(limit) < 0.005 else
                            "so the mesh solution converges, but not to the 1-D reference: the limit of the discrete "
                            "equations differs from the 1-D model's in this layer near its h_stop "
@@ -416,7 +451,7 @@ def plot(ss, R, names, outDir):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 2, figsize=(12, 5))
-    colours = dict(local="tab:red", nonLocal="tab:blue", nonLocalVelocity="tab:cyan")
+    colours = dict(local="tab:red", nonLocal="tab:blue", nonLocalVelocity="tab:cyan", nonLocalFlowDependent="tab:green")
     top = max(s["us"] for s in ss) * 1.15
     for m in names:
         dem = [s["us"] for s in ss if (s["name"], m) in R]
@@ -468,7 +503,7 @@ def main():
             ok &= passed
         return 0 if ok else 1
     if not args.report:
-        compute(args.runs, args.work, None, ("local", "nonLocal", "nonLocalVelocity"), log)
+        compute(args.runs, args.work, None, MODELS, log)
         refine(args.runs, args.work, log)
     report(args.runs, here)
     log(f"openFoamChain: {here}/results.md, us.png")
