@@ -1,0 +1,101 @@
+#!/usr/bin/python3
+"""Steady DEM chutes of thin and thick layers (validation/nonLocal/thinLayers; called by ./run).
+
+granularChute at the chain's contact law and options (validation/demToContinuum/chute: Hooke,
+mu = 0.5, e = 0.88313, packing base, 10 x 10 d box, one thread), at the heights and angles below,
+from just above the DEM's h_stop (../dem/hstop.csv brackets) to 26 deg. Each run writes dem/<name>.json,
+-p.csv (profiles) and .time (CPU s) under temporary names, renamed when it ends: an interrupted
+campaign resumes with the runs not yet there. --jobs N runs N at once (nice 10); progress with an
+ETA on stderr.
+"""
+
+import argparse
+import os
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+here = os.path.dirname(os.path.abspath(__file__))
+root = os.path.abspath(os.path.join(here, "..", "..", ".."))
+BIN = os.path.join(root, "platforms", "bin")
+
+# (nominal h [d], theta [deg], run length [sqrt(d/g)], seed): the chain's run lengths (200 at 10 d,
+# 300 at 20 d); heights the chain has not (6, 15, 30 d) and the 10 d layer closer to its h_stop.
+# Replicas of two chain states: another seed (base and initial gas), and the chain's 20 d layer at 22 deg
+# (its steady window began at 110 of 150) run twice as long: the DEM's own spread of u_s.
+STATES = [(6, 24, 200, 1), (6, 25, 200, 1), (6, 26, 200, 1),
+          (10, 22.5, 200, 1), (10, 23, 200, 1),
+          (15, 22, 300, 1), (15, 23, 300, 1), (15, 24, 300, 1), (15, 25, 300, 1),
+          (30, 21, 300, 1), (30, 22, 300, 1), (30, 23, 300, 1),
+          (10, 24, 200, 2), (20, 22, 300, 1), (20, 22, 300, 2)]
+
+
+def name(h, a, t, seed=1):
+    return f"h{h:g}a{a:g}t{t:g}" + ("" if seed == 1 else f"s{seed}")
+
+
+def estimate(h, t):
+    """CPU seconds, from the chain's runs (about 0.05 s per d of height and time unit, one thread)."""
+    return 0.05 * h * t
+
+
+def run_one(state, outDir):
+    h, a, t, seed = state
+    base = os.path.join(outDir, name(h, a, t, seed))
+    if os.path.exists(base + ".json"):
+        return 0.0, True
+    tmp = base + ".part"
+    t0 = os.times()
+    command = ["nice", "-n", "10", os.path.join(BIN, "granularChute"), "--angle", a, "--height", h, "--time", t,
+               "--seed", seed, "--threads", 1, "--quiet", "--json", tmp + ".json", "--csv", "", "--profiles", tmp + "-p.csv"]
+    with open(base + ".log", "w") as log:
+        status = subprocess.run([str(c) for c in command], stdout=log, stderr=subprocess.STDOUT).returncode
+    if status != 0:
+        raise RuntimeError(f"{' '.join(map(str, command))} failed ({status}); log {base}.log")
+    t1 = os.times()
+    cpu = (t1.children_user - t0.children_user) + (t1.children_system - t0.children_system)
+    with open(tmp + ".time", "w") as f:
+        f.write(f"{cpu:.2f}\n")
+    # the summary last: its presence marks a finished run
+    os.replace(tmp + "-p.csv", base + "-p.csv")
+    os.replace(tmp + ".time", base + ".time")
+    os.replace(tmp + ".json", base + ".json")
+    os.remove(base + ".log")
+    return cpu, False
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--jobs", type=int, default=2, help="runs at once, [1, 16] (default 2)")
+    parser.add_argument("--plan", action="store_true", help="list the runs and their estimated CPU, run nothing")
+    args = parser.parse_args()
+    if not 1 <= args.jobs <= 16:
+        raise SystemExit(f"--jobs: {args.jobs} is outside [1, 16]")
+    outDir = os.path.join(here, "dem")
+    os.makedirs(outDir, exist_ok=True)
+    todo = [s for s in STATES if not os.path.exists(os.path.join(outDir, name(*s) + ".json"))]
+    total = sum(estimate(h, t) for h, _, t, _ in todo)
+    print(f"dem: {len(todo)} of {len(STATES)} runs to do, about {total:.0f} s of CPU", file=sys.stderr)
+    if args.plan:
+        for s in todo:
+            print(f"  {name(*s)}: ~{estimate(s[0], s[2]):.0f} s", file=sys.stderr)
+        return
+    began, done = time.time(), [0.0]
+
+    def task(s):
+        cpu, _ = run_one(s, outDir)
+        done[0] += estimate(s[0], s[2])
+        elapsed = time.time() - began
+        eta = elapsed * (total - done[0]) / done[0] if done[0] else float("nan")
+        print(f"dem: {name(*s)} done ({cpu:.0f} s CPU); {done[0] / total:.0%} of the estimate, "
+              f"elapsed {elapsed:.0f} s, ETA {eta:.0f} s", file=sys.stderr, flush=True)
+
+    # the longest first, so that the two queues end together
+    with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        for f in [pool.submit(task, s) for s in sorted(todo, key=lambda s: -estimate(s[0], s[2]))]:
+            f.result()
+
+
+if __name__ == "__main__":
+    main()
