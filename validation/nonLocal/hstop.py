@@ -16,6 +16,15 @@ deterministic, so that is one long run). A layer that already comes to rest at
 theta + LOWERING stops at theta too (h_stop falls with theta): it is recorded
 as stopped in the preparation and not continued.
 
+--from-rest THETA_REST or --raise DELTA: the other protocol, a layer at rest
+whose angle is raised (h_start): the layer is poured at THETA_REST (below every
+angle where a layer flows) or at theta - DELTA and settles until at rest
+(within --prep-time, else an error: at theta - DELTA a layer thicker than
+h_stop there flows, so DELTA bounds the heights it can test); its state is
+continued at theta with the same verdicts (a layer that never starts 'stops'
+after --rest-time). Its table, protocol and runs are kept apart (--table
+dem/hstart.csv; run names r<theta>h<h>).
+
 Bisection in h at each angle on a log grid h_k = HMIN (HMAX/HMIN)^(k/GRID),
 k = 0..GRID, started from the middle: the bracket closes on two neighbours of
 the grid (a ratio (HMAX/HMIN)^(1/GRID)) or on an end (h_stop < HMIN or >
@@ -134,19 +143,26 @@ def flow_is_clear(t, e, args):
 
 def trial(binDir, work, committed, angle, height, args):
     """Runs what is missing of the trial (angle, height) and returns its row, derived from its files."""
-    name = f"a{angle:g}h{height:g}"
+    atRest = bool(args.from_rest or args.raise_by)
+    name = f"{'r' if atRest else 'a'}{angle:g}h{height:g}"
     folder = os.path.join(work, name)
     os.makedirs(folder, exist_ok=True)
     prep, out = os.path.join(folder, "prep"), os.path.join(folder, "trial")
     if not os.path.exists(prep + ".json"):
-        chute(binDir, args, prep, "--angle", angle + args.lowering, "--height", height,
+        prepAngle = args.from_rest or (angle - args.raise_by if args.raise_by else angle + args.lowering)
+        box = ["--length", args.box, "--width", args.box] if args.box != 10.0 else []
+        chute(binDir, args, prep, "--angle", prepAngle, "--height", height, *box,
               "--time", args.prep_time, "--steady-window", args.prep_time / 4,
               "--csv", prep + ".csv", "--profiles", "", "--json", prep + ".json",
               "--write-final-data", prep + ".data")
     prepJson = json.load(open(prep + ".json"))
     row = {"angle": angle, "height": height, "run": name, "cpu_prep_s": f"{cpu_of(prep):.1f}", "cpu_trial_s": "0",
            "extended": ""}
-    if prepJson["results"]["at_rest"]:
+    if atRest and not prepJson["results"]["at_rest"]:
+        raise RuntimeError(f"{name}: the layer poured at {prepJson['input']['angle']:g} deg is not at rest after "
+                           f"--prep-time {args.prep_time:g}: lower the angle (--from-rest, --raise) or lengthen "
+                           "--prep-time")
+    if prepJson["results"]["at_rest"] and not atRest:
         result, series = prepJson, prep + ".csv"
         row.update(verdict="stops", stopped_in="preparation")
     else:
@@ -201,8 +217,8 @@ def trial(binDir, work, committed, angle, height, args):
 
 def estimate(height, args):
     """CPU seconds of a trial that flows (the worst case), from the measured cost
-    of ~0.05 s per sqrt(d/g) per d of height (10 x 10 d box, one thread, this machine)."""
-    return args.cost * height * (args.prep_time + args.trial_time)
+    of ~0.05 s per sqrt(d/g) per d of height (10 x 10 d box, one thread, this machine; times the box's area)."""
+    return args.cost * height * (args.prep_time + args.trial_time) * (args.box / 10.0) ** 2
 
 
 def main():
@@ -212,6 +228,13 @@ def main():
     p.add_argument("--hmax", type=float, default=40.0)
     p.add_argument("--grid", type=int, default=16, help="log grid intervals between hmin and hmax")
     p.add_argument("--lowering", type=float, default=2.0, help="degrees: preparation at theta + this")
+    p.add_argument("--from-rest", type=float, default=0.0,
+                   help="degrees, (0, min(--angles)): the layer-at-rest protocol (h_start), poured at this angle "
+                        "and settled at rest before it is raised to theta; 0: the lowering protocol (h_stop)")
+    p.add_argument("--box", type=float, default=10.0,
+                   help="box length and width along and across the flow in d, [4, 100] (default 10: the chain's)")
+    p.add_argument("--raise", dest="raise_by", type=float, default=0.0,
+                   help="degrees, (0, 10]: the layer-at-rest protocol poured at theta - this (instead of --from-rest)")
     p.add_argument("--prep-time", type=float, default=40.0)
     p.add_argument("--trial-time", type=float, default=200.0)
     p.add_argument("--max-time", type=float, default=600.0,
@@ -237,6 +260,14 @@ def main():
     if not 2 <= args.grid <= 64:
         p.error(f"--grid must be in [2, 64] (got {args.grid})")
     angles = [float(a) for a in args.angles.split(",")]
+    if args.from_rest and not 0 < args.from_rest < min(angles):
+        p.error(f"--from-rest must be in (0, {min(angles):g}) deg, below every angle tried (got {args.from_rest})")
+    if args.raise_by and not 0 < args.raise_by <= 10:
+        p.error(f"--raise must be in (0, 10] deg (got {args.raise_by})")
+    if not 4 <= args.box <= 100:
+        p.error(f"--box must be in [4, 100] d (got {args.box})")
+    if args.raise_by and args.from_rest:
+        p.error("--raise and --from-rest are two protocols: give one")
     heights = grid(args.hmin, args.hmax, args.grid)
     steps = math.ceil(math.log2(args.grid + 2))
     if args.plan:
@@ -255,7 +286,14 @@ def main():
                     max_time=args.max_time, flow_energy=args.flow_energy, flow_ratio=args.flow_ratio,
                     rest_energy=args.rest_energy, rest_time=args.rest_time, hmin=args.hmin, hmax=args.hmax,
                     grid=args.grid)
-    protocolPath = os.path.join(os.path.dirname(args.table), "protocol.json")
+    if args.box != 10.0:
+        protocol.update(box=args.box)
+    if args.from_rest or args.raise_by:
+        protocol.update(from_rest=args.from_rest) if args.from_rest else protocol.update(raise_by=args.raise_by)
+        del protocol["lowering"]
+    stem = os.path.splitext(os.path.basename(args.table))[0]
+    protocolPath = os.path.join(os.path.dirname(args.table),
+                                "protocol.json" if stem == "hstop" else f"protocol-{stem}.json")
     if rows and os.path.exists(protocolPath):
         old = json.load(open(protocolPath))
         if old != protocol:
