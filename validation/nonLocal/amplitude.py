@@ -53,27 +53,35 @@ def unpack(x, consts):
     return A, A * math.exp(x[1]), math.exp(x[2]), (dict(consts, etaS=x[3]) if len(x) > 3 else consts)
 
 
-def residuals(consts, ratio, closed, inputs, x, points=FIT_POINTS):
+def residuals(consts, ratio, closed, inputs, x, points=FIT_POINTS, starts=()):
+    """Brackets of h_stop, steady surface velocities and (starts) brackets of h_start, each weighted as in
+    the joint fits."""
     A, resting, IA, c = unpack(x, consts)
     theta, y, sigma = an.bracket_data(closed)
-    h, _ = stopping(c, A, resting, IA, ratio, theta, points=points)
+    startTheta, startY, startSigma = an.bracket_data(starts) if starts else ([], [], [])
+    h, hStart = stopping(c, A, resting, IA, ratio, list(theta) + list(startTheta), points=points)
     out = [(math.log(v) - yi) / s if math.isfinite(v) else 1e2 for v, yi, s in zip(h, y, sigma)]
+    out += [(math.log(v) - yi) / s if math.isfinite(v) else 1e2
+            for v, yi, s in zip(hStart[len(theta):], startY, startSigma)]
     for s in inputs:
         u = surface(c, s["rho"], s["ratio"], s["height"], s["angle"], A, resting, IA, points)
         out.append((u / s["us"] - 1) / an.VELOCITY_SIGMA if math.isfinite(u) else 1e2)
     return np.array(out)
 
 
-def fit(consts, ratio, closed, inputs, muSFree):
-    """Least squares from the best of a coarse grid; errors 1 sigma from the Jacobian, scaled by sqrt(chi^2/dof)."""
+def fit(consts, ratio, closed, inputs, muSFree, starts=()):
+    """Least squares from the best of a coarse grid; errors 1 sigma from the Jacobian, scaled by sqrt(chi^2/dof).
+    starts: closed h_start brackets (theta, lo, hi) fitted as well."""
+    # with h_start a short resting length and a large I_A are in reach too
+    rests, IAs = ((1.5, 2.0, 4.0), (5e-4, 2e-3, 1e-2)) if starts else ((2.0, 4.0), (5e-4, 2e-3))
     grid = [(math.log(A), math.log(Ar / A), math.log(IA)) + ((consts["etaS"],) if muSFree else ())
-            for A in (0.25, 0.35) for Ar in (2.0, 4.0) for IA in (5e-4, 2e-3)]
-    start = min(grid, key=lambda x: float(np.sum(residuals(consts, ratio, closed, inputs, x) ** 2)))
+            for A in (0.25, 0.35) for Ar in rests for IA in IAs]
+    start = min(grid, key=lambda x: float(np.sum(residuals(consts, ratio, closed, inputs, x, starts=starts) ** 2)))
     lower = [math.log(0.05), 0.0, math.log(1e-5)] + ([0.33] if muSFree else [])
     upper = [math.log(3.0), math.log(40.0), math.log(0.1)] + ([0.40] if muSFree else [])
 
     def cost(x):
-        r = residuals(consts, ratio, closed, inputs, x)
+        r = residuals(consts, ratio, closed, inputs, x, starts=starts)
         A, resting, IA, c = unpack(x, consts)
         print(f"amplitude fit: A, A_rest, I_A, mu_s = {A:.4f}, {resting:.4f}, {IA:.3e}, {c['etaS']:.4f}, "
               f"chi2 {np.sum(r ** 2):.1f}", file=sys.stderr)
@@ -91,7 +99,7 @@ def fit(consts, ratio, closed, inputs, muSFree):
     errRest = resting * math.sqrt(max(cov[0, 0] + cov[1, 1] + 2 * cov[0, 1], 0.0))
     return dict(x=best.x, A=A, resting=resting, IA=IA, muS=c["etaS"], consts=c, errA=A * err[0], errRest=errRest,
                 errIA=IA * err[2], errMuS=err[3] if muSFree else 0.0, chi2=chi2, dof=dof, muSFree=muSFree,
-                atBound=atBound)
+                atBound=atBound, starts=list(starts))
 
 
 def evaluate(F, ratio, closed, inputs, b, near):
@@ -122,15 +130,21 @@ def rms(v):
     return math.sqrt(sum(e * e for e in v) / len(v))
 
 
-def run(consts, rMean, closed, b, rows, inputs):
+def run(consts, rMean, closed, b, rows, inputs, starts=()):
+    """The two joint fits (mu_s = etaS, mu_s free); with starts (closed h_start brackets of the DEM's layers
+    at rest) a third, mu_s = etaS, fitted to them as well."""
     near = an.near_threshold(rows, b, rMean)
     M = dict(near=near, fits=[fit(consts, rMean, closed, inputs, free) for free in (False, True)])
+    if starts:
+        M["fits"].append(fit(consts, rMean, closed, inputs, False, starts))
     for F in M["fits"]:
         evaluate(F, rMean, closed, inputs, b, near)
     return M
 
 
 def name(F):
+    if F.get("starts"):
+        return "(A, A_rest, I_A), mu_s = etaS, with h_start"
     return "(A, A_rest, I_A, mu_s)" if F["muSFree"] else "(A, A_rest, I_A), mu_s = etaS"
 
 
@@ -198,7 +212,7 @@ def write(w, M, closed, inputs, rMean, etaS, etaSErr):
     for F in M["fits"]:
         meets = all(abs(m) <= an.GOAL_H for m in F["misfit"]) and all(abs(e) <= an.GOAL_U for e in F["uErr"])
         F["meets"] = meets
-    best = min(M["fits"], key=lambda F: F["chi2"])
+    best = next(F for F in M["fits"] if F["muSFree"])
     fixed = M["fits"][0]
     toDEM = [F["near"][k]["at102"] / x["us"] for F in (best,) for k, x in enumerate(M["near"])]
     verdict = ("**Answer: the flow-dependent amplitude meets both goals** (" + name(best) + ")." if best["meets"] else
@@ -214,15 +228,79 @@ def write(w, M, closed, inputs, rMean, etaS, etaSErr):
       f"moves (alone it is {100 * rms(best['localErr']):.0f} % r.m.s. off there, against 17.6 % at etaS), so that "
       "fit is a recalibration of the yield ratio against chutes, not a prediction from simple shear. The stop is "
       f"abrupter than the weakening's: 2 % above h_stop its layers flow at {min(toDEM):.2f}–{max(toDEM):.2f} of "
-      "the DEM's lowest flowing layers (one bisection step, 15 %, above the DEM's h_stop). What the model predicts "
-      "and the DEM campaign has not measured: h_start (from rest) "
+      "the DEM's lowest flowing layers (one bisection step, 15 %, above the DEM's h_stop). "
+      + ("The mu_s-free fit's h_start (from rest) is " if M.get("starts") else
+         "What the model predicts and the DEM campaign has not measured: h_start (from rest) ") +
       f"{min(h / s for h, s in zip(best['hStartAll'], best['hStopAll']) if math.isfinite(h) and math.isfinite(s)):.1f}"
       f"–{max(h / s for h, s in zip(best['hStartAll'], best['hStopAll']) if math.isfinite(h) and math.isfinite(s)):.1f}"
-      " times h_stop (Pouliquen 1999 measured 1.2–2 for glass beads): a DEM trial from rest would test it. "
+      " times h_stop (Pouliquen 1999 measured 1.2–2 for glass beads): "
+      + ("the DEM's, measured below, is 1.0–1.3. " if M.get("starts") else "a DEM trial from rest would test it. ") +
       "The OpenFOAM model has the option too (nonLocal { restingAmplitude; amplitudeInertialNumber; }: its "
       "flowing layer within 2.1 % of the 1-D reference, tests/openfoam/nonLocalChute.sh dependent); its deposits "
       "at the mu_s = etaS fit: [deposit](deposit/results.md).\n")
+    if M.get("starts"):
+        write_start(w, M)
     w("![u_s against h: DEM and the flow-dependent amplitude](amplitude.png)\n")
+
+
+def write_start(w, M):
+    """The DEM's layers at rest raised to theta (h_start brackets: hstop.py --from-rest, --raise) against the
+    models' h_start."""
+    pct = an.pct
+    starts = M["starts"]
+    p = next(iter(starts.values()))["protocol"]
+    w("\n**From rest: h_start.** The other protocol (`hstop.py --from-rest` / `--raise`): a layer poured at a "
+      "lower angle (a fixed one, or theta - delta) settles until at rest (kinetic energy per mobile sphere below "
+      f"{p['rest_energy']:g} m g d); its state is continued at theta (tangential springs from zero, as any restart "
+      f"of the engine); it stays at rest if the energy stays below that for {p['rest_time']:g} sqrt(d/g), else it "
+      "flows as in the lowering protocol; bisection on the same grid of heights (`dem/hstart*.csv`, "
+      "`dem/hraise-*.csv`, summaries in `dem/runs-hstart/`, `dem/runs-hraise/`). A sudden raise of many degrees "
+      "perturbs the packing more than a slow tilt: its h_start is a lower bound of a slow tilt's. Beside them the "
+      "lowering protocol's h_stop bracket and the models' h_stop and h_start as above (the constant-amplitude law "
+      "has h_start = h_stop).\n")
+    w("| theta | DEM h_stop (lowered) [d] | " + " | ".join(f"DEM h_start, layer at rest {k} [d] (trials)"
+                                                       for k in starts) + " | "
+      + " | ".join(f"{name(F)}: h_stop, h_start [d]" for F in M["fits"]) + " |")
+    w("|---|---|" + "---|" * (len(starts) + len(M["fits"])))
+    angles = sorted({a for x in starts.values() for a in x["brackets"]}, reverse=True)
+
+    def interval(x):
+        lo, hi = x["stop"], x["flow"]
+        return (f"{lo:.2f}–{hi:.2f}" if lo is not None and hi is not None else
+                f"> {lo:.2f}" if lo is not None else f"< {hi:.2f}" if hi is not None else "—")
+
+    for a in angles:
+        lower = M["lowered"].get(a)
+        cells = [interval(lower) if lower else "—"]
+        for x in starts.values():
+            cells.append(f"{interval(x['brackets'][a])} ({x['brackets'][a]['trials']})" if a in x["brackets"]
+                         else "—")
+        for F in M["fits"]:
+            k = F["angles"].index(a) if a in F["angles"] else None
+            cells.append("—" if k is None else f"{F['hStopAll'][k]:.2f}, {F['hStartAll'][k]:.2f}")
+        w(f"| {a:g} | " + " | ".join(cells) + " |")
+    # The answer: the DEM's ratio between the midpoints, against each fit's.
+    raised = next((x for k, x in starts.items() if k.startswith("raised")), next(iter(starts.values())))
+    mid = lambda x: math.sqrt(x["stop"] * x["flow"])  # noqa: E731
+    ratios = {a: mid(x) / mid(M["lowered"][a]) for a, x in raised["brackets"].items()
+              if x["stop"] is not None and x["flow"] is not None and M["lowered"].get(a, {}).get("stop")}
+    fitRatios = {name(F): [F["hStartAll"][F["angles"].index(a)] / F["hStopAll"][F["angles"].index(a)]
+                           for a in ratios] for F in M["fits"]}
+    withStart = [F for F in M["fits"] if F.get("starts")]
+    w("\n**Answer.** The DEM has a little hysteresis: h_start/h_stop between the brackets' midpoints "
+      + ", ".join(f"{r:.2f} at {a:g}°" for a, r in ratios.items()) + " (layers raised by 2°; from 15° within one "
+      "grid step of it). The fits to the stops and the velocities put it at "
+      + "; ".join(f"{n}: " + ", ".join(f"{r:.2f}" for r in v) for n, v in fitRatios.items() if "h_start" not in n)
+      + ".")
+    for F in withStart:
+        misfit = [an.bracket_misfit(F["hStartAll"][F["angles"].index(a)], lo, hi) for a, lo, hi in F["starts"]]
+        w(f" Fitted to the DEM's h_start as well ({name(F)}: A = {F['A']:.3f}, A_rest = {F['resting']:.2f}, "
+          f"I_A = {F['IA']:.2e}) the model's h_start comes within " + ", ".join(f"{pct(m)}" for m in misfit)
+          + " of the raised brackets, but h_stop is within 10 % at only "
+          f"{sum(abs(m) <= an.GOAL_H for m in F['misfit'])} of {len(F['misfit'])} brackets and the chain's velocities "
+          f"are {100 * rms(F['uErr']):.0f} % r.m.s. off: the family cannot carry the stops, the starts and the flows "
+          "at once.")
+    w("")
 
 
 def curves(M, rMean, angles, heights):
@@ -242,7 +320,7 @@ def plot(M, rows, states, here, rMean):
     fig, axes = plt.subplots(1, len(angles), figsize=(5 * len(angles), 4.5))
     for ax, a in zip(axes, angles):
         dem = an.plot_dem_layers(ax, rows, states, a)
-        for u, F, style in zip(C[a], M["fits"], ("m-", "c--")):
+        for u, F, style in zip(C[a], M["fits"], ("m-", "c--", "y-.")):
             ax.plot(heights, [v if math.isfinite(v) else np.nan for v in u], style,
                     label=f"{name(F)}: A = {F['A']:.2f}, A_rest = {F['resting']:.2f}, I_A = {F['IA']:.1e}, "
                           f"mu_s = {F['muS']:.4f}")

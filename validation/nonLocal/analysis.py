@@ -483,8 +483,6 @@ def main():
     W = weakening.run(consts, rMean, closed, b, rows, states, inputs, F, chainDir, demDir)
     R["weakening"] = W
     # A flow-dependent amplitude (amplitude.py): joint fits, h_start, the abrupt stop, amplitude.png.
-    import amplitude
-    R["amplitude"] = amplitude.run(consts, rMean, closed, b, rows, inputs)
     # The layer-at-rest protocols (hstop.py --from-rest, --raise): h_start brackets, one set per protocol
     # (a protocol's tables may be split by angle: hraise-24.csv, ...).
     starts = {}
@@ -494,6 +492,25 @@ def main():
         kind = f"from {p['from_rest']:g}°" if "from_rest" in p else f"raised by {p['raise_by']:g}°"
         entry = starts.setdefault(kind, dict(rows=[], protocol=p))
         entry["rows"] += list(csv.DictReader(open(table)))
+    # the gentle protocol's closed h_start brackets go into a third joint fit
+    raised = next((v for k, v in starts.items() if k.startswith("raised")), None)
+    startClosed = []
+    if raised:
+        startClosed = [(a, x["stop"], x["flow"]) for a, x in brackets(raised["rows"]).items()
+                       if x["stop"] is not None and x["flow"] is not None]
+    import amplitude
+    R["amplitude"] = amplitude.run(consts, rMean, closed, b, rows, inputs, startClosed)
+    # A Froude-number stop on the short-length law (froude.py).
+    import froude
+    R["froude"] = froude.run(consts, rMean, closed, b, F["Avelocity"])
+    R["froude"].update(rmsVelocityFit=F["rmsVelocity"], rmsLocal=math.sqrt(statistics.mean(
+        c["localMetrics"]["surfaceError"] ** 2 for c in states)), A=A, chi2A=F["chi2"])
+    R["boxes"] = {}
+    for table in sorted(glob.glob(os.path.join(demDir, "hstop-box*.csv"))):
+        stem = os.path.splitext(os.path.basename(table))[0]
+        box = json.load(open(os.path.join(demDir, f"protocol-{stem}.json")))["box"]
+        boxRows = list(csv.DictReader(open(table)))
+        R["boxes"][box] = (brackets(boxRows), boxRows)
     if starts:
         R["amplitude"].update(starts={k: dict(brackets=brackets(v["rows"]), protocol=v["protocol"])
                                       for k, v in starts.items()}, lowered=b)
@@ -508,6 +525,7 @@ def main():
     plots(b, P, F, rMean, states, consts, R)
     weakening.plot(W, rows, states, here, F)
     amplitude.plot(R["amplitude"], rows, states, here, rMean)
+    froude.plot(R["froude"], b, closed, here)
     print(f"analysis: done in {time.time() - started:.0f} s; {here}/results.md", file=sys.stderr)
 
 
@@ -516,7 +534,8 @@ def write_calibration(path, rMean, A, Avelocity, P, M):
     data = dict(normalStressRatio=rMean, amplitudeBrackets=A, amplitudeVelocities=Avelocity,
                 pouliquen=dict(A_P=P["x"][0], tanTheta1=P["x"][1], tanTheta2=P["x"][2]) if P else None,
                 flowDependent=[dict(amplitude=F["A"], restingAmplitude=F["resting"], amplitudeInertialNumber=F["IA"],
-                                    etaS=F["muS"], etaSFree=F["muSFree"]) for F in M["fits"]])
+                                    etaS=F["muS"], etaSFree=F["muSFree"], withStart=bool(F.get("starts")))
+                               for F in M["fits"]])
     with open(path + ".tmp", "w") as f:
         json.dump(data, f, indent=1)
     os.replace(path + ".tmp", path)
@@ -564,6 +583,32 @@ Written by `validation/nonLocal/run` (`--analysis`: from the committed `dem/`) o
 """
 
 
+def write_boxes(w, boxes, rows, b):
+    """The stop/flow trials in a larger box (hstop.py --box) beside the 10 d box's at the same height."""
+    if boxes:
+        w("**The box.** The same protocol in a larger periodic box (`hstop.py --box`, `dem/hstop-box*.csv`, "
+          "`dem/runs-box*/`): does the 10 x 10 d box set the stopping heights? Each trial beside the 10 d box's "
+          "at the same nominal height (kinetic energy per sphere over the last 50 sqrt(d/g) of the trial, m g d, "
+          "and its ratio to the 50 before).\n")
+        w("| box [d] | theta | h (mass height) [d] | verdict, ended at, energy, ratio | the 10 d box: verdict, ended "
+          "at, energy, ratio | the 10 d box's bracket [d] |")
+        w("|---|---|---|---|---|---|")
+
+        def trial_cells(r):
+            return f"{r['verdict']}, {float(r['ended_at']):.0f}, {float(r['energy_end']):.2g}, {r['energy_ratio']}"
+
+        for box, (bb, boxRows) in sorted(boxes.items()):
+            for r in boxRows:
+                a = float(r["angle"])
+                ref = next((x for x in rows if float(x["angle"]) == a and x["height"] == r["height"]), None)
+                bracket = b.get(a, {})
+                w(f"| {box:g} | {a:g} | {r['height']} ({float(r['mass_height']):.2f}) | {trial_cells(r)} | "
+                  + (trial_cells(ref) if ref else "—") + " | "
+                  + (f"{bracket['stop']:.2f}–{bracket['flow']:.2f}" if bracket.get("stop") and bracket.get("flow")
+                     else "—") + " |")
+        w("")
+
+
 def write_report(b, closed, P, F, rMean, states, hModel, rows, consts, args, R):
     lines = []
     w = lines.append
@@ -599,6 +644,7 @@ def write_report(b, closed, P, F, rMean, states, hModel, rows, consts, args, R):
       f"{args['maxTime']:g}.\n")
     w(f"\n{len(rows)} trials, {cpu:.0f} s CPU in all (`dem/hstop.csv`, one line per trial; summaries and "
       "energy traces in `dem/runs/`).\n")
+    write_boxes(w, R.get("boxes", {}), rows, b)
     if P:
         AP, t1, t2 = P["x"]
         e = P["err"]
@@ -666,6 +712,8 @@ def write_report(b, closed, P, F, rMean, states, hModel, rows, consts, args, R):
     weakening.write(w, R["weakening"], closed, b, state_inputs(chain_ratios()), F, rMean, consts["etaS"])
     import amplitude
     amplitude.write(w, R["amplitude"], closed, state_inputs(chain_ratios()), rMean, consts["etaS"], etaS_error())
+    import froude
+    froude.write(w, R["froude"], closed, b)
     w("![h_stop and the flow rule](hstop.png)\n\n![profiles](profiles.png)\n\n![fluidity](fluidity.png)\n")
     with open(os.path.join(here, "results.md.tmp"), "w") as f:
         f.write("\n".join(lines) + "\n")

@@ -68,7 +68,8 @@ def models(consts, calibration):
             (), None)]
     for F in calibration["flowDependent"]:
         c = dict(consts, etaS=F["etaS"])
-        label = (f"flow-dependent, mu_s {'fitted' if F['etaSFree'] else '= etaS'} ({F['amplitude']:.3g}, "
+        label = (f"flow-dependent, mu_s {'fitted' if F['etaSFree'] else '= etaS'}"
+                 f"{', with h_start' if F.get('withStart') else ''} ({F['amplitude']:.3g}, "
                  f"{F['restingAmplitude']:.3g}, {F['amplitudeInertialNumber']:.3g})")
         out.append((label, c, F["amplitude"], ("--resting-amplitude", F["restingAmplitude"],
                                               "--amplitude-inertial-number", F["amplitudeInertialNumber"]), F))
