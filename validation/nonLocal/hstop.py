@@ -23,7 +23,8 @@ angle where a layer flows) or at theta - DELTA and settles until at rest
 h_stop there flows, so DELTA bounds the heights it can test); its state is
 continued at theta with the same verdicts (a layer that never starts 'stops'
 after --rest-time). Its table, protocol and runs are kept apart (--table
-dem/hstart.csv; run names r<theta>h<h>).
+dem/hstart.csv or dem/hraise-<theta>.csv, protocol-<table>.json; run names
+r<theta>h<h>). --box L: the same in an L x L d box (dem/hstop-box<L>.csv).
 
 Bisection in h at each angle on a log grid h_k = HMIN (HMAX/HMIN)^(k/GRID),
 k = 0..GRID, started from the middle: the bracket closes on two neighbours of
@@ -288,8 +289,11 @@ def main():
                     grid=args.grid)
     if args.box != 10.0:
         protocol.update(box=args.box)
+    if args.from_rest:
+        protocol.update(from_rest=args.from_rest)
+    if args.raise_by:
+        protocol.update(raise_by=args.raise_by)
     if args.from_rest or args.raise_by:
-        protocol.update(from_rest=args.from_rest) if args.from_rest else protocol.update(raise_by=args.raise_by)
         del protocol["lowering"]
     stem = os.path.splitext(os.path.basename(args.table))[0]
     protocolPath = os.path.join(os.path.dirname(args.table),
