@@ -76,7 +76,7 @@ def models(consts, calibration):
     return out
 
 
-def h_stop(label, c, A, F, ratio, angles):
+def h_stop(c, A, F, ratio, angles):
     """The model's h_stop [d] at the angles: the closed form for a constant A, the saddle-node for the
     flow-dependent amplitude; the local law has none (0)."""
     if A == 0:
@@ -104,7 +104,7 @@ def compute(S, M, ratio):
     angles = sorted({s["angle"] for s in S})
     H = {}
     for label, c, A, _, F in M:
-        H[label] = dict(zip(angles, h_stop(label, c, A, F, ratio, angles)))
+        H[label] = dict(zip(angles, h_stop(c, A, F, ratio, angles)))
         print(f"thinLayers: h_stop of {label}", file=sys.stderr, flush=True)
     return H
 
@@ -168,7 +168,6 @@ def write_report(S, replicas, M, H, calibration, P):
     w("| model | u_s r.m.s.: fit / held out / all | u_s worst (state) | u_s within 5 %: fit / held out | "
       "steady states only: u_s r.m.s., within 5 % | L2 r.m.s. all | L2 within 5 % |")
     w("|---|---|---|---|---|---|---|")
-    summary = []
     for j, m in enumerate(M):
         ok = [s for s in S if "error" not in s["model"][j]]
         err = {k: [s["model"][j]["surfaceError"] for s in ok if s["heldOut"] == k] for k in (False, True)}
@@ -178,8 +177,6 @@ def write_report(S, replicas, M, H, calibration, P):
         L2 = [s["model"][j]["L2"] for s in ok]
         steady = [s["model"][j]["surfaceError"] for s in ok if s["steady"]]
         fails = len(S) - len(ok)
-        summary.append(dict(label=m[0], rmsFit=rms(err[False]), rmsHeld=rms(err[True]), rmsAll=rms(allErr),
-                            withinHeld=within[True], nHeld=len(err[True])))
         w(f"| {m[0]} | {100 * rms(err[False]):.1f} / {100 * rms(err[True]):.1f} / {100 * rms(allErr):.1f} % | "
           f"{pct(worst['model'][j]['surfaceError'])} ({worst['hNominal']:g} d, {worst['angle']:g}°) | "
           f"{within[False]} of {len(err[False])} / {within[True]} of {len(err[True])} | {100 * rms(steady):.1f} %, "
@@ -235,7 +232,7 @@ def write_report(S, replicas, M, H, calibration, P):
     with open(os.path.join(here, "results.md.tmp"), "w") as f:
         f.write("\n".join(lines))
     os.replace(os.path.join(here, "results.md.tmp"), os.path.join(here, "results.md"))
-    return summary, flow
+    return flow
 
 
 def plot(S, M, flow):
@@ -282,7 +279,7 @@ def main():
     H = compute(S, M, calibration["normalStressRatio"])
     p = calibration["pouliquen"]
     P = (p["A_P"], p["tanTheta1"], p["tanTheta2"]) if p else None
-    _, flow = write_report(S, replicas, M, H, calibration, P)
+    flow = write_report(S, replicas, M, H, calibration, P)
     plot(S, M, flow)
     print(f"thinLayers: {here}/results.md, thinLayers.png", file=sys.stderr)
 
