@@ -36,6 +36,16 @@ def stopping(consts, A, resting, IA, ratio, angles, points=FIT_POINTS, tolerance
     return an.saddle_node_stopping(consts, ratio, angles, options(A, resting, IA), points, tolerance, rho, SEARCH)
 
 
+def model_stopping(consts, A, flow, ratio, angles, points=TABLE_POINTS, tolerance=1e-3):
+    """h_stop [d] at the angles of any of the non-local models: the closed form at a constant A (flow None),
+    the saddle-node of the flow-dependent amplitude (flow = (A_rest, I_A)); the local law (A = 0) has none (0)."""
+    if A == 0:
+        return [0.0 for _ in angles]
+    if flow is None:
+        return an.stopping(consts, A, ratio, angles=list(angles))[0]
+    return stopping(consts, A, flow[0], flow[1], ratio, list(angles), points=points, tolerance=tolerance)[0]
+
+
 def surface(consts, rho, ratio, height, angle, A, resting, IA, points=FIT_POINTS):
     """The 1-D layer's surface velocity [sqrt(g d)] (nan if the solve fails)."""
     try:

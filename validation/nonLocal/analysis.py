@@ -194,15 +194,12 @@ def layer(consts, ratio, height, angle, amplitude, points=4001, baseLength=0.0, 
 def chain_states(consts, ratios, amplitude):
     states = []
     for path in sorted(glob.glob(os.path.join(chainDir, "dem", "h*a*t*.json"))):
-        summary = json.load(open(path))
-        r, md = summary["results"], summary["metadata"]
+        c = chain.read_chute(path[:-5])
+        summary = c["summary"]
+        r = summary["results"]
         h, a = int(summary["input"]["height"]), int(summary["input"]["angle"])
-        profiles = chain.read_profiles(path[:-5] + "-p.csv")
-        lo, hi = md["base_top"] + 2, r["surface_z"] - 2
-        c = dict(summary=summary, bulk=[row for row in profiles if lo <= row["z"] <= hi],
-                 z0=r["surface_z"] - r["height"], h=h, angle=a, height=r["height"], ratio=ratios[(h, a)],
-                 meanVelocity=r["flux"]["mean"] / (r["bulk_phi"] * r["height"]), steady=r["steady"],
-                 profiles=profiles)
+        c.update(h=h, angle=a, height=r["height"], ratio=ratios[(h, a)],
+                 meanVelocity=r["flux"]["mean"] / (r["bulk_phi"] * r["height"]), steady=r["steady"])
         withRho = dict(consts, _rho=chain.RHO_S * r["bulk_phi"])
         for name, A in (("local", 0.0), ("nonLocal", amplitude)):
             c[name] = layer(withRho, c["ratio"], r["height"], a, A)

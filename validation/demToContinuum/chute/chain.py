@@ -75,6 +75,18 @@ def read_profiles(path):
         return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
 
 
+def read_chute(base):
+    """A DEM chute's summary (base.json), depth profiles (base-p.csv), bulk bins (2 d above the highest base
+    centre to 2 d below the surface, as validation/lammps/chute) and the continuum's base z0 (the surface minus
+    the mass height)."""
+    summary = json.load(open(base + ".json"))
+    profiles = read_profiles(base + "-p.csv")
+    r, md = summary["results"], summary["metadata"]
+    lo, hi = md["base_top"] + 2, r["surface_z"] - 2
+    return dict(summary=summary, profiles=profiles, bulk=[row for row in profiles if lo <= row["z"] <= hi],
+                z0=r["surface_z"] - r["height"])
+
+
 def layer_flow(binDir, constants, *arguments):
     """Rows of layerFlowProfile (dicts of floats) and its CPU time; constants: None = paper's."""
     command = [os.path.join(binDir, "layerFlowProfile"), "--d", D, "--rhoS", RHO_S, "--k", K_SI, "--mu", MU]
@@ -248,17 +260,11 @@ def main():
                 with open(base + ".time", "w") as f:
                     f.write(f"{children_cpu() - before:.2f} nan\n")
             progress.end()
-        summary = json.load(open(base + ".json"))
-        dem[(h, a)] = dict(name=n, summary=summary, profiles=read_profiles(base + "-p.csv"),
-                           cpu=float(open(base + ".time").read().split()[0]), t=t,
+        dem[(h, a)] = dict(name=n, **read_chute(base), cpu=float(open(base + ".time").read().split()[0]), t=t,
                            source=os.path.relpath(base, root))
 
-    # Bulk bins: 2 d above the highest base centre to 2 d below the surface (as validation/lammps/chute).
+    # The bulk bins' stress ratios, phi and rate.
     for key, c in dem.items():
-        r, md = c["summary"]["results"], c["summary"]["metadata"]
-        lo, hi = md["base_top"] + 2, r["surface_z"] - 2
-        c["bulk"] = [row for row in c["profiles"] if lo <= row["z"] <= hi]
-        c["z0"] = r["surface_z"] - r["height"]  # continuum base: the surface minus the mass height
         c["ratioChute"] = statistics.mean(row["sigma_zz"] / row["p"] for row in c["bulk"])
         c["ratioYYChute"] = statistics.mean(row["sigma_yy"] / row["p"] for row in c["bulk"])
         c["phiBulk"] = statistics.median(row["phi"] for row in c["bulk"])

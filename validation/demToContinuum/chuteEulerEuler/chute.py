@@ -49,14 +49,9 @@ STATES = {23: "h20a23t300", 24: "h20a24t400", 25: "h20a25t400"}
 def dem_state(angle):
     """The DEM chute as the chain reads it: summary, profiles, bulk bins, base offset, bulk phi."""
     base = os.path.join(CHAIN, "dem", STATES[angle])
-    s = json.load(open(base + ".json"))
-    profiles = chain.read_profiles(base + "-p.csv")
-    r, md = s["results"], s["metadata"]
-    lo, hi = md["base_top"] + 2, r["surface_z"] - 2
-    bulk = [row for row in profiles if lo <= row["z"] <= hi]
-    return dict(name=STATES[angle], summary=s, profiles=profiles, bulk=bulk, z0=r["surface_z"] - r["height"],
-                phiBulk=statistics.median(row["phi"] for row in bulk), cpu=float(open(base + ".time").read().split()[0]),
-                source=os.path.relpath(base, root))
+    c = chain.read_chute(base)
+    return dict(name=STATES[angle], **c, phiBulk=statistics.median(row["phi"] for row in c["bulk"]),
+                cpu=float(open(base + ".time").read().split()[0]), source=os.path.relpath(base, root))
 
 
 def check_write(case, t, env):

@@ -81,16 +81,11 @@ def states(only=None):
         m = re.match(r"^h(\d+)a(\d+)t\d+\.json$", path)
         if not m or (only and (int(m.group(1)), int(m.group(2))) not in only):
             continue
-        full = os.path.join(analysis.chainDir, "dem", path)
-        summary = json.load(open(full))
-        r, md = summary["results"], summary["metadata"]
-        h, a = int(summary["input"]["height"]), int(summary["input"]["angle"])
-        profiles = chain.read_profiles(full[:-5] + "-p.csv")
-        lo, hi = md["base_top"] + 2, r["surface_z"] - 2
-        out.append(dict(name=f"h{h}a{a}", h=h, angle=a, height=r["height"], rho=chain.RHO_S * r["bulk_phi"],
-                        ratio=ratios[(h, a)], summary=summary, z0=r["surface_z"] - r["height"],
-                        bulk=[row for row in profiles if lo <= row["z"] <= hi], profiles=profiles,
-                        us=r["surface_velocity"]))
+        c = chain.read_chute(os.path.join(analysis.chainDir, "dem", path[:-5]))
+        r = c["summary"]["results"]
+        h, a = int(c["summary"]["input"]["height"]), int(c["summary"]["input"]["angle"])
+        out.append(dict(c, name=f"h{h}a{a}", h=h, angle=a, height=r["height"], rho=chain.RHO_S * r["bulk_phi"],
+                        ratio=ratios[(h, a)], us=r["surface_velocity"]))
     return out
 
 
@@ -287,17 +282,6 @@ def refine_one(runsDir, work, log, cells, model):
         f"{100 * result['change']:+.4f} % over {result['tPrev']:g}-{result['t']:g} s; CPU {result['cpu']:.1f} s")
 
 
-def model_h_stop(s, amplitude, flow):
-    """The 1-D model's h_stop [d] at the state's angle: the closed form, or the flow-dependent amplitude's
-    saddle-node."""
-    consts = analysis.constants()
-    if flow is None:
-        return analysis.stopping(consts, amplitude, s["ratio"], angles=[s["angle"]])[0][0]
-    import amplitude as flowDependent
-    return flowDependent.stopping(consts, amplitude, flow[0], flow[1], s["ratio"], [s["angle"]], points=1001,
-                                  tolerance=1e-4)[0][0]
-
-
 def load(runsDir, only=None):
     out = {}
     for s in states(only):
@@ -425,7 +409,10 @@ def report(runsDir, outDir):
             if ratio > 1:
                 p = math.log(ratio) / math.log(2)
                 limit = e[2] - (e[1] - e[2]) / (ratio - 1)
-                hOver = s0["height"] / model_h_stop(s0, y0["amplitude"], y0.get("flow"))
+                import amplitude as flowDependent
+                hOver = s0["height"] / flowDependent.model_stopping(
+                    analysis.constants(), y0["amplitude"], y0.get("flow"), s0["ratio"], [s0["angle"]],
+                    tolerance=1e-4)[0]
                 verdict = ("so the mesh solution converges to the 1-D reference" if abs(limit) < 0.005 else
                            "so the mesh solution converges, but not to the 1-D reference: the limit of the discrete "
                            "equations differs from the 1-D model's in this layer near its h_stop "
