@@ -4,12 +4,14 @@
 granularChute at the chain's contact law and options (validation/demToContinuum/chute: Hooke,
 mu = 0.5, e = 0.88313, packing base, 10 x 10 d box, one thread), at the heights and angles below,
 from just above the DEM's h_stop (../dem/hstop.csv brackets) to 26 deg. Each run writes dem/<name>.json,
--p.csv (profiles) and .time (CPU s) under temporary names, renamed when it ends: an interrupted
+-p.csv (profiles) under temporary names, renamed when it ends: an interrupted
 campaign resumes with the runs not yet there. --jobs N runs N at once (nice 10); progress with an
-ETA on stderr.
+ETA on stderr. Each run's cost is the engine's own wall time in its summary (metadata.wall_time_s): the
+children's CPU of this process would mix the runs that end while another runs.
 """
 
 import argparse
+import json
 import os
 import subprocess
 import sys
@@ -44,25 +46,18 @@ def run_one(state, outDir):
     h, a, t, seed = state
     base = os.path.join(outDir, name(h, a, t, seed))
     if os.path.exists(base + ".json"):
-        return 0.0, True
+        return
     tmp = base + ".part"
-    t0 = os.times()
     command = ["nice", "-n", "10", os.path.join(BIN, "granularChute"), "--angle", a, "--height", h, "--time", t,
                "--seed", seed, "--threads", 1, "--quiet", "--json", tmp + ".json", "--csv", "", "--profiles", tmp + "-p.csv"]
     with open(base + ".log", "w") as log:
         status = subprocess.run([str(c) for c in command], stdout=log, stderr=subprocess.STDOUT).returncode
     if status != 0:
         raise RuntimeError(f"{' '.join(map(str, command))} failed ({status}); log {base}.log")
-    t1 = os.times()
-    cpu = (t1.children_user - t0.children_user) + (t1.children_system - t0.children_system)
-    with open(tmp + ".time", "w") as f:
-        f.write(f"{cpu:.2f}\n")
     # the summary last: its presence marks a finished run
     os.replace(tmp + "-p.csv", base + "-p.csv")
-    os.replace(tmp + ".time", base + ".time")
     os.replace(tmp + ".json", base + ".json")
     os.remove(base + ".log")
-    return cpu, False
 
 
 def main():
@@ -84,11 +79,12 @@ def main():
     began, done = time.time(), [0.0]
 
     def task(s):
-        cpu, _ = run_one(s, outDir)
+        run_one(s, outDir)
+        wall = json.load(open(os.path.join(outDir, name(*s) + ".json")))["metadata"]["wall_time_s"]
         done[0] += estimate(s[0], s[2])
         elapsed = time.time() - began
         eta = elapsed * (total - done[0]) / done[0] if done[0] else float("nan")
-        print(f"dem: {name(*s)} done ({cpu:.0f} s CPU); {done[0] / total:.0%} of the estimate, "
+        print(f"dem: {name(*s)} done ({wall:.0f} s of engine wall time); {done[0] / total:.0%} of the estimate, "
               f"elapsed {elapsed:.0f} s, ETA {eta:.0f} s", file=sys.stderr, flush=True)
 
     # the longest first, so that the two queues end together

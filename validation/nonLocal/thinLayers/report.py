@@ -31,18 +31,16 @@ GOAL_U, GOAL_L2 = 0.05, 0.05
 
 
 def load_state(path, ratio, heldOut):
-    """One DEM chute as the metrics need it: the summary, its bulk bins, the continuum's base z0."""
-    summary = json.load(open(path))
+    """One DEM chute as the metrics need it (chain.read_chute: the summary, its bulk bins, the continuum's base z0)
+    and the engine's own wall time."""
+    c = chain.read_chute(path[:-5])
+    summary = c["summary"]
     r, md = summary["results"], summary["metadata"]
-    profiles = chain.read_profiles(path[:-5] + "-p.csv")
-    lo, hi = md["base_top"] + 2, r["surface_z"] - 2
-    cpu = float(open(path[:-5] + ".time").read().split()[0])
-    return dict(summary=summary, profiles=profiles, bulk=[row for row in profiles if lo <= row["z"] <= hi],
-                z0=r["surface_z"] - r["height"], hNominal=summary["input"]["height"], angle=summary["input"]["angle"],
+    return dict(c, hNominal=summary["input"]["height"], angle=summary["input"]["angle"],
                 height=r["height"], rho=chain.RHO_S * r["bulk_phi"], ratio=ratio, us=r["surface_velocity"],
                 usErr=r["flux"]["stderr"] / r["flux"]["mean"], steady=r["steady"], steadyFrom=r["steady_from"],
                 runTime=summary["input"]["time"], meanVelocity=r["flux"]["mean"] / (r["bulk_phi"] * r["height"]),
-                heldOut=heldOut, cpu=cpu, seed=md["seed"], name=os.path.basename(path)[:-5])
+                heldOut=heldOut, wall=md["wall_time_s"], seed=md["seed"], name=os.path.basename(path)[:-5])
 
 
 def states(calibration):
@@ -76,17 +74,6 @@ def models(consts, calibration):
     return out
 
 
-def h_stop(c, A, F, ratio, angles):
-    """The model's h_stop [d] at the angles: the closed form for a constant A, the saddle-node for the
-    flow-dependent amplitude; the local law has none (0)."""
-    if A == 0:
-        return [0.0 for _ in angles]
-    if F is None:
-        return an.stopping(c, A, ratio, angles=angles)[0]
-    return amplitude.stopping(c, F["amplitude"], F["restingAmplitude"], F["amplitudeInertialNumber"], ratio, angles,
-                              points=POINTS, tolerance=1e-3)[0]
-
-
 def compute(S, M, ratio):
     started = time.time()
     for i, s in enumerate(S):
@@ -104,7 +91,8 @@ def compute(S, M, ratio):
     angles = sorted({s["angle"] for s in S})
     H = {}
     for label, c, A, _, F in M:
-        H[label] = dict(zip(angles, h_stop(c, A, F, ratio, angles)))
+        flow = None if F is None else (F["restingAmplitude"], F["amplitudeInertialNumber"])
+        H[label] = dict(zip(angles, amplitude.model_stopping(c, A, flow, ratio, angles, points=POINTS)))
         print(f"thinLayers: h_stop of {label}", file=sys.stderr, flush=True)
     return H
 
@@ -225,9 +213,10 @@ def write_report(S, replicas, M, H, calibration, P):
     w("")
     w("beta: DEM " + f"{beta(flow['DEM']):.3f}" + "".join(f"; {m[0]} {beta(flow[m[0]]):.3f}" for m in M[1:]) +
       " (Pouliquen 1999, glass beads: 0.136).\n")
-    cpu = sum(s["cpu"] for s in held + replicas)
-    each = ", ".join(f"{s['name']}: {s['cpu']:.0f} s" for s in held + replicas)
-    w(f"DEM cost of this folder's runs: {cpu:.0f} s CPU in all ({each}).\n")
+    wall = sum(s["wall"] for s in held + replicas)
+    each = ", ".join(f"{s['name']}: {s['wall']:.0f} s" for s in held + replicas)
+    w(f"DEM cost of this folder's runs: {wall:.0f} s of the engine's own wall time in all, one thread each, two "
+      f"at a time beside other jobs ({each}).\n")
     w("![u_s: model against DEM; the flow rule](thinLayers.png)\n")
     with open(os.path.join(here, "results.md.tmp"), "w") as f:
         f.write("\n".join(lines))
