@@ -13,6 +13,7 @@ Model numbers come from layerFlowProfile, never from here.
 
 import math
 import os
+import subprocess
 import sys
 
 import numpy as np
@@ -31,7 +32,7 @@ def froude_curve(consts, ratio, angle, amplitude, rho):
         try:
             L = an.layer(dict(consts, _rho=rho), ratio, h, angle, amplitude, points=POINTS)
             out.append(L["mean"] / an.V / math.sqrt(h))
-        except Exception:  # a failed solve: left out of the interpolation
+        except subprocess.CalledProcessError:  # a failed solve: left out of the interpolation
             out.append(float("nan"))
     return HEIGHTS, np.array(out)
 
