@@ -53,14 +53,16 @@ static RateWeakening validatedWeakening(double excess, double inertialNumber)
     return weakening;
 }
 
-// The flow-dependent amplitude of --resting-amplitude and --amplitude-inertial-number, checked likewise.
-static FlowDependentAmplitude validatedDependence(double resting, double inertialNumber,
+// The flow-dependent amplitude of --resting-amplitude, --amplitude-inertial-number and --amplitude-stress,
+// checked likewise.
+static FlowDependentAmplitude validatedDependence(double resting, double inertialNumber, double stress,
                                                   const NonLocalConstants& nonLocal)
 {
-    const FlowDependentAmplitude dependence{resting, inertialNumber};
+    const FlowDependentAmplitude dependence{resting, inertialNumber, stress};
     namedByOption([&] { validate(dependence, nonLocal); },
                   {{"restingAmplitude", "--resting-amplitude"},
-                   {"amplitudeInertialNumber", "--amplitude-inertial-number"}, {"amplitude", "--amplitude"}});
+                   {"amplitudeInertialNumber", "--amplitude-inertial-number"},
+                   {"amplitudeStress", "--amplitude-stress"}, {"amplitude", "--amplitude"}});
     return dependence;
 }
 
@@ -169,7 +171,7 @@ int main(int argc, char** argv)
         ->check(CLI::IsMember({"local", "perturbation"}))
         ->capture_default_str();
 
-    double weakening = 0.0, weakeningI = 1.0, restingA = 0.0, amplitudeI = 1.0;
+    double weakening = 0.0, weakeningI = 1.0, restingA = 0.0, amplitudeI = 1.0, amplitudeStress = 0.0;
     for (CLI::App* sub : {nonLocal})
     {
         sub->add_option("--weakening", weakening,
@@ -183,6 +185,10 @@ int main(int argc, char** argv)
                         "exp(-I_g / I_A)), I_g the fluidity's inertial number")
             ->capture_default_str();
         sub->add_option("--amplitude-inertial-number", amplitudeI, "I_A of --resting-amplitude, (0, 1]")
+            ->capture_default_str();
+        sub->add_option("--amplitude-stress", amplitudeStress,
+                        "sigma_A [Pa] of --resting-amplitude, >= 0: exp(-I_g p / sigma_A) in place of "
+                        "exp(-I_g / I_A) (0: by I_A)")
             ->capture_default_str();
     }
 
@@ -208,6 +214,9 @@ int main(int argc, char** argv)
                          "flowing branch, as with --weakening, and hStart the linear threshold at A_rest")
         ->capture_default_str();
     stopping->add_option("--amplitude-inertial-number", amplitudeI, "I_A of --resting-amplitude, (0, 1]")
+        ->capture_default_str();
+    stopping->add_option("--amplitude-stress", amplitudeStress,
+                         "sigma_A [Pa] of --resting-amplitude, as non-local-chute's")
         ->capture_default_str();
     double searchLower = 0.5, searchUpper = 80.0, searchTolerance = 1e-3;
     stopping->add_option("--search-lower", searchLower, "with --weakening: lowest h_stop searched [d], > 0")
@@ -298,7 +307,7 @@ int main(int argc, char** argv)
                         nonLocalYieldRatio(constants), stoppingAmplitude, material.diameter,
                         continuumPressure.normalStressRatio, stoppingBaseLength);
             layer.weakening = validatedWeakening(weakening, weakeningI);
-            layer.amplitudeDependence = validatedDependence(restingA, amplitudeI, layer.nonLocal);
+            layer.amplitudeDependence = validatedDependence(restingA, amplitudeI, amplitudeStress, layer.nonLocal);
             if (layerFlow::chuteIsBistable(layer))
             {
                 if (!stoppingHeights.empty())
@@ -309,9 +318,9 @@ int main(int argc, char** argv)
                     throw InvalidParameter("--search-upper", searchUpper, "(--search-lower, inf)");
                 requirePositive("--search-tolerance", searchTolerance);
                 std::printf("# rate weakening Delta = %.12g, I_w = %.12g; resting amplitude %.12g (0: off), I_A = "
-                            "%.12g: hStop = saddle-node of the flowing branch (%d nodes), hStart = linear threshold "
-                            "at mu_s + Delta and A_rest\n",
-                            weakening, weakeningI, restingA, amplitudeI, points);
+                            "%.12g, sigma_A = %.12g Pa (0: by I_A): hStop = saddle-node of the flowing branch (%d "
+                            "nodes), hStart = linear threshold at mu_s + Delta and A_rest\n",
+                            weakening, weakeningI, restingA, amplitudeI, amplitudeStress, points);
                 std::printf("theta,hStop,hStart\n");
                 for (double angle : stoppingAngles)
                 {
@@ -355,12 +364,13 @@ int main(int argc, char** argv)
                 throw InvalidParameter("--base-length", baseLength,
                                        "(0, inf] grain diameters with --base-fluidity robin, else not given");
             layer.weakening = validatedWeakening(weakening, weakeningI);
-            layer.amplitudeDependence = validatedDependence(restingA, amplitudeI, layer.nonLocal);
+            layer.amplitudeDependence = validatedDependence(restingA, amplitudeI, amplitudeStress, layer.nonLocal);
             if (layerFlow::chuteIsBistable(layer))
                 std::printf("# rate weakening Delta = %.12g, I_w = %.12g; resting amplitude %.12g (0: off), I_A = "
-                            "%.12g: h_start = %.12g m (the h_stop below is the linear threshold at mu_s and A; the "
-                            "branch's own: layerFlowProfile stopping with the same options)\n",
-                            weakening, weakeningI, restingA, amplitudeI,
+                            "%.12g, sigma_A = %.12g Pa (0: by I_A): h_start = %.12g m (the h_stop below is the linear "
+                            "threshold at mu_s and A; the branch's own: layerFlowProfile stopping with the same "
+                            "options)\n",
+                            weakening, weakeningI, restingA, amplitudeI, amplitudeStress,
                             layerFlow::chuteStartingHeight(layer, material, constants));
             const double hStop = layerFlow::chuteStoppingHeight(layer, material, constants);
             std::printf("# mu = r tan theta = %.12g, mu_s = %.12g, h_stop = %.12g m (base fluidity %s",

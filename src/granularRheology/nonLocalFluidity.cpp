@@ -96,6 +96,8 @@ void validate(const FlowDependentAmplitude& dependence, const NonLocalConstants&
     requireInRange("restingAmplitude", dependence.restingAmplitude, 0.0, 10.0);
     if (!(dependence.inertialNumber > 0.0 && dependence.inertialNumber <= 1.0))
         throw InvalidParameter("amplitudeInertialNumber", dependence.inertialNumber, "(0, 1]");
+    if (!(dependence.stress >= 0.0 && std::isfinite(dependence.stress)))
+        throw InvalidParameter("amplitudeStress", dependence.stress, "[0, inf) Pa (0: by the inertial number)");
     if (dependence.restingAmplitude > 0.0 && dependence.restingAmplitude < nonLocal.amplitude)
     {
         std::ostringstream range;
@@ -120,10 +122,18 @@ FluidityDiffusion fluidityDiffusion(double fluidity, double stressRatio, double 
     if (dependence.restingAmplitude == 0.0) return {flowing, 0.0};
     const double excess = fluidityDiffusivity({dependence.restingAmplitude}, material) - flowing;
     const double pMean = lawPressure(pressure, continuumPressure);
+    const double g = std::max(fluidity, 0.0);
+    if (dependence.stress > 0.0)
+    {
+        // x = I_g p_mean / sigma_A = k g, k = mu d sqrt(rho_s p_mean) / sigma_A: finite for every input
+        const double k = stressRatio * material.diameter * std::sqrt(material.solidDensity * std::max(pMean, 0.0))
+                         / dependence.stress;
+        const double term = excess * std::exp(-k * g);
+        return {flowing + term, -k * term};
+    }
     if (!(pMean > 0.0)) return {flowing, 0.0};  // I_g = inf for any g > 0; the g -> 0 limit taken after p -> 0
     // x = I_g / I_A = k g, k = mu d sqrt(rho_s / p_mean) / I_A: D = flowing + excess exp(-x), D' = -k excess
     // exp(-x). I_g from inertialNumber itself (0 at g = 0, inf where p_mean / rho_s underflows): no inf * 0.
-    const double g = std::max(fluidity, 0.0);
     const double k = inertialNumber(stressRatio, pMean, material) / dependence.inertialNumber;
     const double x = inertialNumber(stressRatio * g, pMean, material) / dependence.inertialNumber;
     const double term = excess * std::exp(-x);

@@ -122,21 +122,32 @@ double restingYieldRatio(const ModelConstants& constants, const RateWeakening& w
 // divergence form the falling D also adds D'(g) |grad g|^2 <= 0, a sink of
 // fluidity where g varies steeply (at a rough base). A_rest = 0 (off) or
 // A_rest = A is (1) exactly. The local law is not changed.
+//
+// Its variant by stress (stress sigma_A > 0): x = I_g p_mean / sigma_A in
+// place of I_g / I_A in (5), i.e. x = mu g d sqrt(rho_s p_mean) / sigma_A.
+// Why: at one angle I is nearly the same in a thin and a thick layer (mu
+// sets it), so (5) cannot tell a thin layer near h_stop from a thick one far
+// above it; the DEM's layers stop at a Froude number u / sqrt(g h) ~ I h / d
+// (validation/nonLocal/froude.py), and in a layer h ~ p / (rho g): I p is a
+// local form of it. sigma_A is a stress of the order of rho_s g d. At p_mean
+// = 0 (a free surface) x = 0: D = A_rest^2 d^2.
 struct FlowDependentAmplitude
 {
     double restingAmplitude;  // A_rest in [A, 10]; 0: off (D = A^2 d^2)
-    double inertialNumber;    // I_A in (0, 1]
+    double inertialNumber;    // I_A in (0, 1] (unused where stress > 0)
+    double stress;            // sigma_A [Pa], finite, >= 0; 0: the variable is I_g / I_A
 };
 // Throws InvalidParameter("restingAmplitude", ...) outside [0, 10] or in
-// (0, A), or ("amplitudeInertialNumber", ...) outside (0, 1], on or off.
+// (0, A), ("amplitudeInertialNumber", ...) outside (0, 1], on or off, or
+// ("amplitudeStress", ...) negative or not finite.
 void validate(const FlowDependentAmplitude& dependence, const NonLocalConstants& nonLocal);
 // A_rest where the dependence is on, else A.
 double restingAmplitude(const NonLocalConstants& nonLocal, const FlowDependentAmplitude& dependence);
 // D(g) of (5) [m^2] and dD/dg [m^2 s] at a fluidity g >= 0 (< 0 taken as 0),
 // stress ratio mu and continuum pressure p (as for fluiditySource); A^2 d^2
-// and 0 where the dependence is off or p_mean = 0; finite for every finite
-// input (where p_mean is so small that I_g is infinite for any g > 0, D is
-// A_rest^2 d^2 at g = 0 and A^2 d^2 above, with slope 0).
+// and 0 where the dependence is off or (by I_A) p_mean = 0; finite for every
+// finite input (by I_A, where p_mean is so small that I_g is infinite for any
+// g > 0, D is A_rest^2 d^2 at g = 0 and A^2 d^2 above, with slope 0).
 struct FluidityDiffusion
 {
     double value;       // D [m^2]

@@ -42,7 +42,7 @@ struct NonLocalChute
     RateWeakening weakening{0.0, 1.0};
     // The optional flow-dependent amplitude ((5) of nonLocalFluidity.hpp: D(g), divergence form, the face's D
     // the mean of its nodes'); {0, 1}: off.
-    FlowDependentAmplitude amplitudeDependence{0.0, 1.0};
+    FlowDependentAmplitude amplitudeDependence{0.0, 1.0, 0.0};
 };
 
 // Whether the chute's source or diffusion makes the flowing branch end at a saddle-node (a weakening or a

@@ -661,13 +661,15 @@ TEST(NonLocalFluidity, FlowDependentAmplitudeByHand)
 {
     const NonLocalConstants a{0.3};
     const double d2 = 1e-6, A2 = 0.09, rest2 = 4.0;
-    const FlowDependentAmplitude on{2.0, 1e-3};
+    const FlowDependentAmplitude on{2.0, 1e-3, 0.0};
     for (double g : {0.0, 1.0, 100.0})
     {
-        const FluidityDiffusion off = fluidityDiffusion(g, 0.45, 500.0, a, FlowDependentAmplitude{0.0, 1e-3}, glass);
+        const FluidityDiffusion off =
+            fluidityDiffusion(g, 0.45, 500.0, a, FlowDependentAmplitude{0.0, 1e-3, 0.0}, glass);
         EXPECT_DOUBLE_EQ(off.value, A2 * d2);
         EXPECT_EQ(off.derivative, 0.0);
-        const FluidityDiffusion equal = fluidityDiffusion(g, 0.45, 500.0, a, FlowDependentAmplitude{0.3, 1e-3}, glass);
+        const FluidityDiffusion equal =
+            fluidityDiffusion(g, 0.45, 500.0, a, FlowDependentAmplitude{0.3, 1e-3, 0.0}, glass);
         EXPECT_NEAR(equal.value, A2 * d2, 1e-20);
         EXPECT_NEAR(equal.derivative, 0.0, 1e-24);
     }
@@ -685,13 +687,13 @@ TEST(NonLocalFluidity, FlowDependentAmplitudeByHand)
     EXPECT_NEAR(D.derivative, central, 1e-6 * std::fabs(central));
     EXPECT_LT(D.derivative, 0.0);
     EXPECT_EQ(restingAmplitude(a, on), 2.0);
-    EXPECT_EQ(restingAmplitude(a, FlowDependentAmplitude{0.0, 1.0}), 0.3);
-    expectInvalid([&] { validate(FlowDependentAmplitude{0.2, 1e-3}, a); }, "restingAmplitude");  // below A
-    expectInvalid([&] { validate(FlowDependentAmplitude{11.0, 1e-3}, a); }, "restingAmplitude");
-    expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 0.0}, a); }, "amplitudeInertialNumber");
-    expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 1.5}, a); }, "amplitudeInertialNumber");
-    expectInvalid([&] { validate(FlowDependentAmplitude{0.0, 0.0}, a); }, "amplitudeInertialNumber");  // off too
-    expectInvalid([&] { validate(FlowDependentAmplitude{-1.0, 1e-3}, a); }, "restingAmplitude");
+    EXPECT_EQ(restingAmplitude(a, FlowDependentAmplitude{0.0, 1.0, 0.0}), 0.3);
+    expectInvalid([&] { validate(FlowDependentAmplitude{0.2, 1e-3, 0.0}, a); }, "restingAmplitude");  // below A
+    expectInvalid([&] { validate(FlowDependentAmplitude{11.0, 1e-3, 0.0}, a); }, "restingAmplitude");
+    expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 0.0, 0.0}, a); }, "amplitudeInertialNumber");
+    expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 1.5, 0.0}, a); }, "amplitudeInertialNumber");
+    expectInvalid([&] { validate(FlowDependentAmplitude{0.0, 0.0, 0.0}, a); }, "amplitudeInertialNumber");  // off too
+    expectInvalid([&] { validate(FlowDependentAmplitude{-1.0, 1e-3, 0.0}, a); }, "restingAmplitude");
     expectInvalid([&] { fluidityDiffusion(std::nan(""), 0.45, 500.0, a, on, glass); }, "fluidity");
     // FOAM_SIGFPE: no invalid operation or overflow where p_mean / rho_s underflows (I_g infinite for any g > 0;
     // an interFoam case's air held such pressures), down to the smallest denormal pressure, for stress ratios
@@ -707,4 +709,51 @@ TEST(NonLocalFluidity, FlowDependentAmplitudeByHand)
                 EXPECT_GE(t.value, A2 * d2 * (1 - 1e-12));
                 EXPECT_LE(t.value, rest2 * d2 * (1 + 1e-12));
             }
+}
+
+// The variant by stress: x = I_g p_mean / sigma_A = mu g d sqrt(rho_s p_mean)
+// / sigma_A in place of I_g / I_A. Worked by hand at one point; I_A plays no
+// part; D = A_rest^2 d^2 at a free surface (p = 0) for any g; at one I_g a
+// deeper point (larger p) carries the shorter length; dD/dg matches central
+// differences; finite with no floating-point exception down to denormal
+// pressures and up to huge ones; bad sigma_A is named.
+TEST(NonLocalFluidity, FlowDependentAmplitudeByStress)
+{
+    const NonLocalConstants a{0.3};
+    const double d2 = 1e-6, A2 = 0.09, rest2 = 4.0;
+    const FlowDependentAmplitude on{2.0, 1e-3, 24.525};  // sigma_A = rho_s g d at g = 9.81 m/s^2
+    // g = 2 /s, mu = 0.45, p = 500 Pa: x = 0.45 * 2 * 1e-3 * sqrt(2500 * 500) / 24.525 = 1.006231 / 24.525
+    const double x = 0.45 * 2.0 * 1e-3 * std::sqrt(2500.0 * 500.0) / 24.525;
+    EXPECT_NEAR(x, 4.102877e-2, 1e-8);
+    const FluidityDiffusion D = fluidityDiffusion(2.0, 0.45, 500.0, a, on, glass);
+    EXPECT_NEAR(D.value, d2 * (A2 + (rest2 - A2) * std::exp(-x)), 1e-18);
+    EXPECT_DOUBLE_EQ(fluidityDiffusion(2.0, 0.45, 500.0, a, FlowDependentAmplitude{2.0, 0.5, 24.525}, glass).value,
+                     D.value);  // I_A unused
+    for (double g : {0.0, 1.0, 1e6}) EXPECT_DOUBLE_EQ(fluidityDiffusion(g, 0.45, 0.0, a, on, glass).value, rest2 * d2);
+    // The same I_g (g scaled by sqrt(p)) at a deeper point: a shorter length; by I_A the two are equal.
+    const FlowDependentAmplitude byI{2.0, 1e-3, 0.0};
+    const double g1 = 20.0, g4 = g1 * 2.0;  // p 100 and 400 Pa: I_g equal
+    EXPECT_NEAR(fluidityDiffusion(g1, 0.45, 100.0, a, byI, glass).value,
+                fluidityDiffusion(g4, 0.45, 400.0, a, byI, glass).value, 1e-18);
+    EXPECT_GT(fluidityDiffusion(g1, 0.45, 100.0, a, on, glass).value,
+              fluidityDiffusion(g4, 0.45, 400.0, a, on, glass).value);
+    const double h = 1e-6;
+    const double central = (fluidityDiffusion(2.0 + h, 0.45, 500.0, a, on, glass).value
+                            - fluidityDiffusion(2.0 - h, 0.45, 500.0, a, on, glass).value) / (2.0 * h);
+    EXPECT_NEAR(D.derivative, central, 1e-6 * std::fabs(central));
+    EXPECT_LT(D.derivative, 0.0);
+    for (double p : {0.0, 4.9e-324, 1e-300, 1.0, 1e300})
+        for (double g : {0.0, 1e-300, 1.0, 1e6})
+            for (double mu : {0.0, 0.45, 2.0})
+            {
+                std::feclearexcept(FE_ALL_EXCEPT);
+                const FluidityDiffusion t = fluidityDiffusion(g, mu, p, a, on, glass);
+                EXPECT_EQ(std::fetestexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW), 0) << p << " " << g << " " << mu;
+                EXPECT_TRUE(std::isfinite(t.value) && std::isfinite(t.derivative)) << p << " " << g << " " << mu;
+                EXPECT_GE(t.value, A2 * d2 * (1 - 1e-12));
+                EXPECT_LE(t.value, rest2 * d2 * (1 + 1e-12));
+            }
+    expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 1e-3, -1.0}, a); }, "amplitudeStress");
+    expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 1e-3, std::nan("")}, a); }, "amplitudeStress");
+    expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 1e-3, HUGE_VAL}, a); }, "amplitudeStress");
 }

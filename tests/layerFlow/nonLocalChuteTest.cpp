@@ -416,7 +416,7 @@ namespace
 NonLocalChute dependent(double height, double angleDegrees, double amplitude, double resting, double IA)
 {
     NonLocalChute c = layer(height, angleDegrees, amplitude);
-    c.amplitudeDependence = {resting, IA};
+    c.amplitudeDependence = {resting, IA, 0.0};
     return c;
 }
 }  // namespace
@@ -464,4 +464,31 @@ TEST(NonLocalChute, FlowDependentAmplitudeGivesASaddleNodeAndHysteresis)
         return surfaceVelocity(nonLocalChute(nl, points, beads, c));
     };
     EXPECT_GT(us(1.002 * hStop) / us(1.02 * hStop), 0.6);
+}
+
+// By stress (x = I_g p / sigma_A): the same saddle-node between the linear
+// thresholds at A and A_rest, confirmed by the dynamics (implicit Euler,
+// independent of the steady solver's bisection), and what the variant is
+// for: a layer far above its h_stop flows as the constant short-length layer
+// (its bulk carries A), one just above h_stop at a fraction of it.
+TEST(NonLocalChute, FlowDependentAmplitudeByStress)
+{
+    const ModelConstants c = tableII(0.5);
+    const int points = 201;
+    NonLocalChute base = dependent(1.0, 24.0, 0.25, 3.0, 1e-3);
+    base.amplitudeDependence.stress = 3e-3 * 2500.0 * gravity * 1e-3;  // 3e-3 rho_s g d
+    const double hStop = nonLocalChuteStoppingHeight(base, points, beads, c, nullptr, 0.5e-3, 0.1, 1e-4);
+    const double hStart = chuteStartingHeight(base, beads, c);
+    EXPECT_GT(hStop, 2.0 * chuteStoppingHeight(layer(1.0, 24.0, 0.25), beads, c));
+    ASSERT_LT(hStop, 0.8 * hStart);
+    expectSaddleNodeOfTheDynamics(base, hStop, c, points, 2e4, 10000);
+    const auto ratio = [&](double h)  // u_s by stress over the constant-A layer's
+    {
+        NonLocalChute nl = base;
+        nl.height = h;
+        return surfaceVelocity(nonLocalChute(nl, points, beads, c))
+               / surfaceVelocity(nonLocalChute(layer(h, 24.0, 0.25), points, beads, c));
+    };
+    EXPECT_NEAR(ratio(8.0 * hStop), 1.0, 0.02);
+    EXPECT_LT(ratio(1.02 * hStop), 0.5);
 }

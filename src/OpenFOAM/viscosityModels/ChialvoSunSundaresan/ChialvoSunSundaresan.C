@@ -1312,7 +1312,7 @@ Foam::viscosityModels::ChialvoSunSundaresan::ChialvoSunSundaresan
     setUpCheck_(U_, viscosityProperties.dictName()),
     nonLocal_(false),
     nonLocalConstants_{0},
-    amplitudeDependence_{0, 1},
+    amplitudeDependence_{0, 1, 0},
     timeScale_(1),
     baseLength_(0),
     materialFraction_(0),
