@@ -78,10 +78,10 @@ endforeach()
 
 # The model's nonLocal option on an inclined layer (nonLocalChute.sh): a layer
 # above h_stop against the 1-D reference of the same equations (with a rough or
-# a Robin base, or the flow-dependent amplitude), one below it stops, amplitude 0
+# a Robin base, or the flow-dependent amplitude by I_A or by stress), one below it stops, amplitude 0
 # and the option absent give the
 # local law, and a restart continues from the written fluidity.
-foreach(mode flowing robin dependent stopping local restart)
+foreach(mode flowing robin dependent byStress stopping local restart)
     add_case_test(nonLocalChute.${mode} nonLocalChute.sh ${mode})
 endforeach()
 

@@ -18,6 +18,11 @@
 #       h_start = 13.5 d; the 1-D reference flows at 0.101 m/s, 43 % below
 #       the constant A = 0.3's 0.178: a run that ignored the dependence fails);
 #       the start-up report's h_start is the closed form at A_rest
+#   nonLocalChute.sh <work> byStress  as dependent, by stress (amplitudeStress
+#       0.2 Pa in place of I_A: h_stop = 7.6 d; the 1-D reference flows at
+#       0.132 m/s, 26 % below the constant A's, 31 % above dependent's), on
+#       64 cells: the long length at the free surface (p -> 0) needs them
+#       (measured: -3.4 % on 32 cells, -0.96 % on 64, -0.12 % on 128)
 #   nonLocalChute.sh <work> stopping  h = 4 d < h_stop: the layer stops,
 #       max |U| over the grains < 1e-3 m/s at t = 2 s (from the local law's
 #       0.055 m/s), and still flows at t = 0.05 s (it stops by the
@@ -97,6 +102,15 @@ h, e = $hStart, $expected
 ok = abs(h / e - 1) < 1e-6
 print(f'report h_start {h:.6g} m against layerFlowProfile stopping at A_rest {e:.6g} m: {\"PASS\" if ok else \"FAIL\"}')
 sys.exit(0 if ok else 1)" || fail "h_start of the report"
+    ;;
+byStress)
+    copyCase "$GRANULAR_PROJECT_DIR/tests/openfoam/cases/nonLocalChute" "$work"
+    setEntries "$work/constant/caseParameters" "amplitude 0.3" "restingAmplitude 2.5" "amplitudeStress 0.2" \
+        "nCells 64" "nAirCells 16"
+    foamDictionary -entry endTime -set 5 "$work/system/controlDict" > /dev/null
+    runCase "$work" --expect flowing --tolerance 0.03
+    grep -q "A_rest 2.5 at rest (by stress: exp(-I_g p/sigma_A), sigma_A 0.2 Pa)" "$work/log.interFoam" \
+        || fail "the amplitude by stress not reported"
     ;;
 stopping)
     copyCase "$GRANULAR_PROJECT_DIR/tests/openfoam/cases/nonLocalChute" "$work"

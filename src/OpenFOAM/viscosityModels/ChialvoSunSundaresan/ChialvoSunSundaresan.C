@@ -122,7 +122,8 @@ void Foam::viscosityModels::ChialvoSunSundaresan::readNonLocal
     (
         dict,
         {"amplitude", "timeScale", "baseLength", "initialFluidity",
-         "materialFraction", "restingAmplitude", "amplitudeInertialNumber"}
+         "materialFraction", "restingAmplitude", "amplitudeInertialNumber",
+         "amplitudeStress"}
     );
     nonLocalConstants_.amplitude = granularEntries::required
     (
@@ -134,6 +135,8 @@ void Foam::viscosityModels::ChialvoSunSundaresan::readNonLocal
         granularEntries::optional(dict, "restingAmplitude", dimless, 0);
     amplitudeDependence_.inertialNumber =
         granularEntries::optional(dict, "amplitudeInertialNumber", dimless, 1);
+    amplitudeDependence_.stress =
+        granularEntries::optional(dict, "amplitudeStress", dimPressure, 0);
     granularEntries::check
     (
         dict,
@@ -282,8 +285,16 @@ void Foam::viscosityModels::ChialvoSunSundaresan::createFluidity
     if (amplitudeDependence_.restingAmplitude > 0)
     {
         Info<< " in fast flow, A_rest "
-            << amplitudeDependence_.restingAmplitude << " at rest (I_A "
-            << amplitudeDependence_.inertialNumber << ")";
+            << amplitudeDependence_.restingAmplitude << " at rest (";
+        if (amplitudeDependence_.stress > 0)
+        {
+            Info<< "by stress: exp(-I_g p/sigma_A), sigma_A "
+                << amplitudeDependence_.stress << " Pa)";
+        }
+        else
+        {
+            Info<< "I_A " << amplitudeDependence_.inertialNumber << ")";
+        }
     }
     Info<< ", yield ratio mu_s "
         << granular::nonLocalYieldRatio(constants_) << ", mu bounded by "

@@ -148,6 +148,7 @@ Usage
             baseLength  0;      // l_b/d of the mixed (Robin) patches of the fluidity
             restingAmplitude 0; // A_rest: the amplitude at rest (0: A everywhere)
             amplitudeInertialNumber 1e-3; // I_A: the fluidity's I over which A_rest fades to A
+            // amplitudeStress 0.025; // sigma_A [Pa]: fade by I_g p/sigma_A instead (a local Froude number)
             initialFluidity local; // local: from the local model's viscosity; read: the field file's values
         }
     }
@@ -159,6 +160,7 @@ Usage
         baseLength     | l_b/d: g = l_b dg/dn on the fluidity's mixed patches | no | 0 | [0, inf)
         restingAmplitude | A_rest, 0 (off) or at least amplitude: D = d^2 (A^2 + (A_rest^2 - A^2) exp(-I_g/I_A)), I_g = mu g d sqrt(rhoS/p) | no | 0 | [0, 10]
         amplitudeInertialNumber | I_A of restingAmplitude | no | 1 | (0, 1]
+        amplitudeStress | sigma_A [Pa] of restingAmplitude: exp(-I_g p/sigma_A) in place of exp(-I_g/I_A) (a thin or slow layer keeps A_rest, a thick fast one A: the DEM's stop at a Froude number); 0: by I_A | no | 0 | [0, inf)
         initialFluidity | local: g = p/(rho nu_local) at the start (a written, non-uniform field is read: a restart); read: the file's field | no | read if the file exists, else local | local, read
         materialFraction | phase fraction (interFoam) below which a cell takes the local model's nu, not the fluidity's (0: none) | no | 0 | [0, 1]
     \endtable
@@ -176,7 +178,10 @@ Usage
     (5); each face the mean of its two sides', a wall face of its cell's
     and its own: a long cooperativity length at rest, a short one in flow,
     so the flowing branch ends at a saddle-node h_stop below h_start and
-    the rest state starts only above h_start; validation/nonLocal fits it),
+    the rest state starts only above h_start; with amplitudeStress sigma_A
+    the exponent is I_g p/sigma_A = mu g d sqrt(rhoS p)/sigma_A: at one
+    angle a thin layer keeps the long length, a thick one the short;
+    validation/nonLocal fits both),
     i.e. t0 w Dg/Dt: the fluidity is the material's, moved by its
     volumetric flux F (interFoam: alphaPhi0.<phase>; else alpha_f phi, or
     phi in single-phase solvers; upwind) and diffused only through it.
