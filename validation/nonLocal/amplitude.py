@@ -8,6 +8,10 @@ the local profile, the lowering protocol), h_start the linear threshold of the r
 (A, A_rest, I_A) jointly to the closed brackets and the chain's 8 steady surface velocities (as the robin and
 weakening joint fits), once at mu_s = etaS of the chain's fit and once with mu_s free (etaS of the law itself:
 the local law changes with it). Model numbers come from layerFlowProfile, never from here.
+
+Its variant by stress (--amplitude-stress sigma_A: exp(-I_g p / sigma_A) in place of exp(-I_g / I_A), a local form
+of the Froude stop of froude.py), fitted the same way in (ln A, ln(A_rest / A), ln(sigma_A / (rho_s g d))) with
+mu_s = etaS, without and with the DEM's h_start.
 """
 
 import math
@@ -27,74 +31,89 @@ TABLE_POINTS = 1001
 SEARCH = (0.5, 80.0)  # h_stop searched in [0.5, 80] d
 
 
-def options(A, resting, IA):
-    return ["--amplitude", A, "--resting-amplitude", resting, "--amplitude-inertial-number", IA]
+STRESS_UNIT = chain.RHO_S * chain.G * D  # rho_s g d [Pa]: sigma_A of the fits in this unit
 
 
-def stopping(consts, A, resting, IA, ratio, angles, points=FIT_POINTS, tolerance=1e-3, rho=1450.0):
+def options(A, resting, IA, stress=0.0):
+    """layerFlowProfile's options of the flow-dependent amplitude; stress: sigma_A [Pa] (0: by I_A)."""
+    return (["--amplitude", A, "--resting-amplitude", resting, "--amplitude-inertial-number", IA]
+            + (["--amplitude-stress", stress] if stress > 0 else []))
+
+
+def stopping(consts, A, resting, IA, ratio, angles, points=FIT_POINTS, tolerance=1e-3, rho=1450.0, stress=0.0):
     """h_stop (saddle-node) and h_start [d] at the angles."""
-    return an.saddle_node_stopping(consts, ratio, angles, options(A, resting, IA), points, tolerance, rho, SEARCH)
+    return an.saddle_node_stopping(consts, ratio, angles, options(A, resting, IA, stress), points, tolerance, rho,
+                                   SEARCH)
 
 
 def model_stopping(consts, A, flow, ratio, angles, points=TABLE_POINTS, tolerance=1e-3):
     """h_stop [d] at the angles of any of the non-local models: the closed form at a constant A (flow None),
-    the saddle-node of the flow-dependent amplitude (flow = (A_rest, I_A)); the local law (A = 0) has none (0)."""
+    the saddle-node of the flow-dependent amplitude (flow = (A_rest, I_A[, sigma_A [Pa]])); the local law (A = 0)
+    has none (0)."""
     if A == 0:
         return [0.0 for _ in angles]
     if flow is None:
         return an.stopping(consts, A, ratio, angles=list(angles))[0]
-    return stopping(consts, A, flow[0], flow[1], ratio, list(angles), points=points, tolerance=tolerance)[0]
+    return stopping(consts, A, flow[0], flow[1], ratio, list(angles), points=points, tolerance=tolerance,
+                    stress=flow[2] if len(flow) > 2 else 0.0)[0]
 
 
-def surface(consts, rho, ratio, height, angle, A, resting, IA, points=FIT_POINTS):
+def surface(consts, rho, ratio, height, angle, A, resting, IA, points=FIT_POINTS, stress=0.0):
     """The 1-D layer's surface velocity [sqrt(g d)] (nan if the solve fails)."""
     try:
         rows, _, _ = chain.layer_flow(an.BIN, consts, "--rho", rho, "--gravity", chain.G, "--height", height * D,
                                       "--points", points, "--normal-stress-ratio", ratio, "non-local-chute",
-                                      "--angle", angle, *options(A, resting, IA))
+                                      "--angle", angle, *options(A, resting, IA, stress))
     except subprocess.CalledProcessError:
         return float("nan")
     return rows[-1]["u"] / V
 
 
-def unpack(x, consts):
-    """(ln A, ln(A_rest / A), ln I_A[, mu_s]) -> A, A_rest, I_A, the constants (etaS = mu_s where free)."""
+def unpack(x, consts, byStress=False):
+    """(ln A, ln(A_rest / A), ln I_A or ln(sigma_A / (rho_s g d))[, mu_s]) -> A, A_rest, I_A, sigma_A [Pa] (0: by
+    I_A; I_A 1 where by stress), the constants (etaS = mu_s where free)."""
     A = math.exp(x[0])
-    return A, A * math.exp(x[1]), math.exp(x[2]), (dict(consts, etaS=x[3]) if len(x) > 3 else consts)
+    IA, stress = (1.0, math.exp(x[2]) * STRESS_UNIT) if byStress else (math.exp(x[2]), 0.0)
+    return A, A * math.exp(x[1]), IA, stress, (dict(consts, etaS=x[3]) if len(x) > 3 else consts)
 
 
-def residuals(consts, ratio, closed, inputs, x, points=FIT_POINTS, starts=()):
+def residuals(consts, ratio, closed, inputs, x, points=FIT_POINTS, starts=(), byStress=False):
     """Brackets of h_stop, steady surface velocities and (starts) brackets of h_start, each weighted as in
     the joint fits."""
-    A, resting, IA, c = unpack(x, consts)
+    A, resting, IA, stress, c = unpack(x, consts, byStress)
     theta, y, sigma = an.bracket_data(closed)
     startTheta, startY, startSigma = an.bracket_data(starts) if starts else ([], [], [])
-    h, hStart = stopping(c, A, resting, IA, ratio, list(theta) + list(startTheta), points=points)
+    h, hStart = stopping(c, A, resting, IA, ratio, list(theta) + list(startTheta), points=points, stress=stress)
     out = [(math.log(v) - yi) / s if math.isfinite(v) else 1e2 for v, yi, s in zip(h, y, sigma)]
     out += [(math.log(v) - yi) / s if math.isfinite(v) else 1e2
             for v, yi, s in zip(hStart[len(theta):], startY, startSigma)]
     for s in inputs:
-        u = surface(c, s["rho"], s["ratio"], s["height"], s["angle"], A, resting, IA, points)
+        u = surface(c, s["rho"], s["ratio"], s["height"], s["angle"], A, resting, IA, points, stress)
         out.append((u / s["us"] - 1) / an.VELOCITY_SIGMA if math.isfinite(u) else 1e2)
     return np.array(out)
 
 
-def fit(consts, ratio, closed, inputs, muSFree, starts=()):
+def fit(consts, ratio, closed, inputs, muSFree, starts=(), byStress=False):
     """Least squares from the best of a coarse grid; errors 1 sigma from the Jacobian, scaled by sqrt(chi^2/dof).
-    starts: closed h_start brackets (theta, lo, hi) fitted as well."""
+    starts: closed h_start brackets (theta, lo, hi) fitted as well; byStress: sigma_A in place of I_A."""
     # with h_start a short resting length and a large I_A are in reach too
     rests, IAs = ((1.5, 2.0, 4.0), (5e-4, 2e-3, 1e-2)) if starts else ((2.0, 4.0), (5e-4, 2e-3))
+    As = (0.25, 0.35)
+    if byStress:  # third parameter: sigma_A / (rho_s g d)
+        As, rests, IAs = (0.1, 0.27), (1.5, 2.5, 4.0), (1e-3, 3e-3, 1e-2)
     grid = [(math.log(A), math.log(Ar / A), math.log(IA)) + ((consts["etaS"],) if muSFree else ())
-            for A in (0.25, 0.35) for Ar in rests for IA in IAs]
-    start = min(grid, key=lambda x: float(np.sum(residuals(consts, ratio, closed, inputs, x, starts=starts) ** 2)))
-    lower = [math.log(0.05), 0.0, math.log(1e-5)] + ([0.33] if muSFree else [])
-    upper = [math.log(3.0), math.log(40.0), math.log(0.1)] + ([0.40] if muSFree else [])
+            for A in As for Ar in rests for IA in IAs]
+    start = min(grid, key=lambda x: float(np.sum(residuals(consts, ratio, closed, inputs, x, starts=starts,
+                                                           byStress=byStress) ** 2)))
+    third = (math.log(1e-5), math.log(1.0)) if byStress else (math.log(1e-5), math.log(0.1))
+    lower = [math.log(0.05), 0.0, third[0]] + ([0.33] if muSFree else [])
+    upper = [math.log(3.0), math.log(40.0), third[1]] + ([0.40] if muSFree else [])
 
     def cost(x):
-        r = residuals(consts, ratio, closed, inputs, x, starts=starts)
-        A, resting, IA, c = unpack(x, consts)
-        print(f"amplitude fit: A, A_rest, I_A, mu_s = {A:.4f}, {resting:.4f}, {IA:.3e}, {c['etaS']:.4f}, "
-              f"chi2 {np.sum(r ** 2):.1f}", file=sys.stderr)
+        r = residuals(consts, ratio, closed, inputs, x, starts=starts, byStress=byStress)
+        A, resting, IA, stress, c = unpack(x, consts, byStress)
+        print(f"amplitude fit: A, A_rest, I_A, sigma_A [Pa], mu_s = {A:.4f}, {resting:.4f}, {IA:.3e}, "
+              f"{stress:.4g}, {c['etaS']:.4f}, chi2 {np.sum(r ** 2):.1f}", file=sys.stderr)
         return r
 
     best = least_squares(cost, np.array(start), bounds=(lower, upper), diff_step=1e-2, max_nfev=40)
@@ -102,27 +121,29 @@ def fit(consts, ratio, closed, inputs, muSFree, starts=()):
     dof = max(len(best.fun) - len(best.x), 1)
     cov = np.linalg.pinv(best.jac.T @ best.jac) * max(1.0, chi2 / dof)
     err = np.sqrt(np.diag(cov))
-    A, resting, IA, c = unpack(best.x, consts)
-    atBound = [n for n, v, lo, hi in zip(["A", "A_rest / A", "I_A", "mu_s"], best.x, lower, upper)
+    A, resting, IA, stress, c = unpack(best.x, consts, byStress)
+    atBound = [n for n, v, lo, hi in zip(["A", "A_rest / A", "sigma_A" if byStress else "I_A", "mu_s"], best.x,
+                                          lower, upper)
                if abs(v - lo) < 1e-6 * max(1.0, abs(lo)) or abs(v - hi) < 1e-6 * max(1.0, abs(hi))]
     # Errors: A, I_A relative (ln), A_rest from ln A_rest = x0 + x1 with the covariance of both.
     errRest = resting * math.sqrt(max(cov[0, 0] + cov[1, 1] + 2 * cov[0, 1], 0.0))
-    return dict(x=best.x, A=A, resting=resting, IA=IA, muS=c["etaS"], consts=c, errA=A * err[0], errRest=errRest,
-                errIA=IA * err[2], errMuS=err[3] if muSFree else 0.0, chi2=chi2, dof=dof, muSFree=muSFree,
-                atBound=atBound, starts=list(starts))
+    return dict(x=best.x, A=A, resting=resting, IA=IA, stress=stress, muS=c["etaS"], consts=c, errA=A * err[0],
+                errRest=errRest, errIA=IA * err[2], errStress=stress * err[2], errMuS=err[3] if muSFree else 0.0,
+                chi2=chi2, dof=dof, muSFree=muSFree, atBound=atBound, starts=list(starts), byStress=byStress)
 
 
 def evaluate(F, ratio, closed, inputs, b, near):
     theta = [a for a, _, _ in closed]
     c = F["consts"]
     F["angles"] = list(b)
-    F["hStopAll"], F["hStartAll"] = stopping(c, F["A"], F["resting"], F["IA"], ratio, list(b), TABLE_POINTS, 1e-4)
+    F["hStopAll"], F["hStartAll"] = stopping(c, F["A"], F["resting"], F["IA"], ratio, list(b), TABLE_POINTS, 1e-4,
+                                             stress=F["stress"])
     F["hStop"] = [F["hStopAll"][list(b).index(a)] for a in theta]
     F["misfit"] = [an.bracket_misfit(h, lo, hi) if math.isfinite(h) else math.inf
                    for h, (_, lo, hi) in zip(F["hStop"], closed)]
     F["open"] = [(a, F["hStopAll"][list(b).index(a)], x["flow"]) for a, x in b.items() if x["stop"] is None]
-    F["us"] = [surface(c, s["rho"], s["ratio"], s["height"], s["angle"], F["A"], F["resting"], F["IA"], TABLE_POINTS)
-               for s in inputs]
+    F["us"] = [surface(c, s["rho"], s["ratio"], s["height"], s["angle"], F["A"], F["resting"], F["IA"], TABLE_POINTS,
+                       F["stress"]) for s in inputs]
     F["uErr"] = [u / s["us"] - 1 for u, s in zip(F["us"], inputs)]
     # The local law at these constants (it changes with mu_s).
     F["localErr"] = [an.layer(dict(c, _rho=s["rho"]), s["ratio"], s["height"], s["angle"], 0.0)["surface"] / V
@@ -131,9 +152,9 @@ def evaluate(F, ratio, closed, inputs, b, near):
     for x in near:
         hs = F["hStop"][theta.index(x["angle"])]
         F["near"].append(dict(hStop=hs, atDEM=surface(c, x["rho"], ratio, x["height"], x["angle"], F["A"],
-                                                      F["resting"], F["IA"], TABLE_POINTS),
+                                                      F["resting"], F["IA"], TABLE_POINTS, F["stress"]),
                               at102=surface(c, x["rho"], ratio, 1.02 * hs, x["angle"], F["A"], F["resting"],
-                                            F["IA"], TABLE_POINTS) if math.isfinite(hs) else math.nan))
+                                            F["IA"], TABLE_POINTS, F["stress"]) if math.isfinite(hs) else math.nan))
 
 
 def rms(v):
@@ -147,19 +168,79 @@ def run(consts, rMean, closed, b, rows, inputs, starts=()):
     M = dict(near=near, fits=[fit(consts, rMean, closed, inputs, free) for free in (False, True)])
     if starts:
         M["fits"].append(fit(consts, rMean, closed, inputs, False, starts))
-    for F in M["fits"]:
+    # by stress: mu_s = etaS, without and with h_start
+    M["stressFits"] = [fit(consts, rMean, closed, inputs, False, s, byStress=True) for s in [()] + ([starts] if starts
+                                                                                                    else [])]
+    for F in M["fits"] + M["stressFits"]:
         evaluate(F, rMean, closed, inputs, b, near)
     return M
 
 
 def name(F):
+    if F.get("byStress"):
+        return "by stress (A, A_rest, sigma_A), mu_s = etaS" + (", with h_start" if F.get("starts") else "")
     if F.get("starts"):
         return "(A, A_rest, I_A), mu_s = etaS, with h_start"
     return "(A, A_rest, I_A, mu_s)" if F["muSFree"] else "(A, A_rest, I_A), mu_s = etaS"
 
 
-def write(w, M, closed, inputs, rMean, etaS, etaSErr):
+def third(F):
+    """The fit's transition constant and its error: I_A, or sigma_A in rho_s g d."""
+    if F.get("byStress"):
+        return f"{F['stress'] / STRESS_UNIT:.2e} ± {F['errStress'] / STRESS_UNIT:.1e}"
+    return f"{F['IA']:.2e} ± {F['errIA']:.1e}"
+
+
+def tables(w, fits, near, closed, inputs):
+    """The fits' constants and goals, h_stop and h_start at the brackets, u_s at the chain's states, the stop."""
     pct = an.pct
+    w("| fit | A | A_rest | I_A or sigma_A / (rho_s g d) | mu_s | chi^2 brackets + velocities | "
+      "h_stop: worst misfit, within 10 % | u_s: r.m.s., worst, within 5 % | local law at this mu_s: u_s r.m.s. |")
+    w("|---|---|---|---|---|---|---|---|---|")
+    for F in fits:
+        chi2h = sum(((math.log(h) - y) / s) ** 2 for h, y, s in zip(F["hStop"], *an.bracket_data(closed)[1:]))
+        chi2u = sum((e / an.VELOCITY_SIGMA) ** 2 for e in F["uErr"])
+        worstH = max(F["misfit"], key=abs)
+        worstU = max(F["uErr"], key=abs)
+        mu = f"{F['muS']:.4f} ± {F['errMuS']:.4f}" if F["muSFree"] else f"{F['muS']:.4f} (etaS)"
+        w(f"| {name(F)} | {F['A']:.3f} ± {F['errA']:.3f} | {F['resting']:.2f} ± {F['errRest']:.2f} | "
+          f"{third(F)} | {mu} | {chi2h:.1f} + {chi2u:.1f} | {pct(worstH)}, "
+          f"{sum(abs(m) <= an.GOAL_H for m in F['misfit'])} of {len(F['misfit'])} | {100 * rms(F['uErr']):.1f} %, "
+          f"{pct(worstU)}, {sum(abs(e) <= an.GOAL_U for e in F['uErr'])} of {len(F['uErr'])} | "
+          f"{100 * rms(F['localErr']):.1f} % |")
+    bound = [f"{name(F)}: {', '.join(F['atBound'])}" for F in fits if F["atBound"]]
+    if bound:
+        w("\nAt a bound of the search: " + "; ".join(bound) + ".\n")
+    w("")
+    w("| theta | DEM h_stop bracket [d] | " + " | ".join(f"{name(F)}: h_stop (misfit), h_start [d]"
+                                                   for F in fits) + " |")
+    w("|---|---|" + "---|" * len(fits))
+    for k, (a, lo, hi) in enumerate(closed):
+        w(f"| {a:g} | {lo:.2f}–{hi:.2f} | " + " | ".join(
+            f"{F['hStop'][k]:.2f} ({pct(F['misfit'][k])}), {F['hStartAll'][F['angles'].index(a)]:.2f}"
+            for F in fits) + " |")
+    for F in fits:
+        w(f"\n{name(F)} at the open brackets (the DEM flows at " + ", ".join(
+            f"{a:g}°: {hi:.2f} d" for a, _, hi in F["open"]) + "): h_stop " + ", ".join(
+            f"{h:.2f} d" for _, h, _ in F["open"]) + ".")
+    w("")
+    w("| h | theta | DEM u_s | " + " | ".join(f"{name(F)}: u_s (error)" for F in fits) + " |")
+    w("|---|---|---|" + "---|" * len(fits))
+    for k, s in enumerate(inputs):
+        w(f"| {s['h']} | {s['angle']} | {s['us']:.3g} | " + " | ".join(
+            f"{F['us'][k]:.3g} ({pct(F['uErr'][k])})" for F in fits) + " |")
+    w("\n**Abrupt?** The DEM's lowest flowing layer per closed bracket against the model at the same height and "
+      "angle, and the model's own branch 2 % above its h_stop [sqrt(g d)]:\n")
+    w("| theta | flowing DEM layer h [d] | DEM u_s | " + " | ".join(
+        f"{name(F)}: h_stop, u_s at the DEM's h, at 1.02 h_stop" for F in fits) + " |")
+    w("|---|---|---|" + "---|" * len(fits))
+    for k, x in enumerate(near):
+        w(f"| {x['angle']:g} | {x['height']:.2f} | {x['us']:.3g} | " + " | ".join(
+            f"{F['near'][k]['hStop']:.2f}, {F['near'][k]['atDEM']:.3g}, {F['near'][k]['at102']:.3g}"
+            for F in fits) + " |")
+
+
+def write(w, M, closed, inputs, rMean, etaS, etaSErr):
     w("\n## A flow-dependent cooperativity amplitude: a short length in flow, a long one at rest?\n")
     w("The DEM's lowest flowing layers keep a finite fraction of the speeds of the laws that fit its flowing states "
       "(above), and those states want A ~ 0.27 while its stops want A ~ 1.2: the cooperativity length seems to "
@@ -175,50 +256,7 @@ def write(w, M, closed, inputs, rMean, etaS, etaSErr):
       "layers of %d nodes in the fits and %d in the tables. mu_s free means etaS of the law itself: the local law "
       "changes with it (its surface-velocity errors at that etaS: column 'local law').\n"
       % (rMean, FIT_POINTS, TABLE_POINTS))
-    w("| fit | A | A_rest | I_A | mu_s | chi^2 brackets + velocities | h_stop: worst misfit, within 10 % | "
-      "u_s: r.m.s., worst, within 5 % | local law at this mu_s: u_s r.m.s. |")
-    w("|---|---|---|---|---|---|---|---|---|")
-    for F in M["fits"]:
-        chi2h = sum(((math.log(h) - y) / s) ** 2 for h, y, s in zip(F["hStop"], *an.bracket_data(closed)[1:]))
-        chi2u = sum((e / an.VELOCITY_SIGMA) ** 2 for e in F["uErr"])
-        worstH = max(F["misfit"], key=abs)
-        worstU = max(F["uErr"], key=abs)
-        mu = f"{F['muS']:.4f} ± {F['errMuS']:.4f}" if F["muSFree"] else f"{F['muS']:.4f} (etaS)"
-        w(f"| {name(F)} | {F['A']:.3f} ± {F['errA']:.3f} | {F['resting']:.2f} ± {F['errRest']:.2f} | "
-          f"{F['IA']:.2e} ± {F['errIA']:.1e} | {mu} | {chi2h:.1f} + {chi2u:.1f} | {pct(worstH)}, "
-          f"{sum(abs(m) <= an.GOAL_H for m in F['misfit'])} of {len(F['misfit'])} | {100 * rms(F['uErr']):.1f} %, "
-          f"{pct(worstU)}, {sum(abs(e) <= an.GOAL_U for e in F['uErr'])} of {len(F['uErr'])} | "
-          f"{100 * rms(F['localErr']):.1f} % |")
-    bound = [f"{name(F)}: {', '.join(F['atBound'])}" for F in M["fits"] if F["atBound"]]
-    if bound:
-        w("\nAt a bound of the search: " + "; ".join(bound) + ".\n")
-    w("")
-    w("| theta | DEM h_stop bracket [d] | " + " | ".join(f"{name(F)}: h_stop (misfit), h_start [d]"
-                                                   for F in M["fits"]) + " |")
-    w("|---|---|" + "---|" * len(M["fits"]))
-    for k, (a, lo, hi) in enumerate(closed):
-        w(f"| {a:g} | {lo:.2f}–{hi:.2f} | " + " | ".join(
-            f"{F['hStop'][k]:.2f} ({pct(F['misfit'][k])}), {F['hStartAll'][F['angles'].index(a)]:.2f}"
-            for F in M["fits"]) + " |")
-    for F in M["fits"]:
-        w(f"\n{name(F)} at the open brackets (the DEM flows at " + ", ".join(
-            f"{a:g}°: {hi:.2f} d" for a, _, hi in F["open"]) + "): h_stop " + ", ".join(
-            f"{h:.2f} d" for _, h, _ in F["open"]) + ".")
-    w("")
-    w("| h | theta | DEM u_s | " + " | ".join(f"{name(F)}: u_s (error)" for F in M["fits"]) + " |")
-    w("|---|---|---|" + "---|" * len(M["fits"]))
-    for k, s in enumerate(inputs):
-        w(f"| {s['h']} | {s['angle']} | {s['us']:.3g} | " + " | ".join(
-            f"{F['us'][k]:.3g} ({pct(F['uErr'][k])})" for F in M["fits"]) + " |")
-    w("\n**Abrupt?** The DEM's lowest flowing layer per closed bracket against the model at the same height and "
-      "angle, and the model's own branch 2 % above its h_stop [sqrt(g d)]:\n")
-    w("| theta | flowing DEM layer h [d] | DEM u_s | " + " | ".join(
-        f"{name(F)}: h_stop, u_s at the DEM's h, at 1.02 h_stop" for F in M["fits"]) + " |")
-    w("|---|---|---|" + "---|" * len(M["fits"]))
-    for k, x in enumerate(M["near"]):
-        w(f"| {x['angle']:g} | {x['height']:.2f} | {x['us']:.3g} | " + " | ".join(
-            f"{F['near'][k]['hStop']:.2f}, {F['near'][k]['atDEM']:.3g}, {F['near'][k]['at102']:.3g}"
-            for F in M["fits"]) + " |")
+    tables(w, M["fits"], M["near"], closed, inputs)
     for F in M["fits"]:
         meets = all(abs(m) <= an.GOAL_H for m in F["misfit"]) and all(abs(e) <= an.GOAL_U for e in F["uErr"])
         F["meets"] = meets
@@ -250,7 +288,52 @@ def write(w, M, closed, inputs, rMean, etaS, etaSErr):
       "at the mu_s = etaS fit: [deposit](deposit/results.md).\n")
     if M.get("starts"):
         write_start(w, M)
+    write_stress(w, M, closed, inputs)
     w("![u_s against h: DEM and the flow-dependent amplitude](amplitude.png)\n")
+
+
+def write_stress(w, M, closed, inputs):
+    """The amplitude by stress: a local form of the Froude stop."""
+    fits = M["stressFits"]
+    w("\n## The amplitude by stress: a local Froude number\n")
+    w("At one angle the fluidity's I is nearly the same in a thin layer and a thick one (mu sets it), so the "
+      "amplitude above cannot tell a layer near its h_stop from one far above it. The layers stop at a Froude "
+      "number (next section: u/sqrt(g h) ~ I h/d in a Bagnold layer), and in a layer h ~ p/(rho g): the core's "
+      "variant by stress (`--amplitude-stress` sigma_A; the OpenFOAM model's `amplitudeStress`) puts x = I_g p / "
+      "sigma_A = mu g d sqrt(rho_s p) / sigma_A in place of I_g / I_A, a local Froude number: a thin or slow layer "
+      "carries the long length, a thick fast one the short. Fitted as above, in (ln A, ln(A_rest / A), "
+      "ln(sigma_A / (rho_s g d))) with mu_s = etaS (rho_s g d = %.4g Pa here); its held-out test: "
+      "[thinLayers](thinLayers/results.md).\n" % STRESS_UNIT)
+    tables(w, fits, M["near"], closed, inputs)
+    F = fits[0]
+    fixed = M["fits"][0]
+    w(f"\n**Answer.** By stress, with mu_s = etaS, the joint fit reaches h_stop within 10 % at "
+      f"{sum(abs(m) <= an.GOAL_H for m in F['misfit'])} of {len(closed)} brackets with the chain's surface "
+      f"velocities {100 * rms(F['uErr']):.1f} % r.m.s. off ({sum(abs(e) <= an.GOAL_U for e in F['uErr'])} of "
+      f"{len(inputs)} within 5 %), against {sum(abs(m) <= an.GOAL_H for m in fixed['misfit'])} of {len(closed)} and "
+      f"{100 * rms(fixed['uErr']):.1f} % by I_A at the same mu_s: a continuum law (local in p, g and mu) that "
+      "carries both the stops and the flows about as well as the layer-scale Froude stop below. Its constants are "
+      "strongly correlated (the errors above): the data fix a combination of them, not each. At the open brackets: "
+      + "; ".join(f"at {a:g}° the DEM flows at {hi:.2f} d, the model's h_stop is {h:.2f} d" +
+                  (" (it would stop that layer)" if h > hi else "") for a, h, hi in F["open"])
+      + ". Its h_start (from rest: the closed form at A_rest) is " + ", ".join(
+          f"{F['hStartAll'][F['angles'].index(a)] / F['hStopAll'][F['angles'].index(a)]:.1f}"
+          for a, _, _ in closed) + " times its h_stop at " + ", ".join(f"{a:g}" for a, _, _ in closed)
+      + "°" + (" (the DEM's, above: " + ", ".join(f"{r:.2f} at {a:g}°" for a, r in dem_start_ratios(M).items())
+               + ")" if M.get("starts") else "") + (
+          f"; fitted to the DEM's h_start as well: h_stop within 10 % at "
+          f"{sum(abs(m) <= an.GOAL_H for m in fits[1]['misfit'])} of {len(closed)}, velocities "
+          f"{100 * rms(fits[1]['uErr']):.1f} % r.m.s.: like the amplitude by I_A, it cannot carry the starts "
+          "with the stops and the flows" if len(fits) > 1 else "") + ".\n")
+
+
+def dem_start_ratios(M):
+    """The DEM's h_start/h_stop between the brackets' midpoints (the raised protocol's, else the first), by angle."""
+    starts = M["starts"]
+    raised = next((x for k, x in starts.items() if k.startswith("raised")), next(iter(starts.values())))
+    mid = lambda x: math.sqrt(x["stop"] * x["flow"])  # noqa: E731
+    return {a: mid(x) / mid(M["lowered"][a]) for a, x in raised["brackets"].items()
+            if x["stop"] is not None and x["flow"] is not None and M["lowered"].get(a, {}).get("stop")}
 
 
 def write_start(w, M):
@@ -258,6 +341,7 @@ def write_start(w, M):
     models' h_start."""
     pct = an.pct
     starts = M["starts"]
+    fits = M["fits"] + M.get("stressFits", [])
     p = next(iter(starts.values()))["protocol"]
     w("\n**From rest: h_start.** The other protocol (`hstop.py --from-rest` / `--raise`): a layer poured at a "
       "lower angle (a fixed one, or theta - delta) settles until at rest (kinetic energy per mobile sphere below "
@@ -270,8 +354,8 @@ def write_start(w, M):
       "has h_start = h_stop).\n")
     w("| theta | DEM h_stop (lowered) [d] | " + " | ".join(f"DEM h_start, layer at rest {k} [d] (trials)"
                                                        for k in starts) + " | "
-      + " | ".join(f"{name(F)}: h_stop, h_start [d]" for F in M["fits"]) + " |")
-    w("|---|---|" + "---|" * (len(starts) + len(M["fits"])))
+      + " | ".join(f"{name(F)}: h_stop, h_start [d]" for F in fits) + " |")
+    w("|---|---|" + "---|" * (len(starts) + len(fits)))
     angles = sorted({a for x in starts.values() for a in x["brackets"]}, reverse=True)
 
     def interval(x):
@@ -285,18 +369,15 @@ def write_start(w, M):
         for x in starts.values():
             cells.append(f"{interval(x['brackets'][a])} ({x['brackets'][a]['trials']})" if a in x["brackets"]
                          else "—")
-        for F in M["fits"]:
+        for F in fits:
             k = F["angles"].index(a) if a in F["angles"] else None
             cells.append("—" if k is None else f"{F['hStopAll'][k]:.2f}, {F['hStartAll'][k]:.2f}")
         w(f"| {a:g} | " + " | ".join(cells) + " |")
     # The answer: the DEM's ratio between the midpoints, against each fit's.
-    raised = next((x for k, x in starts.items() if k.startswith("raised")), next(iter(starts.values())))
-    mid = lambda x: math.sqrt(x["stop"] * x["flow"])  # noqa: E731
-    ratios = {a: mid(x) / mid(M["lowered"][a]) for a, x in raised["brackets"].items()
-              if x["stop"] is not None and x["flow"] is not None and M["lowered"].get(a, {}).get("stop")}
+    ratios = dem_start_ratios(M)
     fitRatios = {name(F): [F["hStartAll"][F["angles"].index(a)] / F["hStopAll"][F["angles"].index(a)]
-                           for a in ratios] for F in M["fits"]}
-    withStart = [F for F in M["fits"] if F.get("starts")]
+                           for a in ratios] for F in fits}
+    withStart = [F for F in fits if F.get("starts")]
     w("\n**Answer.** The DEM has a little hysteresis: h_start/h_stop between the brackets' midpoints "
       + ", ".join(f"{r:.2f} at {a:g}°" for a, r in ratios.items()) + " (layers raised by 2°; from 15° within one "
       "grid step of it). The fits to the stops and the velocities put it at "
@@ -305,19 +386,19 @@ def write_start(w, M):
     for F in withStart:
         misfit = [an.bracket_misfit(F["hStartAll"][F["angles"].index(a)], lo, hi) for a, lo, hi in F["starts"]]
         w(f" Fitted to the DEM's h_start as well ({name(F)}: A = {F['A']:.3f}, A_rest = {F['resting']:.2f}, "
-          f"I_A = {F['IA']:.2e}) the model's h_start comes within " + ", ".join(f"{pct(m)}" for m in misfit)
-          + " of the raised brackets, but h_stop is within 10 % at only "
+          f"{'sigma_A / (rho_s g d)' if F.get('byStress') else 'I_A'} = {third(F).split(' ')[0]}) the model's "
+          "h_start comes within " + ", ".join(f"{pct(m)}" for m in misfit)
+          + " of the raised brackets; h_stop is then within 10 % at "
           f"{sum(abs(m) <= an.GOAL_H for m in F['misfit'])} of {len(F['misfit'])} brackets and the chain's velocities "
-          f"are {100 * rms(F['uErr']):.0f} % r.m.s. off: the family cannot carry the stops, the starts and the flows "
-          "at once.")
+          f"are {100 * rms(F['uErr']):.0f} % r.m.s. off.")
     w("")
 
 
 def curves(M, rMean, angles, heights):
     out = {}
     for a in angles:
-        out[a] = [[surface(F["consts"], 1450.0, rMean, h, a, F["A"], F["resting"], F["IA"]) for h in heights]
-                  for F in M["fits"]]
+        out[a] = [[surface(F["consts"], 1450.0, rMean, h, a, F["A"], F["resting"], F["IA"], stress=F["stress"])
+                   for h in heights] for F in M["fits"] + M.get("stressFits", [])]
     return out
 
 
@@ -330,10 +411,11 @@ def plot(M, rows, states, here, rMean):
     fig, axes = plt.subplots(1, len(angles), figsize=(5 * len(angles), 4.5))
     for ax, a in zip(axes, angles):
         dem = an.plot_dem_layers(ax, rows, states, a)
-        for u, F, style in zip(C[a], M["fits"], ("m-", "c--", "y-.")):
+        for u, F, style in zip(C[a], M["fits"] + M.get("stressFits", []), ("m-", "c--", "y-.", "r-", "r:")):
+            third = (f"sigma_A = {F['stress'] / STRESS_UNIT:.2e} rho_s g d" if F.get("byStress") else
+                     f"I_A = {F['IA']:.1e}")
             ax.plot(heights, [v if math.isfinite(v) else np.nan for v in u], style,
-                    label=f"{name(F)}: A = {F['A']:.2f}, A_rest = {F['resting']:.2f}, I_A = {F['IA']:.1e}, "
-                          f"mu_s = {F['muS']:.4f}")
+                    label=f"{name(F)}: A = {F['A']:.2f}, A_rest = {F['resting']:.2f}, {third}, mu_s = {F['muS']:.4f}")
         ax.set_ylim(-0.1, 1.6 * max(dem))
     axes[0].legend(fontsize=6)
     fig.tight_layout()

@@ -531,8 +531,9 @@ def write_calibration(path, rMean, A, Avelocity, P, M):
     data = dict(normalStressRatio=rMean, amplitudeBrackets=A, amplitudeVelocities=Avelocity,
                 pouliquen=dict(A_P=P["x"][0], tanTheta1=P["x"][1], tanTheta2=P["x"][2]) if P else None,
                 flowDependent=[dict(amplitude=F["A"], restingAmplitude=F["resting"], amplitudeInertialNumber=F["IA"],
-                                    etaS=F["muS"], etaSFree=F["muSFree"], withStart=bool(F.get("starts")))
-                               for F in M["fits"]])
+                                    amplitudeStress=F["stress"], etaS=F["muS"], etaSFree=F["muSFree"],
+                                    withStart=bool(F.get("starts")))
+                               for F in M["fits"] + M.get("stressFits", [])])
     with open(path + ".tmp", "w") as f:
         json.dump(data, f, indent=1)
     os.replace(path + ".tmp", path)

@@ -60,17 +60,20 @@ POINTS = 4001        # nodes of the 1-D layers (as ../results.md's table)
 
 
 def amplitudes():
-    """A from the brackets, A from the velocities and the flow-dependent amplitude (A, A_rest, I_A) fitted with
-    mu_s = etaS, as the calibration wrote them (../calibration.json, validation/nonLocal/run --analysis)."""
+    """A from the brackets, A from the velocities, the flow-dependent amplitude (A, A_rest, I_A) fitted with
+    mu_s = etaS and the same by stress (A, A_rest, sigma_A [Pa]; fitted without h_start), as the calibration
+    wrote them (../calibration.json, validation/nonLocal/run --analysis)."""
     path = os.path.join(nonLocalDir, "calibration.json")
     if not os.path.exists(path):
         raise SystemExit(f"openFoamChain: {path} is missing: run validation/nonLocal/run --analysis first")
     c = json.load(open(path))
     F = next(F for F in c["flowDependent"] if not F["etaSFree"])
+    S = next(F for F in c["flowDependent"] if F.get("amplitudeStress", 0) > 0 and not F["withStart"])
     # rounded as the calibration's report prints them (the runs use what a user would read there)
     g3 = lambda x: float(f"{x:.3g}")  # noqa: E731
     return (round(c["amplitudeBrackets"], 3), round(c["amplitudeVelocities"], 3),
-            (g3(F["amplitude"]), g3(F["restingAmplitude"]), g3(F["amplitudeInertialNumber"])))
+            (g3(F["amplitude"]), g3(F["restingAmplitude"]), g3(F["amplitudeInertialNumber"])),
+            (g3(S["amplitude"]), g3(S["restingAmplitude"]), g3(S["amplitudeStress"])))
 
 
 def states(only=None):
@@ -90,8 +93,11 @@ def states(only=None):
 
 
 def flow_options(flow):
-    """non-local-chute's options of the flow-dependent amplitude (A_rest, I_A); none for None."""
-    return () if flow is None else ("--resting-amplitude", flow[0], "--amplitude-inertial-number", flow[1])
+    """non-local-chute's options of the flow-dependent amplitude (A_rest, I_A[, sigma_A [Pa]]); none for None."""
+    if flow is None:
+        return ()
+    return ("--resting-amplitude", flow[0], "--amplitude-inertial-number", flow[1]) + (
+        ("--amplitude-stress", flow[2]) if len(flow) > 2 else ())
 
 
 def layer1d(consts, s, amplitude, flow=None, points=POINTS):
@@ -146,7 +152,8 @@ def openfoam(work, s, model, amplitude, consts, start, endTime, env, log=print, 
         d=f"{D:.10g}", rhoS=f"{chain.RHO_S:.10g}", k=f"{chain.K_SI:.10g}", mu=f"{chain.MU:.10g}",
         rhoBulk=f"{s['rho']:.10g}", angle=f"{s['angle']:.10g}", height=f"{H:.10g}", airHeight=f"{H / 4:.10g}",
         amplitude=f"{amplitude or 0:.10g}", gravity=f"{G:.10g}", nCells=cells, nAirCells=cells * N_AIR // N_CELLS,
-        **({} if flow is None else dict(restingAmplitude=f"{flow[0]:.10g}", amplitudeInertialNumber=f"{flow[1]:.10g}"))))
+        **({} if flow is None else dict(restingAmplitude=f"{flow[0]:.10g}", amplitudeInertialNumber=f"{flow[1]:.10g}")),
+        **({} if flow is None or len(flow) < 3 else dict(amplitudeStress=f"{flow[2]:.10g}"))))
     shutil.copy(analysis.COEFFS, os.path.join(case, "constant", "granularRheologyCoeffs"))
     tp = os.path.join(case, "constant", "transportProperties")
     text = open(tp).read()
@@ -205,14 +212,14 @@ def openfoam(work, s, model, amplitude, consts, start, endTime, env, log=print, 
                 warnings=warnings, fluidityMin=gMin, restarts=restarts)
 
 
-MODELS = ("local", "nonLocal", "nonLocalVelocity", "nonLocalFlowDependent")
+MODELS = ("local", "nonLocal", "nonLocalVelocity", "nonLocalFlowDependent", "nonLocalByStress")
 
 
 def models(A):
-    """(name, A, (A_rest, I_A) or None) of each model."""
-    Ah, Av, (Af, rest, IA) = A
+    """(name, A, (A_rest, I_A[, sigma_A]) or None) of each model."""
+    Ah, Av, (Af, rest, IA), (As, restS, sigma) = A
     return [("local", None, None), ("nonLocal", Ah, None), ("nonLocalVelocity", Av, None),
-            ("nonLocalFlowDependent", Af, (rest, IA))]
+            ("nonLocalFlowDependent", Af, (rest, IA)), ("nonLocalByStress", As, (restS, 1.0, sigma))]
 
 
 def end_time(s):
@@ -248,7 +255,7 @@ def compute(runsDir, work, only, modelList, log):
     return A
 
 
-REFINED = ("nonLocal", "nonLocalFlowDependent")  # the models whose worst run is refined
+REFINED = ("nonLocal", "nonLocalFlowDependent", "nonLocalByStress")  # the models whose worst run is refined
 
 
 def refine(runsDir, work, log, levels=(2 * N_CELLS, 4 * N_CELLS, 8 * N_CELLS)):
@@ -309,7 +316,8 @@ def report(runsDir, outDir):
     names = dict(local="local", nonLocal=f"non-local A = {A[0]:.3f} (brackets)",
                  nonLocalVelocity=f"non-local A = {A[1]:.3f} (velocities)",
                  nonLocalFlowDependent=f"flow-dependent A = {A[2][0]:.3g}, A_rest = {A[2][1]:.3g}, "
-                                       f"I_A = {A[2][2]:.3g}")
+                                       f"I_A = {A[2][2]:.3g}",
+                 nonLocalByStress=f"by stress A = {A[3][0]:.3g}, A_rest = {A[3][1]:.3g}, sigma_A = {A[3][2]:.3g} Pa")
     lines = []
     w = lines.append
     w("# The chain's steady DEM chutes in OpenFOAM: local and non-local\n")
@@ -327,7 +335,8 @@ def report(runsDir, outDir):
       f"rhoS x the DEM's bulk phi, d = 1 mm, k = {chain.K_SI:.4g} N/m. Models: local (no `nonLocal` "
       f"sub-dictionary), non-local at A = {A[0]:g} (the DEM's stop/flow brackets) and A = {A[1]:g} (the "
       f"velocities' least squares), and the flow-dependent amplitude (`restingAmplitude` {A[2][1]:g}, "
-      f"`amplitudeInertialNumber` {A[2][2]:g}, A = {A[2][0]:g}: the joint fit with mu_s = etaS), all from "
+      f"`amplitudeInertialNumber` {A[2][2]:g}, A = {A[2][0]:g}: the joint fit with mu_s = etaS) and the same by "
+      f"stress (`restingAmplitude` {A[3][1]:g}, `amplitudeStress` {A[3][2]:g} Pa, A = {A[3][0]:g}), all from "
       f"`../calibration.json` (the calibration's fits, rounded as `../results.md` prints them). Start: the non-local runs from the 1-D "
       f"local layer, the local runs from the 1-D non-local layer at A = {A[0]:g} (each run goes through a "
       f"transient; air at rest, `initialFluidity local`). Steady: run to T = 2 s (h = 10 d) or 4 s (h = 20 d), "
@@ -438,7 +447,8 @@ def plot(ss, R, names, outDir):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 2, figsize=(12, 5))
-    colours = dict(local="tab:red", nonLocal="tab:blue", nonLocalVelocity="tab:cyan", nonLocalFlowDependent="tab:green")
+    colours = dict(local="tab:red", nonLocal="tab:blue", nonLocalVelocity="tab:cyan", nonLocalFlowDependent="tab:green",
+                   nonLocalByStress="tab:purple")
     top = max(s["us"] for s in ss) * 1.15
     for m in names:
         dem = [s["us"] for s in ss if (s["name"], m) in R]

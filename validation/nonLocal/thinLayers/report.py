@@ -5,7 +5,7 @@ called by ./run after dem.py): results.md and thinLayers.png.
 The DEM states: the chain's 8 steady chutes (validation/demToContinuum/chute/dem; the calibration's fits used
 their surface velocities) and this folder's dem/ (not used by any fit: held out). The models, at the constants
 of ../calibration.json (written by validation/nonLocal/run --analysis): the local law, the non-local law at the
-brackets' A and at the velocities' A, and the flow-dependent amplitude fitted with mu_s = etaS and with mu_s
+brackets' A and at the velocities' A, and the flow-dependent amplitude (by I_A and by stress) fitted with mu_s = etaS and with mu_s
 free. Every model number comes from layerFlowProfile (the core), never from here.
 """
 
@@ -66,11 +66,15 @@ def models(consts, calibration):
             (), None)]
     for F in calibration["flowDependent"]:
         c = dict(consts, etaS=F["etaS"])
-        label = (f"flow-dependent, mu_s {'fitted' if F['etaSFree'] else '= etaS'}"
+        stress = F.get("amplitudeStress", 0.0)
+        third = (f"sigma_A {stress / amplitude.STRESS_UNIT:.3g} rho_s g d" if stress > 0 else
+                 f"{F['amplitudeInertialNumber']:.3g}")
+        label = (f"flow-dependent{' by stress' if stress > 0 else ''}, mu_s {'fitted' if F['etaSFree'] else '= etaS'}"
                  f"{', with h_start' if F.get('withStart') else ''} ({F['amplitude']:.3g}, "
-                 f"{F['restingAmplitude']:.3g}, {F['amplitudeInertialNumber']:.3g})")
-        out.append((label, c, F["amplitude"], ("--resting-amplitude", F["restingAmplitude"],
-                                              "--amplitude-inertial-number", F["amplitudeInertialNumber"]), F))
+                 f"{F['restingAmplitude']:.3g}, {third})")
+        out.append((label, c, F["amplitude"],
+                    tuple(amplitude.options(F["amplitude"], F["restingAmplitude"], F["amplitudeInertialNumber"],
+                                            stress)[2:]), F))
     return out
 
 
@@ -91,7 +95,8 @@ def compute(S, M, ratio):
     angles = sorted({s["angle"] for s in S})
     H = {}
     for label, c, A, _, F in M:
-        flow = None if F is None else (F["restingAmplitude"], F["amplitudeInertialNumber"])
+        flow = None if F is None else (F["restingAmplitude"], F["amplitudeInertialNumber"],
+                                       F.get("amplitudeStress", 0.0))
         H[label] = dict(zip(angles, amplitude.model_stopping(c, A, flow, ratio, angles, points=POINTS)))
         print(f"thinLayers: h_stop of {label}", file=sys.stderr, flush=True)
     return H

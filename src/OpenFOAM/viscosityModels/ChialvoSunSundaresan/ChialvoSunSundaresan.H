@@ -270,7 +270,12 @@ Usage
     degrees, A = 1): u_s within 1.1 % of the 1-D reference on 32 cells
     (0.5 % on 64), with a Robin base as well, and with restingAmplitude 2.5
     (A = 0.3, I_A = 3e-3) within 2.1 % of its reference (the 1-D layer on
-    33 nodes is 2.1 % off its 4001); h = 4 d < h_stop stops; A = 0
+    33 nodes is 2.1 % off its 4001), and by stress (amplitudeStress 0.2
+    Pa) within 1 % on 64 cells; the amplitude by stress needs the finer
+    mesh (D jumps to A_rest^2 d^2 where p -> 0, at the free surface): -3.4,
+    -0.96, -0.12 % on 32, 64, 128 cells across 10 d, and on the DEM chain's
+    20 d layers -7.9, -3.4, -1.3, -0.4 % on 32-256 (about 5 cells per d for
+    2 %; validation/nonLocal/openFoamChain); h = 4 d < h_stop stops; A = 0
     within 0.3 % of the option absent; 2 ranks = serial. The stability
     suite's hard cases with it (tests/openfoam/hardCase.sh <case> nonLocal,
     A = 1.23): the same layer from rest within 1.1 % of the reference
