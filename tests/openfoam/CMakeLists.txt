@@ -75,6 +75,14 @@ endforeach()
 foreach(hardCase chuteFromRest chuteFromRestStopping pileAtRest columnCollapse)
     add_case_test(hard.${hardCase}.nonLocal hardCase.sh ${hardCase} nonLocal)
 endforeach()
+# ... and with the DEM-calibrated amplitude by stress (its long length where
+# p -> 0: free surfaces): the pile and a layer below h_stop from rest. Not the
+# column collapse: it stops in the published band (runout 2.26 L0) but leaves
+# air under its front (12 of 64 floor cells below alpha 0.5 at materialFraction
+# 0.3, 1 of 69 at 0.5; the check wants none): a known limit.
+foreach(hardCase chuteFromRestStopping pileAtRest)
+    add_case_test(hard.${hardCase}.nonLocalByStress hardCase.sh ${hardCase} nonLocalByStress)
+endforeach()
 
 # The model's nonLocal option on an inclined layer (nonLocalChute.sh): a layer
 # above h_stop against the 1-D reference of the same equations (with a rough or

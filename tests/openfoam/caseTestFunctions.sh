@@ -139,7 +139,7 @@ nonLocalOption()
         echo '}'
     } > 0.orig/fluidity.nu1
     foamDictionary -entry grains/ChialvoSunSundaresanCoeffs/nonLocal -set \
-        "{ amplitude ${NONLOCAL_AMPLITUDE:-1.23}; timeScale 5e-3; initialFluidity local; }" \
+        "{ amplitude ${NONLOCAL_AMPLITUDE:-1.23}; timeScale 5e-3; initialFluidity local; ${NONLOCAL_EXTRA:-} }" \
         constant/transportProperties > /dev/null
     /usr/bin/python3 - <<'PY'
 import re

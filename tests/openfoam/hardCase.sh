@@ -1,7 +1,9 @@
 #!/bin/bash
 # The hard cases of the stability suite (issue 11), each in a copy and judged
-# by a check that can fail. Usage: hardCase.sh <work folder> <case> [nonLocal]
-# (nonLocal: with the model's nonLocal option, A = 1.23, t0 = 5 ms,
+# by a check that can fail. Usage: hardCase.sh <work folder> <case> [nonLocal|nonLocalByStress]
+# (nonLocalByStress: as nonLocal with the DEM-calibrated amplitude by stress,
+# A = 0.127, restingAmplitude 3.58, amplitudeStress 0.0218 Pa, for glass of
+# d = 1 mm; nonLocal: with the model's nonLocal option, A = 1.23, t0 = 5 ms,
 # initialFluidity local, rough walls fixedValue 0 for the fluidity, free
 # surfaces zeroGradient; the fluidity must also stay finite and >= 0, and a
 # collapse's deposit lie on the floor (no floor cell behind the front below
@@ -49,9 +51,11 @@ name=$2
 option=${3:-}
 case "$option" in
     ''|nonLocal) ;;
-    *) fail "unknown option '$option' (nonLocal)" ;;
+    nonLocalByStress)
+        export NONLOCAL_AMPLITUDE=0.127 NONLOCAL_EXTRA="restingAmplitude 3.58; amplitudeStress 0.0218;" ;;
+    *) fail "unknown option '$option' (nonLocal, nonLocalByStress)" ;;
 esac
-nonLocal() { [ "$option" = nonLocal ]; }
+nonLocal() { [ -n "$option" ]; }
 project=$GRANULAR_PROJECT_DIR
 steps() { echo "$name: $(grep -c '^Time = ' "$1") time steps"; }
 # The column collapse (in its case folder) with the nonLocal option: rough floor
