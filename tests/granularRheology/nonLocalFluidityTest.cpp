@@ -11,6 +11,7 @@
 
 #include <cfenv>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <random>
 #include <string>
@@ -67,6 +68,23 @@ void expectInvalid(F f, const std::string& name)
     }
 }
 
+// D(g) at each pressure, for fluidities 0 to 1e6 /s and stress ratios 0 to 2:
+// no division by zero, invalid operation or overflow, finite, within [low, high].
+void expectFiniteDiffusion(const NonLocalConstants& a, const FlowDependentAmplitude& on,
+                           std::initializer_list<double> pressures, double low, double high)
+{
+    for (double p : pressures)
+        for (double g : {0.0, 1e-300, 1.0, 1e6})
+            for (double mu : {0.0, 0.45, 2.0})
+            {
+                std::feclearexcept(FE_ALL_EXCEPT);
+                const FluidityDiffusion t = fluidityDiffusion(g, mu, p, a, on, glass);
+                EXPECT_EQ(std::fetestexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW), 0) << p << " " << g << " " << mu;
+                EXPECT_TRUE(std::isfinite(t.value) && std::isfinite(t.derivative)) << p << " " << g << " " << mu;
+                EXPECT_GE(t.value, low * (1 - 1e-12));
+                EXPECT_LE(t.value, high * (1 + 1e-12));
+            }
+}
 }  // namespace
 
 // The homogeneous steady state of the fluidity equation is the local law:
@@ -698,17 +716,7 @@ TEST(NonLocalFluidity, FlowDependentAmplitudeByHand)
     // FOAM_SIGFPE: no invalid operation or overflow where p_mean / rho_s underflows (I_g infinite for any g > 0;
     // an interFoam case's air held such pressures), down to the smallest denormal pressure, for stress ratios
     // up to 2 (the model bounds mu by the law's largest) and fluidities up to 1e6 /s.
-    for (double p : {1e-300, 1e-320, 4.9e-324})
-        for (double g : {0.0, 1e-300, 1.0, 1e6})
-            for (double mu : {0.0, 0.45, 2.0})
-            {
-                std::feclearexcept(FE_ALL_EXCEPT);
-                const FluidityDiffusion t = fluidityDiffusion(g, mu, p, a, on, glass);
-                EXPECT_EQ(std::fetestexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW), 0) << p << " " << g << " " << mu;
-                EXPECT_TRUE(std::isfinite(t.value) && std::isfinite(t.derivative)) << p << " " << g << " " << mu;
-                EXPECT_GE(t.value, A2 * d2 * (1 - 1e-12));
-                EXPECT_LE(t.value, rest2 * d2 * (1 + 1e-12));
-            }
+    expectFiniteDiffusion(a, on, {1e-300, 1e-320, 4.9e-324}, A2 * d2, rest2 * d2);
 }
 
 // The variant by stress: x = I_g p_mean / sigma_A = mu g d sqrt(rho_s p_mean)
@@ -742,17 +750,7 @@ TEST(NonLocalFluidity, FlowDependentAmplitudeByStress)
                             - fluidityDiffusion(2.0 - h, 0.45, 500.0, a, on, glass).value) / (2.0 * h);
     EXPECT_NEAR(D.derivative, central, 1e-6 * std::fabs(central));
     EXPECT_LT(D.derivative, 0.0);
-    for (double p : {0.0, 4.9e-324, 1e-300, 1.0, 1e300})
-        for (double g : {0.0, 1e-300, 1.0, 1e6})
-            for (double mu : {0.0, 0.45, 2.0})
-            {
-                std::feclearexcept(FE_ALL_EXCEPT);
-                const FluidityDiffusion t = fluidityDiffusion(g, mu, p, a, on, glass);
-                EXPECT_EQ(std::fetestexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW), 0) << p << " " << g << " " << mu;
-                EXPECT_TRUE(std::isfinite(t.value) && std::isfinite(t.derivative)) << p << " " << g << " " << mu;
-                EXPECT_GE(t.value, A2 * d2 * (1 - 1e-12));
-                EXPECT_LE(t.value, rest2 * d2 * (1 + 1e-12));
-            }
+    expectFiniteDiffusion(a, on, {0.0, 4.9e-324, 1e-300, 1.0, 1e300}, A2 * d2, rest2 * d2);
     expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 1e-3, -1.0}, a); }, "amplitudeStress");
     expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 1e-3, std::nan("")}, a); }, "amplitudeStress");
     expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 1e-3, HUGE_VAL}, a); }, "amplitudeStress");
