@@ -125,9 +125,9 @@ FluidityDiffusion fluidityDiffusion(double fluidity, double stressRatio, double 
     const double g = std::max(fluidity, 0.0);
     if (dependence.stress > 0.0)
     {
-        // x = I_g p_mean / sigma_A = k g, k = mu d sqrt(rho_s p_mean) / sigma_A: finite for every input
-        const double k = stressRatio * material.diameter * std::sqrt(material.solidDensity * std::max(pMean, 0.0))
-                         / dependence.stress;
+        // x = I_g p_mean / sigma_A = k g, k = mu d sqrt(rho_s p_mean) / sigma_A (two roots: finite up to p = DBL_MAX)
+        const double k = stressRatio * material.diameter * std::sqrt(material.solidDensity)
+                         * std::sqrt(std::max(pMean, 0.0)) / dependence.stress;
         const double term = excess * std::exp(-k * g);
         return {flowing + term, -k * term};
     }

@@ -750,7 +750,8 @@ TEST(NonLocalFluidity, FlowDependentAmplitudeByStress)
                             - fluidityDiffusion(2.0 - h, 0.45, 500.0, a, on, glass).value) / (2.0 * h);
     EXPECT_NEAR(D.derivative, central, 1e-6 * std::fabs(central));
     EXPECT_LT(D.derivative, 0.0);
-    expectFiniteDiffusion(a, on, {0.0, 4.9e-324, 1e-300, 1.0, 1e300}, A2 * d2, rest2 * d2);
+    expectFiniteDiffusion(a, on, {0.0, 4.9e-324, 1e-300, 1.0, 1e300, std::numeric_limits<double>::max()}, A2 * d2,
+                          rest2 * d2);
     expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 1e-3, -1.0}, a); }, "amplitudeStress");
     expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 1e-3, std::nan("")}, a); }, "amplitudeStress");
     expectInvalid([&] { validate(FlowDependentAmplitude{2.0, 1e-3, HUGE_VAL}, a); }, "amplitudeStress");
