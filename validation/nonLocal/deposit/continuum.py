@@ -31,21 +31,30 @@ SOURCE = os.path.join(root, "tests", "openfoam", "cases", "slopeDeposit")
 
 
 def parse_model(token):
-    """'local' -> None; 'A' -> (A, 0, 1); 'A:A_rest:I_A' -> the flow-dependent amplitude."""
+    """'local' -> None; 'A' -> (A, 0, 1, 0); 'A:A_rest:I_A' -> the flow-dependent amplitude; 'A:A_rest:sS' ->
+    the same by stress, sigma_A = S Pa."""
     if token == "local":
         return None
-    parts = [float(x) for x in token.split(":")]
+    fields = token.split(":")
+    try:
+        if len(fields) == 3 and fields[2].startswith("s"):
+            return (float(fields[0]), float(fields[1]), 1.0, float(fields[2][1:]))
+        parts = [float(x) for x in fields]
+    except ValueError:
+        parts = []
     if len(parts) == 1:
-        return (parts[0], 0.0, 1.0)
+        return (parts[0], 0.0, 1.0, 0.0)
     if len(parts) != 3:
-        raise SystemExit(f"--amplitudes: '{token}' is not 'local', A, or A:A_rest:I_A")
-    return tuple(parts)
+        raise SystemExit(f"--amplitudes: '{token}' is not 'local', A, A:A_rest:I_A or A:A_rest:s<sigma_A [Pa]>")
+    return tuple(parts) + (0.0,)
 
 
 def model_label(model):
     if model is None:
         return "local"
-    A, resting, IA = model
+    A, resting, IA, stress = model
+    if resting > 0 and stress > 0:
+        return f"A{A:g}-rest{resting:g}-sigma{stress:g}"
     return f"A{A:g}" + (f"-rest{resting:g}-IA{IA:g}" if resting > 0 else "")
 
 
@@ -71,6 +80,8 @@ def prepare(case, angle, model, block_height, block_length, rho_bulk, ratio, end
         extra = {"materialFraction": material_fraction} if material_fraction else {}
         if model[1] > 0:
             extra.update(restingAmplitude=model[1], amplitudeInertialNumber=model[2])
+            if model[3] > 0:
+                extra.update(amplitudeStress=model[3])
         for key, value in extra.items():
             text, n = re.subn(r"(\n(\s*)initialFluidity\s+local;[^\n]*)", rf"\1\n\2{key} {value:.10g};", text)
             assert n == 1
@@ -82,7 +93,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--angle", type=float, default=23.0)
     parser.add_argument("--amplitudes", default="local,1.231",
-                        help="comma-separated: 'local', an amplitude A, or A:A_rest:I_A (the flow-dependent amplitude)")
+                        help="comma-separated: 'local', an amplitude A, A:A_rest:I_A (the flow-dependent amplitude) "
+                             "or A:A_rest:s<sigma_A [Pa]> (the same by stress)")
     parser.add_argument("--block-height", type=float, required=True, help="the DEM block's mass height in d")
     parser.add_argument("--block-length", type=float, default=40.0, help="in d")
     parser.add_argument("--phi", type=float, required=True, help="the DEM block's bulk solid fraction")
@@ -133,6 +145,7 @@ def main():
             cpu = children_cpu() - before
             deposit.update(cpu_s=cpu, amplitude=amplitude, angle=args.angle, dx=args.dx,
                            resting_amplitude=model[1] if model else 0.0, amplitude_inertial_number=model[2] if model else 1.0,
+                           amplitude_stress=model[3] if model else 0.0,
                            material_fraction=args.material_fraction if amplitude is not None else None,
                            check=open(os.path.join(case, "log.checkDeposit")).read().strip())
             write_json(done, deposit)

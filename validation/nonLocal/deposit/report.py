@@ -23,7 +23,7 @@ BRACKETS = os.path.join(root, "validation", "nonLocal", "dem", "hstop.csv")
 
 
 @functools.lru_cache(maxsize=None)  # the table and the plot ask for the same ones (a bisection each)
-def model_hstop(angle, amplitude, ratio, resting=0.0, IA=1.0):
+def model_hstop(angle, amplitude, ratio, resting=0.0, IA=1.0, stress=0.0):
     """The model's h_stop through layerFlowProfile stopping (g = 0 base), in d: the core's closed form, or with
     the flow-dependent amplitude (resting > 0) the saddle-node of the 1-D layer's flowing branch."""
     c = read_coefficients(COEFFS)
@@ -32,7 +32,8 @@ def model_hstop(angle, amplitude, ratio, resting=0.0, IA=1.0):
     out = subprocess.run([os.path.join(root, "platforms", "bin", "layerFlowProfile"), "--k", "2568", "--set", sets,
                           "--normal-stress-ratio", str(ratio), "--points", "1001", "stopping",
                           "--amplitude", str(amplitude), "--resting-amplitude", str(resting),
-                          "--amplitude-inertial-number", str(IA), "--angle", str(angle)], capture_output=True, text=True, check=True).stdout
+                          "--amplitude-inertial-number", str(IA), "--amplitude-stress", str(stress), "--angle", str(angle)],
+                         capture_output=True, text=True, check=True).stdout
     rows = [line for line in out.splitlines() if line and line[0].isdigit()]
     return float(rows[0].split(",")[1]) / D
 
@@ -50,7 +51,9 @@ def dem_bracket(angle):
 def run_label(s):
     """An OpenFOAM run's model, as the table and the plot name it."""
     label = "local" if s["amplitude"] is None else f"nonLocal A = {s['amplitude']:g}"
-    if s.get("resting_amplitude"):
+    if s.get("resting_amplitude") and s.get("amplitude_stress"):
+        label += f", A_rest = {s['resting_amplitude']:g}, sigma_A = {s['amplitude_stress']:g} Pa"
+    elif s.get("resting_amplitude"):
         label += f", A_rest = {s['resting_amplitude']:g}, I_A = {s['amplitude_inertial_number']:g}"
     if s.get("material_fraction"):
         label += f", materialFraction {s['material_fraction']:g}"
@@ -113,13 +116,14 @@ def main():
               "model h_stop [d] | thickness / model h_stop | CPU [s] |",
               "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for s in sorted(runs, key=lambda s: (s["angle"], s["amplitude"] or 0, s.get("resting_amplitude") or 0,
-                                         s.get("material_fraction") or 0)):
+                                         s.get("amplitude_stress") or 0, s.get("material_fraction") or 0)):
         angle = s["angle"]
         label = run_label(s)
         thick = s["thickness_middle_third"] / D
         ref = dem.get(angle)
         against = f"{100 * (thick / ref['deposit']['thickness_middle_third'] - 1):+.1f} %" if ref else "-"
-        hs = model_hstop(angle, s["amplitude"], args.ratio, s.get("resting_amplitude", 0.0), s.get("amplitude_inertial_number", 1.0)) if s["amplitude"] else None
+        hs = model_hstop(angle, s["amplitude"], args.ratio, s.get("resting_amplitude", 0.0),
+                         s.get("amplitude_inertial_number", 1.0), s.get("amplitude_stress", 0.0)) if s["amplitude"] else None
         if s.get("at_wall"):
             lines.append(f"| {angle:g} | {label} | {s['time']:g} | no: the grains reach an end wall |"
                          f" {s['u_max']:.2e} | {s['ke_end_over_peak']:.1e} | - | - | - | - | - | - | "
@@ -155,7 +159,8 @@ def main():
             ax.plot([x - x0 for x in xs], hs, label=f"OpenFOAM {label}, t = {s['time']:g} s")
             if s["amplitude"]:
                 ax.axhline(model_hstop(angle, s["amplitude"], args.ratio, s.get("resting_amplitude", 0.0),
-                                              s.get("amplitude_inertial_number", 1.0)), ls=":", lw=0.8,
+                                              s.get("amplitude_inertial_number", 1.0), s.get("amplitude_stress", 0.0)),
+                           ls=":", lw=0.8,
                            label=f"model h_stop ({run_label(s)[9:]})")
         bracket = dem_bracket(angle)
         if bracket:
