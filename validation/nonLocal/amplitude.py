@@ -311,7 +311,7 @@ def write_stress(w, M, closed, inputs):
       f"{sum(abs(m) <= an.GOAL_H for m in F['misfit'])} of {len(closed)} brackets with the chain's surface "
       f"velocities {100 * rms(F['uErr']):.1f} % r.m.s. off ({sum(abs(e) <= an.GOAL_U for e in F['uErr'])} of "
       f"{len(inputs)} within 5 %), against {sum(abs(m) <= an.GOAL_H for m in fixed['misfit'])} of {len(closed)} and "
-      f"{100 * rms(fixed['uErr']):.1f} % by I_A at the same mu_s: a continuum law (local in p, g and mu) that "
+      f"{100 * rms(fixed['uErr']):.1f} % by I_A at the same mu_s: a continuum law (local: p, mu and the fluidity at each point) that "
       "carries both the stops and the flows about as well as the layer-scale Froude stop below. Its constants are "
       "strongly correlated (the errors above): the data fix a combination of them, not each. At the open brackets: "
       + "; ".join(f"at {a:g}° the DEM flows at {hi:.2f} d, the model's h_stop is {h:.2f} d" +
