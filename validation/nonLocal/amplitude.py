@@ -34,10 +34,19 @@ SEARCH = (0.5, 80.0)  # h_stop searched in [0.5, 80] d
 STRESS_UNIT = chain.RHO_S * chain.G * D  # rho_s g d [Pa]: sigma_A of the fits in this unit
 
 
-def options(A, resting, IA, stress=0.0):
-    """layerFlowProfile's options of the flow-dependent amplitude; stress: sigma_A [Pa] (0: by I_A)."""
-    return (["--amplitude", A, "--resting-amplitude", resting, "--amplitude-inertial-number", IA]
+def flow_options(flow):
+    """layerFlowProfile's options of the flow-dependent amplitude flow = (A_rest, I_A[, sigma_A [Pa]]) (sigma_A > 0:
+    by stress); none for None."""
+    if flow is None:
+        return []
+    resting, IA, stress = (tuple(flow) + (0.0,))[:3]
+    return (["--resting-amplitude", resting, "--amplitude-inertial-number", IA]
             + (["--amplitude-stress", stress] if stress > 0 else []))
+
+
+def options(A, resting, IA, stress=0.0):
+    """layerFlowProfile's options of A and the flow-dependent amplitude; stress: sigma_A [Pa] (0: by I_A)."""
+    return ["--amplitude", A] + flow_options((resting, IA, stress))
 
 
 def stopping(consts, A, resting, IA, ratio, angles, points=FIT_POINTS, tolerance=1e-3, rho=1450.0, stress=0.0):
@@ -184,11 +193,11 @@ def name(F):
     return "(A, A_rest, I_A, mu_s)" if F["muSFree"] else "(A, A_rest, I_A), mu_s = etaS"
 
 
-def third(F):
-    """The fit's transition constant and its error: I_A, or sigma_A in rho_s g d."""
-    if F.get("byStress"):
-        return f"{F['stress'] / STRESS_UNIT:.2e} ± {F['errStress'] / STRESS_UNIT:.1e}"
-    return f"{F['IA']:.2e} ± {F['errIA']:.1e}"
+def third(F, withError=True):
+    """The fit's transition constant (and its error): I_A, or sigma_A in rho_s g d."""
+    value, error = ((F["stress"] / STRESS_UNIT, F["errStress"] / STRESS_UNIT) if F.get("byStress") else
+                    (F["IA"], F["errIA"]))
+    return f"{value:.2e}" + (f" ± {error:.1e}" if withError else "")
 
 
 def tables(w, fits, near, closed, inputs):
@@ -386,7 +395,7 @@ def write_start(w, M):
     for F in withStart:
         misfit = [an.bracket_misfit(F["hStartAll"][F["angles"].index(a)], lo, hi) for a, lo, hi in F["starts"]]
         w(f" Fitted to the DEM's h_start as well ({name(F)}: A = {F['A']:.3f}, A_rest = {F['resting']:.2f}, "
-          f"{'sigma_A / (rho_s g d)' if F.get('byStress') else 'I_A'} = {third(F).split(' ')[0]}) the model's "
+          f"{'sigma_A / (rho_s g d)' if F.get('byStress') else 'I_A'} = {third(F, withError=False)}) the model's "
           "h_start comes within " + ", ".join(f"{pct(m)}" for m in misfit)
           + " of the raised brackets; h_stop is then within 10 % at "
           f"{sum(abs(m) <= an.GOAL_H for m in F['misfit'])} of {len(F['misfit'])} brackets and the chain's velocities "
@@ -412,10 +421,11 @@ def plot(M, rows, states, here, rMean):
     for ax, a in zip(axes, angles):
         dem = an.plot_dem_layers(ax, rows, states, a)
         for u, F, style in zip(C[a], M["fits"] + M.get("stressFits", []), ("m-", "c--", "y-.", "r-", "r:")):
-            third = (f"sigma_A = {F['stress'] / STRESS_UNIT:.2e} rho_s g d" if F.get("byStress") else
-                     f"I_A = {F['IA']:.1e}")
+            transition = (f"sigma_A = {F['stress'] / STRESS_UNIT:.2e} rho_s g d" if F.get("byStress") else
+                          f"I_A = {F['IA']:.1e}")
             ax.plot(heights, [v if math.isfinite(v) else np.nan for v in u], style,
-                    label=f"{name(F)}: A = {F['A']:.2f}, A_rest = {F['resting']:.2f}, {third}, mu_s = {F['muS']:.4f}")
+                    label=f"{name(F)}: A = {F['A']:.2f}, A_rest = {F['resting']:.2f}, {transition}, "
+                          f"mu_s = {F['muS']:.4f}")
         ax.set_ylim(-0.1, 1.6 * max(dem))
     axes[0].legend(fontsize=6)
     fig.tight_layout()

@@ -44,6 +44,7 @@ nonLocalDir = os.path.dirname(here)
 root = os.path.abspath(os.path.join(nonLocalDir, "..", ".."))
 sys.path.insert(0, nonLocalDir)
 import analysis  # noqa: E402  (constants, the chain's r, the 1-D layers: the calibration's own functions)
+import amplitude as flowDependent  # noqa: E402  (the flow-dependent amplitude's options and h_stop)
 
 chain, chainReport = analysis.chain, analysis.chainReport
 sys.path.insert(0, os.path.join(root, "validation", "demToContinuum"))
@@ -92,17 +93,9 @@ def states(only=None):
     return out
 
 
-def flow_options(flow):
-    """non-local-chute's options of the flow-dependent amplitude (A_rest, I_A[, sigma_A [Pa]]); none for None."""
-    if flow is None:
-        return ()
-    return ("--resting-amplitude", flow[0], "--amplitude-inertial-number", flow[1]) + (
-        ("--amplitude-stress", flow[2]) if len(flow) > 2 else ())
-
-
 def layer1d(consts, s, amplitude, flow=None, points=POINTS):
     return analysis.layer(dict(consts, _rho=s["rho"]), s["ratio"], s["height"], s["angle"], amplitude,
-                          points=points, model=flow_options(flow))
+                          points=points, model=flowDependent.flow_options(flow))
 
 
 def reference(layer, z):
@@ -418,7 +411,6 @@ def report(runsDir, outDir):
             if ratio > 1:
                 p = math.log(ratio) / math.log(2)
                 limit = e[2] - (e[1] - e[2]) / (ratio - 1)
-                import amplitude as flowDependent
                 hOver = s0["height"] / flowDependent.model_stopping(
                     analysis.constants(), y0["amplitude"], y0.get("flow"), s0["ratio"], [s0["angle"]],
                     tolerance=1e-4)[0]

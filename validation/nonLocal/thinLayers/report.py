@@ -73,8 +73,7 @@ def models(consts, calibration):
                  f"{', with h_start' if F.get('withStart') else ''} ({F['amplitude']:.3g}, "
                  f"{F['restingAmplitude']:.3g}, {third})")
         out.append((label, c, F["amplitude"],
-                    tuple(amplitude.options(F["amplitude"], F["restingAmplitude"], F["amplitudeInertialNumber"],
-                                            stress)[2:]), F))
+                    tuple(amplitude.flow_options((F["restingAmplitude"], F["amplitudeInertialNumber"], stress))), F))
     return out
 
 
