@@ -56,8 +56,10 @@ MODES = {
         transient=1, fit=["--hard-rate-max", "3e-4", "--fix-softness"],
         # (h, theta, run length): the steady DEM chutes of validation/chuteScan (committed in dem/).
         # plus two run by this chain (h = 10 at 25 deg, h = 20 at 23 deg; written to OUTPUT/dem, copied to dem/)
-        # and h = 20 at 21 and 25 deg (run with granularChute into dem/ directly, same options).
-        chutes=[(10, 24, 200), (10, 25, 200), (10, 26, 200), (20, 21, 300), (20, 22, 150), (20, 23, 300),
+        # and h = 20 at 21 and 25 deg (run with granularChute into dem/ directly, same options). h = 20 at 22 deg
+        # runs 300 as at 21 and 23 (validation/nonLocal/thinLayers/dem.py): the run of 150 still accelerated
+        # (its steady window from 110; kept there as a replica, 16 % below the longer run).
+        chutes=[(10, 24, 200), (10, 25, 200), (10, 26, 200), (20, 21, 300), (20, 22, 300), (20, 23, 300),
                 (20, 24, 400), (20, 25, 400)], chuteArgs=[],
         shearParticles=1000, shearStrain=4, openfoam=True,
         # OpenFOAM with normalStressRatio (eta vs sigma_zz, our fit): where the mapping meets the 5 % goal.

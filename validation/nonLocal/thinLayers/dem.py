@@ -25,12 +25,12 @@ BIN = os.path.join(root, "platforms", "bin")
 # (nominal h [d], theta [deg], run length [sqrt(d/g)], seed): the chain's run lengths (200 at 10 d,
 # 300 at 20 d); heights the chain has not (6, 15, 30 d) and the 10 d layer closer to its h_stop.
 # Replicas of two chain states: another seed (base and initial gas), and the chain's 20 d layer at 22 deg
-# (its steady window began at 110 of 150) run twice as long: the DEM's own spread of u_s.
+# run half as long (150: the chain's run until it was found still accelerating): the DEM's own spread of u_s.
 STATES = [(6, 24, 200, 1), (6, 25, 200, 1), (6, 26, 200, 1),
           (10, 22.5, 200, 1), (10, 23, 200, 1),
           (15, 22, 300, 1), (15, 23, 300, 1), (15, 24, 300, 1), (15, 25, 300, 1),
           (30, 21, 300, 1), (30, 22, 300, 1), (30, 23, 300, 1),
-          (10, 24, 200, 2), (20, 22, 300, 1), (20, 22, 300, 2)]
+          (10, 24, 200, 2), (20, 22, 150, 1), (20, 22, 300, 2)]
 
 
 def name(h, a, t, seed=1):
