@@ -156,6 +156,15 @@ struct FluidityDiffusion
 FluidityDiffusion fluidityDiffusion(double fluidity, double stressRatio, double pressure,
                                     const NonLocalConstants& nonLocal, const FlowDependentAmplitude& dependence,
                                     const Material& material, const ContinuumPressure& continuumPressure = {});
+// The mean of D(g) of (5) over the fluidities between g1 and g2 (>= 0; < 0 taken as 0) at one stress ratio
+// and pressure [m^2]: (Phi(g2) - Phi(g1)) / (g2 - g1), Phi(g) = int_0^g D, in closed form; D(g1) where g1 =
+// g2. Why: a face between two cells (or a cell and a wall) passes the flux D grad g; where D depends on g
+// (Kirchhoff), the steady flux through it is exactly (Phi(g2) - Phi(g1)) / distance. A mesh face that
+// takes the mean of its sides' D instead gives a wall at g = 0 the resting D over half a cell: a sink of
+// fluidity that falls only as the cell does (first order; validation/nonLocal/openFoamChain).
+double fluidityDiffusionSecant(double fluidity1, double fluidity2, double stressRatio, double pressure,
+                               const NonLocalConstants& nonLocal, const FlowDependentAmplitude& dependence,
+                               const Material& material, const ContinuumPressure& continuumPressure = {});
 
 // The local fluidity g_loc = gammaDot_loc / mu [1/s] at stress ratio mu =
 // |tau| / p_mean >= 0 and continuum pressure p [Pa] (the law's pressure is

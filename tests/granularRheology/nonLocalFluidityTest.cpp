@@ -719,6 +719,64 @@ TEST(NonLocalFluidity, FlowDependentAmplitudeByHand)
     expectFiniteDiffusion(a, on, {1e-300, 1e-320, 4.9e-324}, A2 * d2, rest2 * d2);
 }
 
+// The face diffusivity of a flow-dependent amplitude: the mean of D(g) over [g1, g2], against Simpson's
+// rule on D itself (both variants, spans from 1e-9 to 1e6 /s, from g = 0 and above it); symmetric in g1, g2;
+// D(g) where g1 = g2; A_rest^2 d^2 by stress at p = 0; A^2 d^2 with the dependence off; the wall case (g1 = 0)
+// far below the mean of the two ends' D (what a face took before); finite with no FP exception at extremes.
+TEST(NonLocalFluidity, FluidityDiffusionSecantIsTheMeanOverTheFluidities)
+{
+    const NonLocalConstants a{0.3};
+    const double d2 = 1e-6, A2 = 0.09, rest2 = 4.0;
+    for (const FlowDependentAmplitude on : {FlowDependentAmplitude{2.0, 1e-3, 0.0},
+                                            FlowDependentAmplitude{2.0, 1e-3, 24.525}})
+        for (double p : {1.0, 500.0})
+            for (double g1 : {0.0, 0.3})
+                for (double span : {1e-9, 1e-2, 1.0, 30.0, 1e6})
+                {
+                    const double g2 = g1 + span;
+                    // Simpson in t, g = g1 + span t^4 (dg = 4 span t^3 dt): the nodes crowd at g1, where
+                    // exp(-k g) decays over 1/k (down to 0.04 /s here) also when the span is 1e6 /s
+                    const int n = 200000;
+                    double sum = 0;
+                    for (int i = 0; i <= n; ++i)
+                    {
+                        const double w = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+                        const double t = double(i) / n;
+                        sum += w * 4.0 * t * t * t
+                               * fluidityDiffusion(g1 + span * t * t * t * t, 0.45, p, a, on, glass).value;
+                    }
+                    const double simpson = sum / (3.0 * n);
+                    const double secant = fluidityDiffusionSecant(g1, g2, 0.45, p, a, on, glass);
+                    EXPECT_NEAR(secant, simpson, 1e-6 * simpson) << on.stress << " " << p << " " << g1 << " " << span;
+                    EXPECT_DOUBLE_EQ(fluidityDiffusionSecant(g2, g1, 0.45, p, a, on, glass), secant);
+                }
+    const FlowDependentAmplitude byStress{2.0, 1e-3, 24.525};
+    EXPECT_DOUBLE_EQ(fluidityDiffusionSecant(2.0, 2.0, 0.45, 500.0, a, byStress, glass),
+                     fluidityDiffusion(2.0, 0.45, 500.0, a, byStress, glass).value);
+    EXPECT_DOUBLE_EQ(fluidityDiffusionSecant(0.0, 50.0, 0.45, 0.0, a, byStress, glass), rest2 * d2);
+    EXPECT_DOUBLE_EQ(fluidityDiffusionSecant(0.0, 50.0, 0.45, 500.0, a, FlowDependentAmplitude{0.0, 1e-3, 0.0}, glass),
+                     A2 * d2);
+    // A wall at g = 0 beside a cell at 2000 /s (x = k g = 41 by stress at 500 Pa): the mean over the
+    // fluidities, A^2 d^2 + (A_rest^2 - A^2) d^2 (1 - exp(-x)) / x, is far below the ends' mean, ~A_rest^2 d^2 / 2.
+    const double ends = 0.5 * (fluidityDiffusion(0.0, 0.45, 500.0, a, byStress, glass).value
+                               + fluidityDiffusion(2000.0, 0.45, 500.0, a, byStress, glass).value);
+    EXPECT_LT(fluidityDiffusionSecant(0.0, 2000.0, 0.45, 500.0, a, byStress, glass), 0.1 * ends);
+    for (const FlowDependentAmplitude on : {FlowDependentAmplitude{2.0, 1e-3, 0.0}, byStress})
+        for (double p : {0.0, 4.9e-324, 1e-300, 1.0, 1e300, std::numeric_limits<double>::max()})
+            for (double g1 : {0.0, 1e-300, 1.0, 1e6, HUGE_VAL})
+                for (double g2 : {0.0, 1.0, 1e300, HUGE_VAL})
+                    for (double mu : {0.0, 0.45, 2.0})
+                    {
+                        std::feclearexcept(FE_ALL_EXCEPT);
+                        const double D = fluidityDiffusionSecant(g1, g2, mu, p, a, on, glass);
+                        EXPECT_EQ(std::fetestexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW), 0)
+                            << p << " " << g1 << " " << g2 << " " << mu;
+                        EXPECT_GE(D, A2 * d2 * (1 - 1e-12));
+                        EXPECT_LE(D, rest2 * d2 * (1 + 1e-12));
+                    }
+    expectInvalid([&] { fluidityDiffusionSecant(std::nan(""), 1.0, 0.45, 500.0, a, byStress, glass); }, "fluidity");
+}
+
 // The variant by stress: x = I_g p_mean / sigma_A = mu g d sqrt(rho_s p_mean)
 // / sigma_A in place of I_g / I_A. Worked by hand at one point; I_A plays no
 // part; D = A_rest^2 d^2 at a free surface (p = 0) for any g; at one I_g a

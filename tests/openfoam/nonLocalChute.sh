@@ -16,13 +16,16 @@
 #   nonLocalChute.sh <work> dependent as flowing with the flow-dependent amplitude
 #       (A = 0.3 in flow, restingAmplitude 2.5, I_A = 3e-3: h_stop = 7.4 d,
 #       h_start = 13.5 d; the 1-D reference flows at 0.101 m/s, 43 % below
-#       the constant A = 0.3's 0.178: a run that ignored the dependence fails);
-#       the start-up report's h_start is the closed form at A_rest
+#       the constant A = 0.3's 0.178: a run that ignored the dependence fails),
+#       within 1 % (measured +0.27 %; -2.08 % before a face's D was the mean
+#       over its sides' fluidities); the start-up report's h_start is the
+#       closed form at A_rest
 #   nonLocalChute.sh <work> byStress  as dependent, by stress (amplitudeStress
 #       0.2 Pa in place of I_A: h_stop = 7.6 d; the 1-D reference flows at
-#       0.132 m/s, 26 % below the constant A's, 31 % above dependent's), on
-#       64 cells: the long length at the free surface (p -> 0) needs them
-#       (measured: -3.4 % on 32 cells, -0.96 % on 64, -0.12 % on 128)
+#       0.132 m/s, 26 % below the constant A's, 31 % above dependent's),
+#       within 1 % on 32 cells (measured -0.05 %; +0.24 % on 64, +0.23 % on
+#       128; a face D that was the mean of its two sides' D gave the wall at
+#       g = 0 the resting length over half a cell: -3.4 % on 32 cells)
 #   nonLocalChute.sh <work> stopping  h = 4 d < h_stop: the layer stops,
 #       max |U| over the grains < 1e-3 m/s at t = 2 s (from the local law's
 #       0.055 m/s), and still flows at t = 0.05 s (it stops by the
@@ -82,7 +85,7 @@ dependent)
     setEntries "$work/constant/caseParameters" "amplitude 0.3" "restingAmplitude 2.5" "amplitudeInertialNumber 3e-3"
     # the branch relaxes more slowly than the constant-A layer: run to 5 s
     foamDictionary -entry endTime -set 5 "$work/system/controlDict" > /dev/null
-    runCase "$work" --expect flowing --tolerance 0.03
+    runCase "$work" --expect flowing --tolerance 0.01
     grep -q "A_rest 2.5 at rest (I_A 0.003)" "$work/log.interFoam" || fail "the flow-dependent amplitude not reported"
     # The start-up report's rest state: h_start is the closed form at A_rest
     # (layerFlowProfile stopping --amplitude 2.5) at the report's stress ratio.
@@ -105,10 +108,9 @@ sys.exit(0 if ok else 1)" || fail "h_start of the report"
     ;;
 byStress)
     copyCase "$GRANULAR_PROJECT_DIR/tests/openfoam/cases/nonLocalChute" "$work"
-    setEntries "$work/constant/caseParameters" "amplitude 0.3" "restingAmplitude 2.5" "amplitudeStress 0.2" \
-        "nCells 64" "nAirCells 16"
+    setEntries "$work/constant/caseParameters" "amplitude 0.3" "restingAmplitude 2.5" "amplitudeStress 0.2"
     foamDictionary -entry endTime -set 5 "$work/system/controlDict" > /dev/null
-    runCase "$work" --expect flowing --tolerance 0.03
+    runCase "$work" --expect flowing --tolerance 0.01
     grep -q "A_rest 2.5 at rest (by stress: exp(-I_g p/sigma_A), sigma_A 0.2 Pa)" "$work/log.interFoam" \
         || fail "the amplitude by stress not reported"
     ;;

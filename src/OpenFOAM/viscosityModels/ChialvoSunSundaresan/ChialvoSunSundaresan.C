@@ -574,50 +574,99 @@ Foam::viscosityModels::ChialvoSunSundaresan::fluidityDiffusion
             mesh, dimensionedScalar("fluidityDiffusivity", dimArea, constant)
         );
     }
-    // D(g) of the old g (lagged: the matrix stays an M-matrix), per cell at
-    // the cell's mu and p; a face takes the mean of its two sides, and a
-    // non-coupled patch face the mean of its cell's and its own (g_b, the
-    // cell's mu, the face's p): the 1-D reference's rule, the wall a node.
-    volScalarField Dcell
-    (
-        IOobject("fluidityDiffusivityCells", U_.time().timeName(), mesh),
-        mesh, dimensionedScalar("fluidityDiffusivity", dimArea, constant),
-        calculatedFvPatchScalarField::typeName
-    );
-    auto diffusion = [&](scalar fluidity, scalar stressRatio, scalar pressure)
+    // D(g) of the old g (lagged: the matrix stays an M-matrix). A face takes
+    // the mean of D over the fluidities between its two sides, at the face's
+    // mu and p (linear weights): the steady flux through it where D depends
+    // on g (fluidityDiffusionSecant). A non-coupled patch face takes it
+    // between its cell's g and its own g_b, at the cell's mu and the mean of
+    // the cell's and the face's p. The mean of the two sides' D instead gave
+    // a wall at g = 0 the resting D over half a cell, a sink of fluidity that
+    // fell only as the cells did (-8 % in u_s on 32 cells across a 20 d
+    // layer: validation/nonLocal/openFoamChain).
+    auto secant = [&](scalar g1, scalar g2, scalar stressRatio, scalar pressure)
     {
-        return granular::fluidityDiffusion
+        return granular::fluidityDiffusionSecant
         (
-            fluidity, stressRatio,
+            g1, g2, stressRatio,
             max(pressure, regularisation_.pressureMin), nonLocalConstants_,
             amplitudeDependence_, material_, continuumPressure_
-        ).value;
+        );
     };
-    forAll(Dcell, celli)
+    // cell values with their coupled patches evaluated: the neighbour side
+    auto withNeighbours = [&](const scalarField& cells, const word& name)
     {
-        Dcell[celli] = diffusion(g[celli], mu[celli], p[celli]);
+        tmp<volScalarField> tf
+        (
+            new volScalarField
+            (
+                IOobject(name, U_.time().timeName(), mesh),
+                mesh, dimensionedScalar(dimless, Zero),
+                calculatedFvPatchScalarField::typeName
+            )
+        );
+        tf.ref().primitiveFieldRef() = cells;
+        tf.ref().correctBoundaryConditions();
+        return tf;
+    };
+    const tmp<volScalarField> gCells = withNeighbours(g, "fluidityCells");
+    const tmp<volScalarField> muCells = withNeighbours(mu, "stressRatioCells");
+    const tmp<volScalarField> pCells = withNeighbours(p, "pressureCells");
+
+    tmp<surfaceScalarField> tD
+    (
+        new surfaceScalarField
+        (
+            IOobject("fluidityDiffusivity", U_.time().timeName(), mesh),
+            mesh, dimensionedScalar("fluidityDiffusivity", dimArea, constant)
+        )
+    );
+    surfaceScalarField& D = tD.ref();
+    const surfaceScalarField& w = mesh.weights();
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    forAll(own, facei)
+    {
+        const label P = own[facei], N = nei[facei];
+        const scalar f = w[facei];
+        D[facei] = secant
+        (
+            g[P], g[N], f*mu[P] + (1 - f)*mu[N], f*p[P] + (1 - f)*p[N]
+        );
     }
-    forAll(Dcell.boundaryField(), patchi)
+    forAll(D.boundaryField(), patchi)
     {
-        fvPatchScalarField& Dp = Dcell.boundaryFieldRef()[patchi];
-        if (Dp.coupled())
+        fvsPatchScalarField& Dp = D.boundaryFieldRef()[patchi];
+        const labelUList& cells = mesh.boundary()[patchi].faceCells();
+        if (mesh.boundary()[patchi].coupled())
         {
+            const scalarField gN(gCells().boundaryField()[patchi].patchNeighbourField());
+            const scalarField muN(muCells().boundaryField()[patchi].patchNeighbourField());
+            const scalarField pN(pCells().boundaryField()[patchi].patchNeighbourField());
+            const scalarField& wp = w.boundaryField()[patchi];
+            forAll(Dp, facei)
+            {
+                const label celli = cells[facei];
+                const scalar f = wp[facei];
+                Dp[facei] = secant
+                (
+                    g[celli], gN[facei], f*mu[celli] + (1 - f)*muN[facei],
+                    f*p[celli] + (1 - f)*pN[facei]
+                );
+            }
             continue;
         }
-        const labelUList& cells = mesh.boundary()[patchi].faceCells();
         const fvPatchScalarField& gp = g.boundaryField()[patchi];
         const fvPatchScalarField& pp = p.boundaryField()[patchi];
         forAll(Dp, facei)
         {
             const label celli = cells[facei];
-            Dp[facei] = 0.5*
+            Dp[facei] = secant
             (
-                Dcell[celli] + diffusion(gp[facei], mu[celli], pp[facei])
+                g[celli], gp[facei], mu[celli], 0.5*(p[celli] + pp[facei])
             );
         }
     }
-    Dcell.correctBoundaryConditions();  // the coupled patches; the others keep their values
-    return fvc::interpolate(Dcell);
+    return tD;
 }
 
 

@@ -542,7 +542,8 @@ class ChialvoSunSundaresan
         tmp<surfaceScalarField> materialFlux() const;
 
         //- The fluidity's diffusion coefficient on the faces [m2]: A^2 d^2,
-        //  or with restingAmplitude D(g) of the old g
+        //  or with restingAmplitude the mean of D(g) over the old g of the
+        //  face's two sides (fluidityDiffusionSecant)
         tmp<surfaceScalarField> fluidityDiffusion
         (
             const scalarField& mu,
