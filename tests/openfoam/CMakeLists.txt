@@ -76,11 +76,11 @@ foreach(hardCase chuteFromRest chuteFromRestStopping pileAtRest columnCollapse)
     add_case_test(hard.${hardCase}.nonLocal hardCase.sh ${hardCase} nonLocal)
 endforeach()
 # ... and with the DEM-calibrated amplitude by stress (its long length where
-# p -> 0: free surfaces): the pile and a layer below h_stop from rest. Not the
-# column collapse: it stops in the published band (runout 2.26 L0) but leaves
-# air under its front (12 of 64 floor cells below alpha 0.5 at materialFraction
-# 0.3, 1 of 69 at 0.5; the check wants none): a known limit.
-foreach(hardCase chuteFromRestStopping pileAtRest)
+# p -> 0 or g -> 0: free surfaces, rough walls), the same four. The column
+# collapse passes since a face's D is the mean over its sides' fluidities
+# (runout 2.81 L0, no air under its deposit; with the mean of the sides' D it
+# left 12 of 64 floor cells below alpha 0.5).
+foreach(hardCase chuteFromRest chuteFromRestStopping pileAtRest columnCollapse)
     add_case_test(hard.${hardCase}.nonLocalByStress hardCase.sh ${hardCase} nonLocalByStress)
 endforeach()
 
