@@ -249,7 +249,7 @@ def tables(w, fits, near, closed, inputs):
             for F in fits) + " |")
 
 
-def write(w, M, closed, inputs, rMean, etaS, etaSErr):
+def write(w, M, closed, inputs, rMean, etaS, etaSErr, others):
     w("\n## A flow-dependent cooperativity amplitude: a short length in flow, a long one at rest?\n")
     w("The DEM's lowest flowing layers keep a finite fraction of the speeds of the laws that fit its flowing states "
       "(above), and those states want A ~ 0.27 while its stops want A ~ 1.2: the cooperativity length seems to "
@@ -276,13 +276,14 @@ def write(w, M, closed, inputs, rMean, etaS, etaSErr):
                "**Answer: closer than any constant-amplitude family above, but not within the goals.**")
     w(f"\n{verdict} With mu_s = etaS ({etaS:.4f} ± {etaSErr:.4f}, the chain's simple-shear fit) the joint fit "
       f"reaches h_stop within 10 % at {sum(abs(m) <= an.GOAL_H for m in fixed['misfit'])} of {len(closed)} "
-      f"brackets with surface velocities {100 * rms(fixed['uErr']):.0f} % r.m.s. off (the constant A: 50.7 %; the "
-      f"robin base 38 %; the weakening 33 %). With mu_s free it reaches "
+      f"brackets with surface velocities {100 * rms(fixed['uErr']):.0f} % r.m.s. off (the constant A: "
+      f"{100 * others['constant']:.1f} %; the robin base {100 * others['robin']:.0f} %; the weakening "
+      f"{100 * others['weakening']:.0f} %). With mu_s free it reaches "
       f"{sum(abs(m) <= an.GOAL_H for m in best['misfit'])} of {len(closed)} brackets and "
       f"{100 * rms(best['uErr']):.0f} % r.m.s. ({sum(abs(e) <= an.GOAL_U for e in best['uErr'])} of "
       f"{len(inputs)} states within 5 %), at mu_s = {best['muS']:.4f}, "
       f"{abs(best['muS'] - etaS) / etaSErr:.0f} standard errors from the simple-shear etaS: the local law itself "
-      f"moves (alone it is {100 * rms(best['localErr']):.0f} % r.m.s. off there, against 17.6 % at etaS), so that "
+      f"moves (alone it is {100 * rms(best['localErr']):.0f} % r.m.s. off there, against {100 * rms(fixed['localErr']):.1f} % at etaS), so that "
       "fit is a recalibration of the yield ratio against chutes, not a prediction from simple shear. The stop is "
       f"abrupter than the weakening's: 2 % above h_stop its layers flow at {min(toDEM):.2f}–{max(toDEM):.2f} of "
       "the DEM's lowest flowing layers (one bisection step, 15 %, above the DEM's h_stop). "

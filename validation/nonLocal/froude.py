@@ -120,8 +120,8 @@ def write(w, M, closed, b):
       f"{pct(max(first['misfit'], key=abs))}), while the law keeps its flowing layers "
       f"({100 * M['rmsVelocityFit']:.1f} % r.m.s. on the chain's 8 states; held out: "
       "[thinLayers](thinLayers/README.md)): the DEM's stopping heights are those of a Froude number of the "
-      "flowing law, not of its cooperativity length. A continuum model would need a local form of the criterion "
-      "(e.g. in the inertial number and the depth, Fr ~ I h/d in a Bagnold layer); not built here.\n")
+      "flowing law, not of its cooperativity length. Its local, continuum form (Fr ~ I h/d in a Bagnold layer, "
+      "h ~ p/(rho g)) is the amplitude by stress above.\n")
     w("![h_stop: DEM against the Froude stop](froude.png)\n")
 
 

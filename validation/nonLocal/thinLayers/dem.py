@@ -22,34 +22,40 @@ here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.abspath(os.path.join(here, "..", "..", ".."))
 BIN = os.path.join(root, "platforms", "bin")
 
-# (nominal h [d], theta [deg], run length [sqrt(d/g)], seed): the chain's run lengths (200 at 10 d,
-# 300 at 20 d); heights the chain has not (6, 15, 30 d) and the 10 d layer closer to its h_stop.
+# (nominal h [d], theta [deg], run length [sqrt(d/g)], seed[, box length = width [d], 10 if absent]): the
+# chain's run lengths (200 at 10 d, 300 at 20 d); heights the chain has not (6, 15, 30 d) and the 10 d layer
+# closer to its h_stop.
 # Replicas of two chain states: another seed (base and initial gas), and the chain's 20 d layer at 22 deg
 # run half as long (150: the chain's run until it was found still accelerating): the DEM's own spread of u_s.
 STATES = [(6, 24, 200, 1), (6, 25, 200, 1), (6, 26, 200, 1),
           (10, 22.5, 200, 1), (10, 23, 200, 1),
           (15, 22, 300, 1), (15, 23, 300, 1), (15, 24, 300, 1), (15, 25, 300, 1),
           (30, 21, 300, 1), (30, 22, 300, 1), (30, 23, 300, 1),
-          (10, 24, 200, 2), (20, 22, 150, 1), (20, 22, 300, 2)]
+          (10, 24, 200, 2), (20, 22, 150, 1), (20, 22, 300, 2),
+          # the thinnest layers, the models' worst: two more seeds and a box of 20 x 20 d (4 x the grains)
+          (6, 24, 200, 2), (6, 24, 200, 3), (6, 24, 200, 1, 20),
+          (6, 25, 200, 2), (6, 25, 200, 3), (6, 25, 200, 1, 20),
+          (6, 26, 200, 2), (6, 26, 200, 3), (6, 26, 200, 1, 20)]
 
 
-def name(h, a, t, seed=1):
-    return f"h{h:g}a{a:g}t{t:g}" + ("" if seed == 1 else f"s{seed}")
+def name(h, a, t, seed=1, box=10):
+    return f"h{h:g}a{a:g}t{t:g}" + ("" if seed == 1 else f"s{seed}") + ("" if box == 10 else f"L{box:g}")
 
 
-def estimate(h, t):
-    """CPU seconds, from the chain's runs (about 0.05 s per d of height and time unit, one thread)."""
-    return 0.05 * h * t
+def estimate(h, t, box=10):
+    """CPU seconds, from the chain's runs (about 0.05 s per d of height and time unit in the 10 x 10 d box,
+    one thread; in proportion to the box's area)."""
+    return 0.05 * h * t * (box / 10) ** 2
 
 
 def run_one(state, outDir):
-    h, a, t, seed = state
-    base = os.path.join(outDir, name(h, a, t, seed))
+    h, a, t, seed, box = (tuple(state) + (10,))[:5]
+    base = os.path.join(outDir, name(*state))
     if os.path.exists(base + ".json"):
         return
     tmp = base + ".part"
     command = ["nice", "-n", "10", os.path.join(BIN, "granularChute"), "--angle", a, "--height", h, "--time", t,
-               "--seed", seed, "--threads", 1, "--quiet", "--json", tmp + ".json", "--csv", "", "--profiles", tmp + "-p.csv"]
+               "--seed", seed, "--length", box, "--width", box, "--threads", 1, "--quiet", "--json", tmp + ".json", "--csv", "", "--profiles", tmp + "-p.csv"]
     with open(base + ".log", "w") as log:
         status = subprocess.run([str(c) for c in command], stdout=log, stderr=subprocess.STDOUT).returncode
     if status != 0:
@@ -70,18 +76,18 @@ def main():
     outDir = os.path.join(here, "dem")
     os.makedirs(outDir, exist_ok=True)
     todo = [s for s in STATES if not os.path.exists(os.path.join(outDir, name(*s) + ".json"))]
-    total = sum(estimate(h, t) for h, _, t, _ in todo)
+    total = sum(estimate(s[0], s[2], *s[4:]) for s in todo)
     print(f"dem: {len(todo)} of {len(STATES)} runs to do, about {total:.0f} s of CPU", file=sys.stderr)
     if args.plan:
         for s in todo:
-            print(f"  {name(*s)}: ~{estimate(s[0], s[2]):.0f} s", file=sys.stderr)
+            print(f"  {name(*s)}: ~{estimate(s[0], s[2], *s[4:]):.0f} s", file=sys.stderr)
         return
     began, done = time.time(), [0.0]
 
     def task(s):
         run_one(s, outDir)
         wall = json.load(open(os.path.join(outDir, name(*s) + ".json")))["metadata"]["wall_time_s"]
-        done[0] += estimate(s[0], s[2])
+        done[0] += estimate(s[0], s[2], *s[4:])
         elapsed = time.time() - began
         eta = elapsed * (total - done[0]) / done[0] if done[0] else float("nan")
         print(f"dem: {name(*s)} done ({wall:.0f} s of engine wall time); {done[0] / total:.0%} of the estimate, "
@@ -89,7 +95,7 @@ def main():
 
     # the longest first, so that the two queues end together
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        for f in [pool.submit(task, s) for s in sorted(todo, key=lambda s: -estimate(s[0], s[2]))]:
+        for f in [pool.submit(task, s) for s in sorted(todo, key=lambda s: -estimate(s[0], s[2], *s[4:]))]:
             f.result()
 
 

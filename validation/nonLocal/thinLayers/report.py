@@ -40,22 +40,33 @@ def load_state(path, ratio, heldOut):
                 height=r["height"], rho=chain.RHO_S * r["bulk_phi"], ratio=ratio, us=r["surface_velocity"],
                 usErr=r["flux"]["stderr"] / r["flux"]["mean"], steady=r["steady"], steadyFrom=r["steady_from"],
                 runTime=summary["input"]["time"], meanVelocity=r["flux"]["mean"] / (r["bulk_phi"] * r["height"]),
-                heldOut=heldOut, wall=md["wall_time_s"], seed=md["seed"], name=os.path.basename(path)[:-5])
+                heldOut=heldOut, wall=md["wall_time_s"], seed=md["seed"], box=summary["input"]["length"],
+                name=os.path.basename(path)[:-5])
+
+
+def key(s):
+    return s["hNominal"], s["angle"]
 
 
 def states(calibration):
-    """The chain's states (their own r, as in the fits) and the held-out ones (the calibration's mean r)."""
+    """The chain's states (their own r, as in the fits) and the held-out ones (the calibration's mean r), one run
+    per state (the chain's; held out: seed 1 in the 10 x 10 d box), and the other runs of those states: the
+    replicas."""
     ratios = an.chain_ratios()
     out = []
     for p in sorted(glob.glob(os.path.join(an.chainDir, "dem", "h*a*t*.json"))):
         given = json.load(open(p))["input"]
         out.append(load_state(p, ratios[(int(given["height"]), int(given["angle"]))], False))
-    chainKeys = {(s["hNominal"], s["angle"]) for s in out}
+    keys = {key(s) for s in out}
     replicas = []
     for p in sorted(glob.glob(os.path.join(here, "dem", "h*a*t*.json"))):
         s = load_state(p, calibration["normalStressRatio"], True)
-        (replicas if (s["hNominal"], s["angle"]) in chainKeys else out).append(s)
-    return sorted(out, key=lambda s: (s["hNominal"], s["angle"])), replicas
+        if key(s) in keys or s["seed"] != 1 or s["box"] != 10:
+            replicas.append(s)
+        else:
+            out.append(s)
+            keys.add(key(s))
+    return sorted(out, key=key), sorted(replicas, key=lambda s: (key(s), s["box"], s["seed"], s["runTime"]))
 
 
 def models(consts, calibration):
@@ -177,19 +188,42 @@ def write_report(S, replicas, M, H, calibration, P):
     w("")
 
     if replicas:
-        w("## The DEM's own spread: replicas of chain states\n")
-        w("The same state run again, with another seed (base packing and initial gas) or longer (the same seed: "
-          "the engine is deterministic, so its first part is the chain's run again); u_s over each run's steady "
-          "window. The goal of 5 % is only meaningful where the DEM's own u_s is reproducible to better than that.\n")
-        w("| h [d] | theta | chain run: seed, length, steady from, u_s | replica: seed, length, steady from, u_s | "
-          "replica / chain - 1 |")
+        w("## The DEM's own spread: replicas\n")
+        w("A state of the tables above run again: with another seed (base packing and initial gas), shorter, or in "
+          "a box of 20 x 20 d (4 x the grains); u_s over each run's steady window (the second half where none is "
+          "found: 'not steady'). The goal of 5 % is only meaningful where the DEM's own u_s is reproducible to "
+          "better than that.\n")
+        w("| h [d] | theta | the tables' run: seed, box [d], length, steady from, u_s | replica: seed, box [d], "
+          "length, steady from, u_s | replica / the tables' run - 1 |")
         w("|---|---|---|---|---|")
+
+        def run(x):
+            return (f"{x['seed']}, {x['box']:g}, {x['runTime']:g}, {x['steadyFrom']:.0f}, {x['us']:.3g}"
+                    f"{'' if x['steady'] else ' (not steady)'}")
         for x in replicas:
-            c = next(s for s in S if (s["hNominal"], s["angle"]) == (x["hNominal"], x["angle"]) and not s["heldOut"])
-            w(f"| {x['hNominal']:g} | {x['angle']:g} | {c['seed']}, {c['runTime']:g}, {c['steadyFrom']:.0f}, "
-              f"{c['us']:.3g} | {x['seed']}, {x['runTime']:g}, {x['steadyFrom']:.0f}, {x['us']:.3g}"
-              f"{'' if x['steady'] else ' (not steady)'} | {pct(x['us'] / c['us'] - 1)} |")
+            c = next(s for s in S if key(s) == key(x))
+            w(f"| {x['hNominal']:g} | {x['angle']:g} | {run(c)} | {run(x)} | {pct(x['us'] / c['us'] - 1)} |")
         w("")
+        # Per state with more seeds: the 10 x 10 d box's runs of the tables' length, their mean and spread, and
+        # each model's u_s (at the tables' run's mass height and phi) against that mean.
+        ensembles = []
+        for c in S:
+            runs = [c] + [x for x in replicas if key(x) == key(c) and x["box"] == c["box"] and
+                          x["runTime"] == c["runTime"]]
+            if len(runs) > 1:
+                wide = [x["us"] for x in replicas if key(x) == key(c) and x["box"] != c["box"]]
+                ensembles.append((c, [x["us"] for x in runs], wide))
+        if ensembles:
+            w("Seeds in the 10 x 10 d box (the runs of the tables' length): their mean u_s and standard deviation, "
+              "the 20 x 20 d box's u_s where run, and each model against that mean (its u_s from the table above).\n")
+            w("| h [d] | theta | seeds | DEM u_s: mean, s.d. | 20 x 20 d box | " + " | ".join(m[0] for m in M) + " |")
+            w("|---|---|---|---|---|" + "---|" * len(M))
+            for c, us, wide in ensembles:
+                mean = statistics.mean(us)
+                cells = ["fails" if "error" in e else pct(e["surface"] / mean - 1) for e in c["model"]]
+                w(f"| {c['hNominal']:g} | {c['angle']:g} | {len(us)} | {mean:.3g}, {statistics.stdev(us) / mean:.0%} | "
+                  + (", ".join(f"{u:.3g}" for u in wide) or "—") + " | " + " | ".join(cells) + " |")
+            w("")
 
     w("## Pouliquen's flow rule over all states\n")
     w("u_mean/sqrt(g h) against h/h_stop(theta): the DEM with h_stop from Pouliquen's form fitted to its brackets "
