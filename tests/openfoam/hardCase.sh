@@ -2,7 +2,7 @@
 # The hard cases of the stability suite (issue 11), each in a copy and judged
 # by a check that can fail. Usage: hardCase.sh <work folder> <case> [nonLocal|nonLocalByStress]
 # (nonLocalByStress: as nonLocal with the DEM-calibrated amplitude by stress,
-# A = 0.127, restingAmplitude 3.58, amplitudeStress 0.0218 Pa, for glass of
+# A = 0.0935, restingAmplitude 3.68, amplitudeStress 0.0159 Pa (validation/nonLocal/calibration.json, rounded), for glass of
 # d = 1 mm; nonLocal: with the model's nonLocal option, A = 1.23, t0 = 5 ms,
 # initialFluidity local, rough walls fixedValue 0 for the fluidity, free
 # surfaces zeroGradient; the fluidity must also stay finite and >= 0, and a
@@ -52,7 +52,7 @@ option=${3:-}
 case "$option" in
     ''|nonLocal) ;;
     nonLocalByStress)
-        export NONLOCAL_AMPLITUDE=0.127 NONLOCAL_EXTRA="restingAmplitude 3.58; amplitudeStress 0.0218;" ;;
+        export NONLOCAL_AMPLITUDE=0.0935 NONLOCAL_EXTRA="restingAmplitude 3.68; amplitudeStress 0.0159;" ;;
     *) fail "unknown option '$option' (nonLocal, nonLocalByStress)" ;;
 esac
 nonLocal() { [ -n "$option" ]; }
