@@ -294,7 +294,7 @@ def write(w, M, closed, inputs, rMean, etaS, etaSErr, others):
       " times h_stop (Pouliquen 1999 measured 1.2–2 for glass beads): "
       + ("the DEM's, measured below, is 1.0–1.3. " if M.get("starts") else "a DEM trial from rest would test it. ") +
       "The OpenFOAM model has the option too (nonLocal { restingAmplitude; amplitudeInertialNumber; }: its "
-      "flowing layer within 2.1 % of the 1-D reference, tests/openfoam/nonLocalChute.sh dependent); its deposits "
+      "flowing layer within 1 % of the 1-D reference on 32 cells, tests/openfoam/nonLocalChute.sh dependent); its deposits "
       "at the mu_s = etaS fit: [deposit](deposit/results.md).\n")
     if M.get("starts"):
         write_start(w, M)

@@ -726,7 +726,8 @@ def write_report(b, closed, P, F, rMean, states, hModel, rows, consts, args, R):
 def write_robin(w, R, closed, states, rMean):
     w("\n## A robin base g = l_b dg/dz: one set of constants for h_stop and the steady velocities?\n")
     w("The base condition g = l_b dg/dz (l_b in grain diameters; 0 is the g = 0 base above, inf a zero gradient, "
-      "which never stops) lets the rough base carry fluidity, as the DEM's does (g/g_loc = 0.24–0.57 in its first "
+      "which never stops) lets the rough base carry fluidity, as the DEM's does (g/g_loc = "
+      f"{min(c['fluidity'][0][1] for c in states):.2f}–{max(c['fluidity'][0][1] for c in states):.2f} in its first "
       "bin). Its stopping height is the core's closed form h_stop = xi atan(xi / l_b), xi = A d / sqrt(mu - mu_s) "
       "(`layerFlowProfile stopping --base-length`, the 1-D layers `non-local-chute --base-fluidity robin`). "
       "A prescribed base fluidity g = c g_loc(base) is not fitted: for any c > 0, g = 0 is no steady state at any "
