@@ -232,8 +232,10 @@ def compute(runsDir, work, only, modelList, log):
         progress.begin(f"{s['name']} (h = {s['h']} d, theta = {s['angle']} deg) {m}" +
                        (f" A = {a:g}" if a is not None else ""))
         if os.path.exists(path):
-            progress.end(skipped=True)
-            continue
+            if same_inputs(json.load(open(path)), s, a, f):
+                progress.end(skipped=True)
+                continue
+            log(f"    {os.path.basename(path)}: run at other constants or another DEM state: run again")
         own = layer1d(consts, s, a or 0.0, f)
         start = layer1d(consts, s, A[0] if a is None else 0.0)
         result = openfoam(work, s, m, a, consts, start, end_time(s), env, log=log, flow=f)
@@ -246,6 +248,18 @@ def compute(runsDir, work, only, modelList, log):
             f"{result['t']:g} s; CPU {result['cpu']:.1f} s")
         progress.end()
     return A
+
+
+def inputs(x):
+    """What a stored run was made at: the model's constants and the state's height [m], angle, rho and r (a new
+    calibration, or a DEM state run again, makes a run stale)."""
+    return x["amplitude"], x.get("flow"), x["height"], x["angle"], x["rho"], x["ratio"]
+
+
+def same_inputs(x, s, amplitude, flow):
+    """Whether the stored run x is this state's with this model (as openfoam() stores them)."""
+    return inputs(x) == (amplitude, None if flow is None else list(flow), s["height"] * D, s["angle"], s["rho"],
+                         s["ratio"])
 
 
 REFINED = ("nonLocal", "nonLocalFlowDependent", "nonLocalByStress")  # the models whose worst run is refined
@@ -265,7 +279,7 @@ def refine_one(runsDir, work, log, cells, model):
         return
     (name, m), x = max(R.items(), key=lambda kv: abs(kv[1]["meshError"]))
     path = os.path.join(runsDir, f"{name}-{m}-{cells}.json")
-    if os.path.exists(path):
+    if os.path.exists(path) and inputs(json.load(open(path))) == inputs(x):
         return
     consts, A = analysis.constants(), amplitudes()
     s = next(s for s in states() if s["name"] == name)

@@ -175,8 +175,13 @@ Usage
 
     (with restingAmplitude > 0, A^2 d^2 becomes D(g) = d^2 (A^2 + (A_rest^2
     - A^2) exp(-I_g/I_A)) of the old g, I_g = mu g d sqrt(rhoS/p): the core's
-    (5); each face the mean of its two sides', a wall face of its cell's
-    and its own: a long cooperativity length at rest, a short one in flow,
+    (5); each face the mean of D(g) over the fluidities between its two
+    sides' g (a wall face: its cell's and its own), the steady flux through
+    it where D depends on g (Kirchhoff; core fluidityDiffusionSecant): the
+    mean of the two sides' D gave a wall at g = 0 the resting length over
+    half a cell, a sink of fluidity that fell only as the cells did (a
+    20 d layer 7.9 % slow on 32 cells): a long cooperativity length at
+    rest, a short one in flow,
     so the flowing branch ends at a saddle-node h_stop below h_start and
     the rest state starts only above h_start; with amplitudeStress sigma_A
     the exponent is I_g p/sigma_A = mu g d sqrt(rhoS p)/sigma_A: at one
@@ -269,14 +274,15 @@ Usage
     Tested (tests/openfoam/nonLocalChute.sh, interFoam, h = 10 d at 25
     degrees, A = 1): u_s within 1.1 % of the 1-D reference on 32 cells
     (0.5 % on 64), with a Robin base as well, and with restingAmplitude 2.5
-    (A = 0.3, I_A = 3e-3) within 2.1 % of its reference (the 1-D layer on
-    33 nodes is 2.1 % off its 4001), and by stress (amplitudeStress 0.2
-    Pa) within 1 % on 64 cells; the amplitude by stress needs the finer
-    mesh (D jumps to A_rest^2 d^2 where p -> 0, at the free surface): -3.4,
-    -0.96, -0.12 % on 32, 64, 128 cells across 10 d, and on the DEM chain's
-    20 d layers -7.9, -3.4, -1.3, -0.4 % on 32-256 (about 5 cells per d for
-    2 %; validation/nonLocal/openFoamChain); h = 4 d < h_stop stops; A = 0
-    within 0.3 % of the option absent; 2 ranks = serial. The stability
+    (A = 0.3, I_A = 3e-3) within 0.3 % of its reference on 32 cells, and by
+    stress (amplitudeStress 0.2 Pa) within 0.1 % (+0.24, +0.23 % on 64,
+    128 cells; with the faces' mean of the sides' D: -2.1 and -3.4 % on 32);
+    on the DEM chain's layers: validation/nonLocal/openFoamChain; h = 4 d <
+    h_stop stops; A = 0 within 0.3 % of the option absent; 2 ranks =
+    serial. By stress at the DEM calibration (hardCase.sh <case>
+    nonLocalByStress): the layer from rest above and below h_stop and the
+    pile at rest pass; the column collapse stops in the published band but
+    leaves 1 of its 76 floor cells at alpha 0.492. The stability
     suite's hard cases with it (tests/openfoam/hardCase.sh <case> nonLocal,
     A = 1.23): the same layer from rest within 1.1 % of the reference
     (predictor on), below h_stop at rest; the pile at rest (predictor on,
