@@ -400,8 +400,10 @@ def report(runsDir, outDir):
     w("\nLargest |mesh error|: " + ", ".join(f"{names[m]} {100 * v:.2f} %" for m, v in worst.items()) +
       f"; largest |change of u_s| over the last interval {100 * worstChange:.3f} %; {len(R)} runs, "
       f"{cpuAll:.0f} s of interFoam CPU in all.\n")
-    fine = [json.load(open(os.path.join(runsDir, f))) for f in sorted(os.listdir(runsDir))
-            if re.match(r"^h\d+a\d+-\w+-\d+\.json$", f)]
+    # refinements of the runs in the table (made at their inputs: a stale one, of an earlier calibration, is left out)
+    fine = [y for y in (json.load(open(os.path.join(runsDir, f))) for f in sorted(os.listdir(runsDir))
+                        if re.match(r"^h\d+a\d+-\w+-\d+\.json$", f))
+            if (y["state"], y["model"]) in R and inputs(y) == inputs(R[(y["state"], y["model"])])]
     for key in sorted({(y["state"], y["model"]) for y in fine}, key=lambda k: list(names).index(k[1])):
         y0 = next(y for y in fine if (y["state"], y["model"]) == key)
         series = [R[key]] + sorted((y for y in fine if (y["state"], y["model"]) == key), key=lambda y: y["cells"])
