@@ -114,15 +114,29 @@ double restingAmplitude(const NonLocalConstants& nonLocal, const FlowDependentAm
 
 namespace
 {
-// k of D(g) = A^2 d^2 + (A_rest^2 - A^2) d^2 exp(-k g) [s]: by stress mu d sqrt(rho_s p_mean) / sigma_A (two
-// roots: finite up to p = DBL_MAX), by I_A I(mu, p_mean) / I_A (the I of a unit rate; p_mean > 0)
-double amplitudeFadeRate(double stressRatio, double pMean, const FlowDependentAmplitude& dependence,
-                         const Material& material)
+// D(g) = flowing + excess exp(-rate g) [m^2] at one stress ratio and pressure; rate [s]: by stress
+// mu d sqrt(rho_s p_mean) / sigma_A (two roots: finite up to p = DBL_MAX), by I_A I(mu, p_mean) / I_A (the I
+// of a unit rate; inf where p_mean / rho_s underflows: D falls to A^2 d^2 at any g > 0). excess = 0 where the
+// dependence is off or, by I_A, at p_mean = 0 (I_g infinite for any g > 0: the g -> 0 limit taken after p -> 0).
+struct AmplitudeFade
 {
+    double flowing, excess, rate;
+};
+AmplitudeFade amplitudeFade(double stressRatio, double pressure, const NonLocalConstants& nonLocal,
+                            const FlowDependentAmplitude& dependence, const Material& material,
+                            const ContinuumPressure& continuumPressure)
+{
+    validate(dependence, nonLocal);
+    const double flowing = fluidityDiffusivity(nonLocal, material);
+    const double pMean = lawPressure(pressure, continuumPressure);
+    if (dependence.restingAmplitude == 0.0 || (!(dependence.stress > 0.0) && !(pMean > 0.0)))
+        return {flowing, 0.0, 0.0};
+    const double excess = fluidityDiffusivity({dependence.restingAmplitude}, material) - flowing;
     if (dependence.stress > 0.0)
-        return stressRatio * material.diameter * std::sqrt(material.solidDensity) * std::sqrt(std::max(pMean, 0.0))
-               / dependence.stress;
-    return inertialNumber(stressRatio, pMean, material) / dependence.inertialNumber;
+        return {flowing, excess,
+                stressRatio * material.diameter * std::sqrt(material.solidDensity) * std::sqrt(std::max(pMean, 0.0))
+                    / dependence.stress};
+    return {flowing, excess, inertialNumber(stressRatio, pMean, material) / dependence.inertialNumber};
 }
 }  // namespace
 
@@ -131,18 +145,11 @@ FluidityDiffusion fluidityDiffusion(double fluidity, double stressRatio, double 
                                     const Material& material, const ContinuumPressure& continuumPressure)
 {
     requireFluidityInput(fluidity, stressRatio);
-    validate(dependence, nonLocal);
-    const double flowing = fluidityDiffusivity(nonLocal, material);
-    if (dependence.restingAmplitude == 0.0) return {flowing, 0.0};
-    const double excess = fluidityDiffusivity({dependence.restingAmplitude}, material) - flowing;
+    const AmplitudeFade fade = amplitudeFade(stressRatio, pressure, nonLocal, dependence, material, continuumPressure);
     const double g = std::max(fluidity, 0.0);
-    const double pMean = lawPressure(pressure, continuumPressure);
-    // By I_A at p_mean = 0 I_g is infinite for any g > 0 (the g -> 0 limit taken after p -> 0): A^2 d^2.
-    if (!(dependence.stress > 0.0) && !(pMean > 0.0)) return {flowing, 0.0};
-    const double k = amplitudeFadeRate(stressRatio, pMean, dependence, material);
-    const double term = excess * std::exp(-(g > 0.0 && k > 0.0 ? k * g : 0.0));
-    // Where k is infinite, D drops from A_rest^2 d^2 at g = 0 to A^2 d^2 at any g > 0: no finite slope, 0 given.
-    return {flowing + term, term > 0.0 && std::isfinite(k) ? -k * term : 0.0};
+    const double term = fade.excess * std::exp(-(g > 0.0 && fade.rate > 0.0 ? fade.rate * g : 0.0));
+    // Where the rate is infinite, D drops from A_rest^2 d^2 at g = 0 to A^2 d^2 at any g > 0: no finite slope, 0.
+    return {fade.flowing + term, term > 0.0 && std::isfinite(fade.rate) ? -fade.rate * term : 0.0};
 }
 
 double fluidityDiffusionSecant(double fluidity1, double fluidity2, double stressRatio, double pressure,
@@ -155,22 +162,16 @@ double fluidityDiffusionSecant(double fluidity1, double fluidity2, double stress
     if (std::isinf(low) || low == std::max(fluidity1, fluidity2) || std::max(fluidity1, fluidity2) <= 0.0)
         return fluidityDiffusion(low, stressRatio, pressure, nonLocal, dependence, material, continuumPressure).value;
     const double span = std::max(fluidity1, fluidity2) - low;  // > 0, may be inf
-    validate(dependence, nonLocal);
-    const double flowing = fluidityDiffusivity(nonLocal, material);
-    if (dependence.restingAmplitude == 0.0) return flowing;
-    const double excess = fluidityDiffusivity({dependence.restingAmplitude}, material) - flowing;
-    const double pMean = lawPressure(pressure, continuumPressure);
-    if (!(dependence.stress > 0.0) && !(pMean > 0.0)) return flowing;  // as fluidityDiffusion
-    const double k = amplitudeFadeRate(stressRatio, pMean, dependence, material);
-    if (k == 0.0) return flowing + excess;
-    if (std::isinf(k)) return flowing;  // D = A^2 d^2 at every g > 0
+    const AmplitudeFade fade = amplitudeFade(stressRatio, pressure, nonLocal, dependence, material, continuumPressure);
+    const double k = fade.rate;
+    if (!(fade.excess > 0.0) || std::isinf(k)) return fade.flowing;  // D = A^2 d^2 at every g > 0
+    if (k == 0.0) return fade.flowing + fade.excess;
     // the mean of exp(-k g) over [low, low + span]: exp(-k low) (1 - exp(-x)) / x with x = k span, -> exp(-k low)
     // as x -> 0; k g formed only where it cannot overflow (above 1e300 exp(-k g) and 1/(k g) are 0)
     auto product = [k](double g) { return k <= 1.0 || g < 1e300 / k ? k * g : HUGE_VAL; };
     const double x = product(span);
     const double mean = x < 1e-8 ? 1.0 - 0.5 * x : (std::isinf(x) ? 0.0 : -std::expm1(-x) / x);
-    const double atLow = std::exp(-product(low));
-    return flowing + excess * atLow * mean;
+    return fade.flowing + fade.excess * std::exp(-product(low)) * mean;
 }
 
 double localFluidity(double stressRatio, double pressure, const Material& material, const ModelConstants& constants,

@@ -710,9 +710,8 @@ def write_report(b, closed, P, F, rMean, states, hModel, rows, consts, args, R):
     weakening.write(w, R["weakening"], closed, b, state_inputs(chain_ratios()), F, rMean, consts["etaS"])
     import amplitude
     joint = R["joint"][0]["states"]  # the robin base's (A, l_b) fit at etaS
-    others = dict(constant=rms("nonLocalMetrics"),
-                  robin=math.sqrt(statistics.mean(x["metrics"]["surfaceError"] ** 2 for x in joint)),
-                  weakening=math.sqrt(statistics.mean(e * e for e in R["weakening"]["joint"]["uErr"])))
+    others = dict(constant=rms("nonLocalMetrics"), robin=amplitude.rms([x["metrics"]["surfaceError"] for x in joint]),
+                  weakening=amplitude.rms(R["weakening"]["joint"]["uErr"]))
     amplitude.write(w, R["amplitude"], closed, state_inputs(chain_ratios()), rMean, consts["etaS"], etaS_error(),
                     others)
     import froude

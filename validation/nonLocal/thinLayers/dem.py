@@ -42,14 +42,20 @@ def name(h, a, t, seed=1, box=10):
     return f"h{h:g}a{a:g}t{t:g}" + ("" if seed == 1 else f"s{seed}") + ("" if box == 10 else f"L{box:g}")
 
 
-def estimate(h, t, box=10):
-    """CPU seconds, from the chain's runs (about 0.05 s per d of height and time unit in the 10 x 10 d box,
-    one thread; in proportion to the box's area)."""
+def fields(state):
+    """(h, theta, run length, seed, box): a state of STATES with its box (10 d if absent)."""
+    return (tuple(state) + (10,))[:5]
+
+
+def estimate(state):
+    """CPU seconds of a state's run, from the chain's runs (about 0.05 s per d of height and time unit in the
+    10 x 10 d box, one thread; in proportion to the box's area)."""
+    h, _, t, _, box = fields(state)
     return 0.05 * h * t * (box / 10) ** 2
 
 
 def run_one(state, outDir):
-    h, a, t, seed, box = (tuple(state) + (10,))[:5]
+    h, a, t, seed, box = fields(state)
     base = os.path.join(outDir, name(*state))
     if os.path.exists(base + ".json"):
         return
@@ -76,18 +82,18 @@ def main():
     outDir = os.path.join(here, "dem")
     os.makedirs(outDir, exist_ok=True)
     todo = [s for s in STATES if not os.path.exists(os.path.join(outDir, name(*s) + ".json"))]
-    total = sum(estimate(s[0], s[2], *s[4:]) for s in todo)
+    total = sum(estimate(s) for s in todo)
     print(f"dem: {len(todo)} of {len(STATES)} runs to do, about {total:.0f} s of CPU", file=sys.stderr)
     if args.plan:
         for s in todo:
-            print(f"  {name(*s)}: ~{estimate(s[0], s[2], *s[4:]):.0f} s", file=sys.stderr)
+            print(f"  {name(*s)}: ~{estimate(s):.0f} s", file=sys.stderr)
         return
     began, done = time.time(), [0.0]
 
     def task(s):
         run_one(s, outDir)
         wall = json.load(open(os.path.join(outDir, name(*s) + ".json")))["metadata"]["wall_time_s"]
-        done[0] += estimate(s[0], s[2], *s[4:])
+        done[0] += estimate(s)
         elapsed = time.time() - began
         eta = elapsed * (total - done[0]) / done[0] if done[0] else float("nan")
         print(f"dem: {name(*s)} done ({wall:.0f} s of engine wall time); {done[0] / total:.0%} of the estimate, "
@@ -95,7 +101,7 @@ def main():
 
     # the longest first, so that the two queues end together
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        for f in [pool.submit(task, s) for s in sorted(todo, key=lambda s: -estimate(s[0], s[2], *s[4:]))]:
+        for f in [pool.submit(task, s) for s in sorted(todo, key=lambda s: -estimate(s))]:
             f.result()
 
 
