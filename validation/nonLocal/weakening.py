@@ -225,7 +225,7 @@ def write(w, W, closed, b, inputs, F0, rMean, muS):
     w(f"\nThe chain's sweep reaches I = {min(r['I'] for r in low):.4f} only at phi > phiC, i.e. at pHat = "
       f"{min(r['pHat'] for r in low):.1g}–{max(r['pHat'] for r in low):.1g} (quasi-static pressure, 100–300 times "
       "the chutes' pHat ~ 3e-5): there mu = " + ", ".join(f"{r['eta']:.3f}" for r in sorted(low, key=lambda r: r['I']))
-      + f" at I = " + ", ".join(f"{r['I']:.3g}" for r in sorted(low, key=lambda r: r['I'])) +
+      + " at I = " + ", ".join(f"{r['I']:.3g}" for r in sorted(low, key=lambda r: r['I'])) +
       ": no weakening larger than the standard errors (0.003–0.006); if anything mu rises by ~0.007 from I = 0.001 "
       "to 0.01. DeGiuli & Wyart find that softness removes the weakening, so these soft states do not rule it out "
       "at the chutes' stiffness. The extra runs (dem/shear, just below phiC, as hard as the chutes: pHat "

@@ -39,7 +39,6 @@ def table(out, title, runs, keep):
     for label, j in runs:
         for which, name in (("tested", label), ("paper", "paper (Table II), same states")):
             t = j[which]
-            phic = t.get("constants", {}).get("phiC")
             states = [s for s in t["states"] if keep(s, j["tested"].get("constants", {}).get("phiC"))]
             for q, key, tol in (("p", "pError", 0.15), ("eta", "etaError", 0.03), ("phi", "phiError", 0.003)):
                 if any(key not in s for s in states):

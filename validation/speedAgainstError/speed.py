@@ -28,7 +28,6 @@ Every case writes summary.json and is skipped when it exists.
 """
 
 import argparse
-import json
 import math
 import os
 import re

@@ -18,7 +18,6 @@ k = K m g / d, so that k d/(m g), hence every dimensionless group, is the DEM's:
 
 import argparse
 import csv
-import io
 import json
 import math
 import os

@@ -21,7 +21,6 @@ continues from its latest write.
 
 import argparse
 import json
-import math
 import os
 import re
 import shutil
