@@ -224,6 +224,19 @@ def write_report(S, replicas, M, H, calibration, P):
                 w(f"| {c['hNominal']:g} | {c['angle']:g} | {len(us)} | {mean:.3g}, {statistics.stdev(us) / mean:.0%} | "
                   + (", ".join(f"{u:.3g}" for u in wide) or "—") + " | " + " | ".join(cells) + " |")
             w("")
+            boxed = [(c, wide[0]) for c, _, wide in ensembles if wide]
+            if boxed:
+                w("The same models against the 20 x 20 d box's run (one seed; the model at the 10 d box's mass height "
+                  "and phi).\n")
+                w("| h [d] | theta | 20 x 20 d box u_s | its seeds' mean in the 10 d box | " +
+                  " | ".join(m[0] for m in M) + " |")
+                w("|---|---|---|---|" + "---|" * len(M))
+                for c, wide in boxed:
+                    mean = statistics.mean(next(us for x, us, _ in ensembles if x is c))
+                    cells = ["fails" if "error" in e else pct(e["surface"] / wide - 1) for e in c["model"]]
+                    w(f"| {c['hNominal']:g} | {c['angle']:g} | {wide:.3g} | {pct(wide / mean - 1)} | "
+                      + " | ".join(cells) + " |")
+                w("")
 
     w("## Pouliquen's flow rule over all states\n")
     w("u_mean/sqrt(g h) against h/h_stop(theta): the DEM with h_stop from Pouliquen's form fitted to its brackets "
