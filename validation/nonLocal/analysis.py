@@ -93,6 +93,11 @@ def brackets(rows):
     return dict(sorted(out.items()))
 
 
+def closed_brackets(b):
+    """(theta, stop, flow) mass heights [d] of the angles of brackets(rows) where a layer stopped and one flowed."""
+    return [(a, x["stop"], x["flow"]) for a, x in b.items() if x["stop"] is not None and x["flow"] is not None]
+
+
 def stopping(consts, amplitude, ratio, angles=(), heights=(), baseLength=0.0):
     """layerFlowProfile stopping: h_stop [d] at the angles, stopping angles [deg] at the heights [d];
     baseLength: l_b/d of the base condition g = l_b dg/dz (0: g = 0)."""
@@ -416,7 +421,7 @@ def main():
     ratios = chain_ratios()
     rMean = statistics.mean(ratios.values())
     b = brackets(rows)
-    closed = [(a, x["stop"], x["flow"]) for a, x in b.items() if x["stop"] is not None and x["flow"] is not None]
+    closed = closed_brackets(b)
     print(f"analysis: {len(rows)} trials, {len(closed)} closed brackets", file=sys.stderr)
     P = fit_pouliquen(closed) if len(closed) >= 4 else None
     F = fit_amplitude(consts, rMean, closed)

@@ -69,6 +69,11 @@ def states(calibration):
     return sorted(out, key=key), sorted(replicas, key=lambda s: (key(s), s["box"], s["seed"], s["runTime"]))
 
 
+def seed_runs(c, replicas):
+    """A state's run and its replicas of the same box and run length: its seeds."""
+    return [c] + [x for x in replicas if key(x) == key(c) and x["box"] == c["box"] and x["runTime"] == c["runTime"]]
+
+
 def models(consts, calibration):
     """(label, constants, A, more options of non-local-chute, the flow-dependent fit or None)."""
     out = [("local", consts, 0.0, (), None),
@@ -208,8 +213,7 @@ def write_report(S, replicas, M, H, calibration, P):
         # each model's u_s (at the tables' run's mass height and phi) against that mean.
         ensembles = []
         for c in S:
-            runs = [c] + [x for x in replicas if key(x) == key(c) and x["box"] == c["box"] and
-                          x["runTime"] == c["runTime"]]
+            runs = seed_runs(c, replicas)
             if len(runs) > 1:
                 wide = [x["us"] for x in replicas if key(x) == key(c) and x["box"] != c["box"]]
                 ensembles.append((c, [x["us"] for x in runs], wide))
@@ -224,15 +228,14 @@ def write_report(S, replicas, M, H, calibration, P):
                 w(f"| {c['hNominal']:g} | {c['angle']:g} | {len(us)} | {mean:.3g}, {statistics.stdev(us) / mean:.0%} | "
                   + (", ".join(f"{u:.3g}" for u in wide) or "—") + " | " + " | ".join(cells) + " |")
             w("")
-            boxed = [(c, wide[0]) for c, _, wide in ensembles if wide]
+            boxed = [(c, statistics.mean(us), wide[0]) for c, us, wide in ensembles if wide]
             if boxed:
                 w("The same models against the 20 x 20 d box's run (one seed; the model at the 10 d box's mass height "
                   "and phi).\n")
                 w("| h [d] | theta | 20 x 20 d box u_s | its seeds' mean in the 10 d box | " +
                   " | ".join(m[0] for m in M) + " |")
                 w("|---|---|---|---|" + "---|" * len(M))
-                for c, wide in boxed:
-                    mean = statistics.mean(next(us for x, us, _ in ensembles if x is c))
+                for c, mean, wide in boxed:
                     cells = ["fails" if "error" in e else pct(e["surface"] / wide - 1) for e in c["model"]]
                     w(f"| {c['hNominal']:g} | {c['angle']:g} | {wide:.3g} | {pct(wide / mean - 1)} | "
                       + " | ".join(cells) + " |")

@@ -5,8 +5,9 @@ The calibration (../results.md) fitted the amplitude by stress (A, A_rest, sigma
 stop/flow brackets and the chain's 8 steady chutes, one DEM run (seed 1) each. dem/ holds two more seeds of each
 of those 8 (10 x 10 d box, the chain's run length). Here the same fit (amplitude.fit: the same brackets, weights,
 start grid and bounds) is repeated with each state's surface velocity, mass height and bulk phi replaced by the
-mean over its seeds; once over the 8 states, once over those at least one seed finds steady. Writes seedMeanFit.md: the constants against the calibration's, h_stop at the brackets, and every
-state's u_s against the seeds' mean. Every model number comes from layerFlowProfile (the core).
+mean over its seeds; once over the 8 states, once over those at least one seed finds steady. Writes
+seedMeanFit.md: the constants against the calibration's, h_stop at the brackets, and every state's u_s against
+the seeds' mean. Every model number comes from layerFlowProfile (the core).
 """
 
 import csv
@@ -21,7 +22,6 @@ from concurrent.futures import ThreadPoolExecutor
 import report  # noqa: E402  (this folder: the DEM states and replicas)
 
 an, amplitude = report.an, report.amplitude
-chain = an.chain
 
 
 def seed_means(S, replicas):
@@ -31,8 +31,7 @@ def seed_means(S, replicas):
     for c in S:
         if c["heldOut"]:
             continue
-        runs = [c] + [x for x in replicas if report.key(x) == report.key(c) and x["box"] == c["box"]
-                      and x["runTime"] == c["runTime"]]
+        runs = report.seed_runs(c, replicas)
         out.append(dict(h=int(c["hNominal"]), angle=int(c["angle"]), ratio=c["ratio"],
                         height=statistics.mean(x["height"] for x in runs),
                         rho=statistics.mean(x["rho"] for x in runs), us=statistics.mean(x["us"] for x in runs),
@@ -58,7 +57,7 @@ def main():
         raise SystemExit("seedMeanFit: a chain state has no replica in dem/: run ./run first")
     rows = list(csv.DictReader(open(os.path.join(report.nonLocalDir, "dem", "hstop.csv"))))
     b = an.brackets(rows)
-    closed = [(a, x["stop"], x["flow"]) for a, x in b.items() if x["stop"] is not None and x["flow"] is not None]
+    closed = an.closed_brackets(b)
     rMean = calibration["normalStressRatio"]
     consts = an.constants()
     steadyInputs = [x for x in inputs if any(x["steady"])]
@@ -93,10 +92,12 @@ def write(named, inputs, closed, seconds):
     w("| constants | A | A_rest | sigma_A / (rho_s g d) | h_stop: worst misfit, within 10 % | "
       "u_s against the seeds' mean: r.m.s., worst, within 5 % |")
     w("|---|---|---|---|---|---|")
+
+    def err(v, e):  # the calibration's row has no errors
+        return f"{v:.4g} ± {e:.2g}" if math.isfinite(e) else f"{v:.4g}"
     for label, F in named:
         worstH = max(F["misfit"], key=abs)
         worstU = max(F["uErr"], key=abs)
-        err = (lambda v, e: f"{v:.4g}" if not math.isfinite(e) else f"{v:.4g} ± {e:.2g}")
         w(f"| {label} | {err(F['A'], F['errA'])} | {err(F['resting'], F['errRest'])} | "
           f"{err(F['stress'] / amplitude.STRESS_UNIT, F['errStress'] / amplitude.STRESS_UNIT)} | "
           f"{pct(worstH)}, {sum(abs(m) <= an.GOAL_H for m in F['misfit'])} of {len(F['misfit'])} | "
