@@ -18,6 +18,8 @@ import math
 import os
 import subprocess
 import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 from scipy.optimize import least_squares
@@ -92,13 +94,18 @@ def residuals(consts, ratio, closed, inputs, x, points=FIT_POINTS, starts=(), by
     A, resting, IA, stress, c = unpack(x, consts, byStress)
     theta, y, sigma = an.bracket_data(closed)
     startTheta, startY, startSigma = an.bracket_data(starts) if starts else ([], [], [])
-    h, hStart = stopping(c, A, resting, IA, ratio, list(theta) + list(startTheta), points=points, stress=stress)
+    # The layers are independent processes: as many at once as there are CPUs (the numbers do not change).
+    with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        stops = [pool.submit(stopping, c, A, resting, IA, ratio, [a], points=points, stress=stress)
+                 for a in list(theta) + list(startTheta)]
+        surfaces = [pool.submit(surface, c, s["rho"], s["ratio"], s["height"], s["angle"], A, resting, IA, points,
+                                stress) for s in inputs]
+        h, hStart = ([f.result()[k][0] for f in stops] for k in (0, 1))
+        us = [f.result() for f in surfaces]
     out = [(math.log(v) - yi) / s if math.isfinite(v) else 1e2 for v, yi, s in zip(h, y, sigma)]
     out += [(math.log(v) - yi) / s if math.isfinite(v) else 1e2
             for v, yi, s in zip(hStart[len(theta):], startY, startSigma)]
-    for s in inputs:
-        u = surface(c, s["rho"], s["ratio"], s["height"], s["angle"], A, resting, IA, points, stress)
-        out.append((u / s["us"] - 1) / an.VELOCITY_SIGMA if math.isfinite(u) else 1e2)
+    out += [(u / s["us"] - 1) / an.VELOCITY_SIGMA if math.isfinite(u) else 1e2 for u, s in zip(us, inputs)]
     return np.array(out)
 
 
@@ -112,20 +119,26 @@ def fit(consts, ratio, closed, inputs, muSFree, starts=(), byStress=False):
         As, rests, IAs = (0.1, 0.27), (1.5, 2.5, 4.0), (1e-3, 3e-3, 1e-2)
     grid = [(math.log(A), math.log(Ar / A), math.log(IA)) + ((consts["etaS"],) if muSFree else ())
             for A in As for Ar in rests for IA in IAs]
-    start = min(grid, key=lambda x: float(np.sum(residuals(consts, ratio, closed, inputs, x, starts=starts,
-                                                           byStress=byStress) ** 2)))
-    third = (math.log(1e-5), math.log(1.0)) if byStress else (math.log(1e-5), math.log(0.1))
-    lower = [math.log(0.05), 0.0, third[0]] + ([0.33] if muSFree else [])
-    upper = [math.log(3.0), math.log(40.0), third[1]] + ([0.40] if muSFree else [])
+    maxNfev = 40
+    # The worst case of evaluations: the grid, then max_nfev steps of least_squares, each with a forward-difference
+    # Jacobian of one evaluation per parameter (not counted in its max_nfev). The ETA scales the mean so far.
+    worst, began, count = len(grid) + maxNfev * (1 + len(grid[0])), time.time(), [0]
 
     def cost(x):
         r = residuals(consts, ratio, closed, inputs, x, starts=starts, byStress=byStress)
         A, resting, IA, stress, c = unpack(x, consts, byStress)
+        count[0] += 1
+        eta = (time.time() - began) / count[0] * (worst - count[0])
         print(f"amplitude fit: A, A_rest, I_A, sigma_A [Pa], mu_s = {A:.4f}, {resting:.4f}, {IA:.3e}, "
-              f"{stress:.4g}, {c['etaS']:.4f}, chi2 {np.sum(r ** 2):.1f}", file=sys.stderr)
+              f"{stress:.4g}, {c['etaS']:.4f}, chi2 {np.sum(r ** 2):.1f}; evaluation {count[0]} of <= {worst}, "
+              f"worst-case ETA {eta / 60:.0f} min", file=sys.stderr, flush=True)
         return r
 
-    best = least_squares(cost, np.array(start), bounds=(lower, upper), diff_step=1e-2, max_nfev=40)
+    start = min(grid, key=lambda x: float(np.sum(cost(x) ** 2)))
+    third = (math.log(1e-5), math.log(1.0)) if byStress else (math.log(1e-5), math.log(0.1))
+    lower = [math.log(0.05), 0.0, third[0]] + ([0.33] if muSFree else [])
+    upper = [math.log(3.0), math.log(40.0), third[1]] + ([0.40] if muSFree else [])
+    best = least_squares(cost, np.array(start), bounds=(lower, upper), diff_step=1e-2, max_nfev=maxNfev)
     chi2 = float(np.sum(best.fun ** 2))
     dof = max(len(best.fun) - len(best.x), 1)
     cov = np.linalg.pinv(best.jac.T @ best.jac) * max(1.0, chi2 / dof)

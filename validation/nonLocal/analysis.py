@@ -610,6 +610,31 @@ def write_boxes(w, boxes, rows, b):
                   + (f"{bracket['stop']:.2f}–{bracket['flow']:.2f}" if bracket.get("stop") and bracket.get("flow")
                      else "—") + " |")
         w("")
+        w("The brackets of both boxes (mass heights; the larger box's trials started at the 10 d box's bracket and "
+          "walked outwards, `hstop.py --prior`). † : the flowing end flowed only in the sense that it had not come "
+          "to rest by the trial's end (not clearly flowing after 200 sqrt(d/g), run on to 600): near h_stop the "
+          "flow is intermittent, and a longer trial might see it stop.\n")
+        w("| theta | 10 d box [d] | " + " | ".join(f"{box:g} d box [d] | midpoints' ratio" for box in sorted(boxes))
+          + " |")
+        w("|---|---|" + "---|---|" * len(boxes))
+
+        def text(x, trials):
+            lo, hi = x.get("stop"), x.get("flow")
+            r = next((r for r in trials if r["verdict"] == "flows" and float(r["height"]) == x.get("flowNominal")
+                      and float(r["angle"]) == x.get("angle")), None)
+            mark = " †" if r is not None and r["extended"] else ""
+            return (f"{lo:.2f}–{hi:.2f}{mark}" if lo is not None and hi is not None else
+                    f"> {lo:.2f}" if lo is not None else f"< {hi:.2f}{mark}" if hi is not None else "—")
+
+        for a in sorted({a for _, (bb, _) in boxes.items() for a in bb}):
+            cells = []
+            for box, (bb, boxRows) in sorted(boxes.items()):
+                x = bb.get(a, {})
+                both = all(y.get("stop") and y.get("flow") for y in (x, b.get(a, {})))
+                ratio = math.sqrt(x["stop"] * x["flow"] / (b[a]["stop"] * b[a]["flow"])) if both else None
+                cells.append(f"{text(dict(x, angle=a), boxRows)} | " + (f"{ratio:.2f}" if ratio else "—"))
+            w(f"| {a:g} | {text(dict(b.get(a, {}), angle=a), rows)} | " + " | ".join(cells) + " |")
+        w("")
 
 
 def write_report(b, closed, P, F, rMean, states, hModel, rows, consts, args, R):

@@ -32,7 +32,7 @@ the grid (a ratio (HMAX/HMIN)^(1/GRID)) or on an end (h_stop < HMIN or >
 HMAX). Every trial's verdict is written to the CSV as it finishes (atomically:
 temporary file and rename); a rerun reads it back and goes on with the next
 trial (an interrupted trial is rerun from its preparation, which is kept if
-complete). One engine at a time, one thread.
+complete). One thread per engine; --jobs N runs N angles at once.
 """
 
 import argparse
@@ -41,12 +41,13 @@ import json
 import math
 import os
 import sys
+import threading
 import time
 
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.abspath(os.path.join(here, "..", ".."))
 sys.path.insert(0, os.path.join(root, "validation", "demToContinuum"))
-from common import children_cpu, run  # noqa: E402
+from common import run  # noqa: E402
 
 FIELDS = ["angle", "height", "verdict", "stopped_in", "at_rest_from", "ended_at", "extended", "energy_end",
           "energy_ratio", "mass_height", "bulk_phi", "surface_velocity", "cpu_prep_s", "cpu_trial_s", "run"]
@@ -86,13 +87,28 @@ def bracket(rows, angle, heights):
     return kStop, kFlow
 
 
-def next_height(rows, angle, heights):
+def next_height(rows, angle, heights, prior=None):
+    """The next height to try at this angle (None: the bracket is closed). Without a prior bracket, bisection
+    from the grid's middle; with one ((k_stop, k_flow) of another table, e.g. the 10 d box's), its stopping
+    end first, then its flowing end, and from there one grid step at a time outwards until the outcome
+    changes: a bracket that the box (or a protocol) moves by a step or two costs two or three trials."""
     kStop, kFlow = bracket(rows, angle, heights)
     if kFlow - kStop <= 1:
         return None
     if kStop > kFlow:
         raise RuntimeError(f"theta = {angle}: a layer stops above one that flows (not monotonic in h); "
                            "see the CSV")
+    if prior is not None and (kStop < 0 or kFlow >= len(heights)):
+        pStop, pFlow = prior
+        if kStop < 0 and kFlow >= len(heights):
+            k = pStop if pStop >= 0 else pFlow
+        elif kStop < 0:
+            k = min(kFlow - 1, pStop) if pStop >= 0 else kFlow - 1
+        else:
+            k = max(kStop + 1, pFlow) if pFlow < len(heights) else kStop + 1
+        if 0 <= k < len(heights):
+            return heights[k]
+        return None
     return heights[(kStop + kFlow) // 2]
 
 
@@ -130,6 +146,12 @@ def chute(binDir, args, base, *options):
     os.replace(base + ".cpu.tmp", base + ".cpu")
 
 
+def finished(summary):
+    """A run's summary exists and the run was not interrupted (the engine marks an interrupted run's
+    summary incomplete)."""
+    return os.path.exists(summary) and json.load(open(summary))["metadata"].get("complete", True)
+
+
 def cpu_of(base):
     return float(open(base + ".cpu").read()) if os.path.exists(base + ".cpu") else 0.0
 
@@ -149,7 +171,7 @@ def trial(binDir, work, committed, angle, height, args):
     folder = os.path.join(work, name)
     os.makedirs(folder, exist_ok=True)
     prep, out = os.path.join(folder, "prep"), os.path.join(folder, "trial")
-    if not os.path.exists(prep + ".json"):
+    if not finished(prep + ".json"):
         prepAngle = args.from_rest or (angle - args.raise_by if args.raise_by else angle + args.lowering)
         box = ["--length", args.box, "--width", args.box] if args.box != 10.0 else []
         chute(binDir, args, prep, "--angle", prepAngle, "--height", height, *box,
@@ -172,7 +194,7 @@ def trial(binDir, work, committed, angle, height, args):
                   "--time", duration, "--steady-window", args.rest_time,
                   "--csv", out + ".csv", "--profiles", out + "-profiles.csv", "--json", out + ".json")
 
-        if not os.path.exists(out + ".json"):
+        if not finished(out + ".json"):
             run_trial(args.trial_time)
         result = json.load(open(out + ".json"))
         t, e = energy_series(out + ".csv")
@@ -250,6 +272,9 @@ def main():
     p.add_argument("--runs", default=os.path.join(here, "dem", "runs"), help="committed summaries and traces")
     p.add_argument("--work", default=os.path.join(here, "output", "hstop"), help="run folders (not committed)")
     p.add_argument("--bin", default=os.path.join(root, "platforms", "bin"))
+    p.add_argument("--prior", help="a table on the same grid (e.g. dem/hstop.csv): start each angle at its "
+                                   "bracket and walk outwards (next_height)")
+    p.add_argument("--jobs", type=int, default=1, help="angles at once, [1, 8] (one engine and thread each)")
     p.add_argument("--plan", action="store_true", help="print the worst-case plan and stop")
     args = p.parse_args()
     for name, value, lower in (("--hmin", args.hmin, 1.0), ("--prep-time", args.prep_time, 0.0),
@@ -265,6 +290,10 @@ def main():
         p.error(f"--from-rest must be in (0, {min(angles):g}) deg, below every angle tried (got {args.from_rest})")
     if args.raise_by and not 0 < args.raise_by <= 10:
         p.error(f"--raise must be in (0, 10] deg (got {args.raise_by})")
+    if not 1 <= args.jobs <= 8:
+        p.error(f"--jobs must be in [1, 8] (got {args.jobs})")
+    if args.prior and not os.path.exists(args.prior):
+        p.error(f"--prior {args.prior}: no such table")
     if not 4 <= args.box <= 100:
         p.error(f"--box must be in [4, 100] d (got {args.box})")
     if args.raise_by and args.from_rest:
@@ -311,32 +340,76 @@ def main():
               f"h = {r['height']} d", file=sys.stderr, flush=True)
         rows[i] = trial(args.bin, args.work, args.runs, float(r["angle"]), float(r["height"]), args)
         write_table(args.table, rows)
-    start, spentCpu = time.time(), 0.0
-    while True:
-        pending = [(a, next_height(rows, a, heights)) for a in angles]
-        pending = [(a, h) for a, h in pending if h is not None]
-        if not pending:
-            break
-        angle, height = pending[0]
-        # ETA: the remaining trials' worst-case cost (each angle's next height, times the
-        # bisection steps left there), scaled by the measured/estimated ratio so far.
-        left = 0.0
-        for a, h in pending:
-            kStop, kFlow = bracket(rows, a, heights)
-            left += estimate(h, args) * max(1, math.ceil(math.log2(max(kFlow - kStop, 2))))
-        print(f"[{time.strftime('%H:%M:%S')}] theta = {angle:g}, h = {height:g} d: "
-              f"{len(rows)} trials done, {spentCpu:.0f} s CPU this call, worst-case ETA {left / 60:.0f} min CPU",
-              file=sys.stderr, flush=True)
-        before = children_cpu()
-        row = trial(args.bin, args.work, args.runs, angle, height, args)
-        spentCpu += children_cpu() - before
-        rows.append(row)
-        write_table(args.table, rows)
-        print(f"    {row['verdict']}" + (f" (at rest from t = {row['at_rest_from']} in the {row['stopped_in']})"
-                                        if row["verdict"] == "stops" else
-                                        f" (KE at the end {row['energy_end']}, last/previous 20: "
-                                        f"{row['energy_ratio']})") +
-              f", {float(row['cpu_prep_s']) + float(row['cpu_trial_s']):.0f} s CPU", file=sys.stderr, flush=True)
+    priors = {}
+    if args.prior:
+        priorRows = read_table(args.prior)
+        for a in angles:
+            try:
+                kStop, kFlow = bracket(priorRows, a, heights)
+            except ValueError:
+                sys.exit(f"hstop: --prior {args.prior} has heights at {a:g} deg that are not on this grid "
+                         f"({heights[0]}..{heights[-1]} d, {args.grid} intervals): give the prior's --hmin, "
+                         "--hmax and --grid")
+            if kStop >= 0 or kFlow < len(heights):  # an angle the prior has not tried starts in the middle
+                priors[a] = (kStop, kFlow)
+    start, spent = time.time(), [0.0]
+    lock = threading.Condition()
+    running, failed = set(), {}
+
+    def pending():
+        """(angle, next height) of every angle not closed and not running now."""
+        out = [(a, next_height(rows, a, heights, priors.get(a))) for a in angles
+               if a not in running and a not in failed]
+        return [(a, h) for a, h in out if h is not None]
+
+    def worker():
+        while True:
+            with lock:
+                while True:
+                    todo = pending()
+                    if todo or not running:
+                        break
+                    lock.wait()  # every angle left is running: wait for one to end
+                if not todo:
+                    return
+                angle, height = todo[0]
+                running.add(angle)
+                # ETA: the remaining trials' worst-case cost (each angle's next height, times the bisection
+                # steps left there), the running trials' included.
+                left = sum(estimate(h, args) * max(1, math.ceil(math.log2(max(kF - kS, 2))))
+                           for a, h in todo for kS, kF in [bracket(rows, a, heights)])
+                print(f"[{time.strftime('%H:%M:%S')}] theta = {angle:g}, h = {height:g} d: "
+                      f"{len(rows)} trials done, {spent[0]:.0f} s CPU this call, worst-case ETA "
+                      f"{left / 60 / args.jobs:.0f} min wall ({args.jobs} at once)", file=sys.stderr, flush=True)
+            row = None
+            try:
+                row = trial(args.bin, args.work, args.runs, angle, height, args)
+            except Exception as error:  # the other angles go on; the call fails at the end
+                failed[angle] = error
+            finally:
+                with lock:
+                    if row is not None:
+                        rows.append(row)
+                        write_table(args.table, rows)
+                        spent[0] += float(row["cpu_prep_s"]) + float(row["cpu_trial_s"])
+                        print(f"    theta = {angle:g}, h = {height:g} d: {row['verdict']}" +
+                              (f" (at rest from t = {row['at_rest_from']} in the {row['stopped_in']})"
+                               if row["verdict"] == "stops" else
+                               f" (KE at the end {row['energy_end']}, last/previous 50: {row['energy_ratio']})") +
+                              f", {float(row['cpu_prep_s']) + float(row['cpu_trial_s']):.0f} s CPU",
+                              file=sys.stderr, flush=True)
+                    running.discard(angle)
+                    lock.notify_all()
+
+    threads = [threading.Thread(target=worker) for _ in range(args.jobs)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for angle, error in failed.items():
+        print(f"hstop: theta = {angle:g} failed: {error}", file=sys.stderr)
+    if failed:
+        sys.exit(1)
     print(f"done: {len(rows)} trials in {args.table} ({(time.time() - start) / 60:.0f} min wall this call)",
           file=sys.stderr)
 

@@ -48,6 +48,11 @@ def calibrated(calibration):
                 errRest=math.nan, errStress=math.nan)
 
 
+def with_error(v, e):
+    """A fitted constant with its error (the calibration's row, rebuilt from calibration.json, has none)."""
+    return f"{v:.4g} ± {e:.2g}" if math.isfinite(e) else f"{v:.4g}"
+
+
 def main():
     started = time.time()
     calibration = json.load(open(os.path.join(report.nonLocalDir, "calibration.json")))
@@ -92,14 +97,11 @@ def write(named, inputs, closed, seconds):
     w("| constants | A | A_rest | sigma_A / (rho_s g d) | h_stop: worst misfit, within 10 % | "
       "u_s against the seeds' mean: r.m.s., worst, within 5 % |")
     w("|---|---|---|---|---|---|")
-
-    def err(v, e):  # the calibration's row has no errors
-        return f"{v:.4g} ± {e:.2g}" if math.isfinite(e) else f"{v:.4g}"
     for label, F in named:
         worstH = max(F["misfit"], key=abs)
         worstU = max(F["uErr"], key=abs)
-        w(f"| {label} | {err(F['A'], F['errA'])} | {err(F['resting'], F['errRest'])} | "
-          f"{err(F['stress'] / amplitude.STRESS_UNIT, F['errStress'] / amplitude.STRESS_UNIT)} | "
+        w(f"| {label} | {with_error(F['A'], F['errA'])} | {with_error(F['resting'], F['errRest'])} | "
+          f"{with_error(F['stress'] / amplitude.STRESS_UNIT, F['errStress'] / amplitude.STRESS_UNIT)} | "
           f"{pct(worstH)}, {sum(abs(m) <= an.GOAL_H for m in F['misfit'])} of {len(F['misfit'])} | "
           f"{100 * rms(F['uErr']):.1f} %, {pct(worstU)}, {sum(abs(e) <= an.GOAL_U for e in F['uErr'])} of "
           f"{len(F['uErr'])} |")
