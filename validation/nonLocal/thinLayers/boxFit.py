@@ -4,10 +4,11 @@
 The calibration (../results.md) fitted the amplitude by stress (A, A_rest, sigma_A at mu_s = etaS) to stop/flow
 brackets and the chain's 8 steady chutes, all in the 10 x 10 d box. Here the same fit (amplitude.fit: weights, start
 grid, bounds) is repeated with the 20 x 20 d box's DEM: each chain state's surface velocity, mass height and bulk
-phi from its 20 d box run (dem/, seed 1, the chain's run length) and, at every angle where the 20 d box's lowering
-trials (../dem/hstop-box20.csv, validation/nonLocal/run --box) closed a bracket, that bracket (elsewhere the 10 d
-box's, marked). Writes boxFit.md: the constants against the calibration's, h_stop against the brackets of both
-boxes, every state's u_s against its 20 d box run. Every model number comes from layerFlowProfile (the core).
+phi from its 20 d box run (dem/, seed 1, the chain's run length) and the brackets that the 20 d box's lowering
+trials (../dem/hstop-box20.csv, validation/nonLocal/run --box) closed (an angle it has not closed is left out: the
+10 d box's brackets lie above the larger box's wherever both are known). Writes boxFit.md: the constants against
+the calibration's, h_stop against the brackets of both boxes, every state's u_s against its 20 d box run. Every
+model number comes from layerFlowProfile (the core).
 """
 
 import csv
@@ -46,39 +47,32 @@ def table(name):
     return list(csv.DictReader(open(path))) if os.path.exists(path) else []
 
 
-def mixed_rows(narrow, wide):
-    """The lowering trials whose brackets the fit uses: at each angle the wide box's where they close a bracket, the
-    narrow box's elsewhere; and the angles taken from the wide box."""
-    closedWide = {a for a, _, _ in an.closed_brackets(an.brackets(wide))}
-    rows = [r for r in wide if float(r["angle"]) in closedWide]
-    rows += [r for r in narrow if float(r["angle"]) not in closedWide]
-    return rows, closedWide
-
-
 def main():
     started = time.time()
     calibration = json.load(open(os.path.join(report.nonLocalDir, "calibration.json")))
     S, replicas = report.states(calibration)
     inputs = box_inputs(S, replicas)
     narrow, wide = table("hstop.csv"), table(f"hstop-box{BOX:g}.csv")
-    rows, fromWide = mixed_rows(narrow, wide)
-    b = an.brackets(rows)
+    b = an.brackets(wide)
     closed = an.closed_brackets(b)
+    if len(closed) < 3:
+        raise SystemExit(f"boxFit: {len(closed)} closed brackets in ../dem/hstop-box{BOX:g}.csv (3 parameters): run "
+                         "../run --box first")
     rMean = calibration["normalStressRatio"]
     consts = an.constants()
-    print(f"boxFit: (A, A_rest, sigma_A) to {len(closed)} brackets ({len(fromWide)} from the {BOX:g} d box) and "
-          f"{len(inputs)} surface velocities of the {BOX:g} d box", file=sys.stderr, flush=True)
+    print(f"boxFit: (A, A_rest, sigma_A) to {len(closed)} brackets and {len(inputs)} surface velocities of the "
+          f"{BOX:g} d box", file=sys.stderr, flush=True)
     fit = amplitude.fit(consts, rMean, closed, inputs, False, (), True)
-    near = an.near_threshold(rows, b, rMean)
+    near = an.near_threshold(wide, b, rMean)
     named = [("the calibration (10 d box)", seedMeanFit.calibrated(calibration)),
              (f"refit to the {BOX:g} d box", fit)]
     for _, F in named:
         amplitude.evaluate(F, rMean, closed, inputs, b, near)
-    write(named, inputs, closed, fromWide, an.brackets(narrow), an.brackets(wide), time.time() - started)
+    write(named, inputs, closed, an.brackets(narrow), time.time() - started)
     print(f"boxFit: {report.here}/boxFit.md ({time.time() - started:.0f} s)", file=sys.stderr)
 
 
-def write(named, inputs, closed, fromWide, narrowB, wideB, seconds):
+def write(named, inputs, closed, narrowB, seconds):
     pct, rms = report.pct, report.rms
     lines = []
     w = lines.append
@@ -89,22 +83,10 @@ def write(named, inputs, closed, fromWide, narrowB, wideB, seconds):
     w(f"The amplitude by stress (mu_s = etaS) fitted as the calibration fits it (closed h_stop brackets and the chain's "
       f"steady surface velocities, relative error, sigma 5 %), with the DEM of a {BOX:g} x {BOX:g} d box (4 x the "
       f"grains): each chain state's u_s, mass height and bulk phi from its run in that box (seed 1, `dem/`), and the "
-      f"brackets of that box's lowering trials (`../dem/hstop-box{BOX:g}.csv`) at "
-      + (", ".join(f"{a:g}" for a in sorted(fromWide)) or "no") + " deg (elsewhere the 10 d box's, marked *). "
-      "Errors against the 20 d box; 1-D layers of 1001 nodes (h_stop: the saddle-node, tolerance 1e-4).\n")
-    w("| constants | A | A_rest | sigma_A / (rho_s g d) | h_stop: worst misfit, within 10 % | "
-      "u_s against the box: r.m.s., worst, within 5 % |")
-    w("|---|---|---|---|---|---|")
-    for label, F in named:
-        worstH = max(F["misfit"], key=abs)
-        worstU = max(F["uErr"], key=abs)
-        w(f"| {label} | {seedMeanFit.with_error(F['A'], F['errA'])} | "
-          f"{seedMeanFit.with_error(F['resting'], F['errRest'])} | "
-          f"{seedMeanFit.with_error(F['stress'] / amplitude.STRESS_UNIT, F['errStress'] / amplitude.STRESS_UNIT)} | "
-          f"{pct(worstH)}, {sum(abs(m) <= an.GOAL_H for m in F['misfit'])} of {len(F['misfit'])} | "
-          f"{100 * rms(F['uErr']):.1f} %, {pct(worstU)}, {sum(abs(e) <= an.GOAL_U for e in F['uErr'])} of "
-          f"{len(F['uErr'])} |")
-    w("")
+      f"brackets that box's lowering trials closed (`../dem/hstop-box{BOX:g}.csv`, at "
+      + ", ".join(f"{a:g}" for a, _, _ in closed) + " deg). Errors against the 20 d box; 1-D layers of 1001 nodes "
+      "(h_stop: the saddle-node, tolerance 1e-4).\n")
+    seedMeanFit.constants_table(w, named, "the box")
     w(f"| h [d] | theta | DEM u_s: {BOX:g} d box (10 d box, seed 1) | " + " | ".join(
         f"{label}: u_s (against the {BOX:g} d box)" for label, _ in named) + " |")
     w("|---|---|---|" + "---|" * len(named))
@@ -120,12 +102,11 @@ def write(named, inputs, closed, fromWide, narrowB, wideB, seconds):
         lo, hi = x["stop"], x["flow"]
         return (f"{lo:.2f}–{hi:.2f}" if lo is not None and hi is not None else
                 f"> {lo:.2f}" if lo is not None else f"< {hi:.2f}")
-    w(f"| theta | 10 d box bracket [d] | {BOX:g} d box bracket [d] | " +
-      " | ".join(f"{label}: h_stop (misfit to the bracket used) [d]" for label, _ in named) + " |")
+    w(f"| theta | {BOX:g} d box bracket [d] | 10 d box bracket [d] | " +
+      " | ".join(f"{label}: h_stop (misfit to the {BOX:g} d box) [d]" for label, _ in named) + " |")
     w("|---|---|---|" + "---|" * len(named))
-    for k, (a, _, _) in enumerate(closed):
-        mark = "" if a in fromWide else " *"
-        w(f"| {a:g} | {bracket_text(narrowB.get(a))}{mark} | {bracket_text(wideB.get(a))} | " + " | ".join(
+    for k, (a, lo, hi) in enumerate(closed):
+        w(f"| {a:g} | {lo:.2f}–{hi:.2f} | {bracket_text(narrowB.get(a))} | " + " | ".join(
             f"{F['hStop'][k]:.2f} ({pct(F['misfit'][k])})" for _, F in named) + " |")
     cal, refit = named[0][1], named[1][1]
     change = [refit[q] / cal[q] - 1 for q in ("A", "resting", "stress")]

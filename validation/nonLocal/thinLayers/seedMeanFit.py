@@ -53,6 +53,23 @@ def with_error(v, e):
     return f"{v:.4g} ± {e:.2g}" if math.isfinite(e) else f"{v:.4g}"
 
 
+def constants_table(w, named, against):
+    """The fits' constants with their errors and their h_stop and u_s summaries (u_s against `against`)."""
+    pct, rms = report.pct, report.rms
+    w("| constants | A | A_rest | sigma_A / (rho_s g d) | h_stop: worst misfit, within 10 % | "
+      f"u_s against {against}: r.m.s., worst, within 5 % |")
+    w("|---|---|---|---|---|---|")
+    for label, F in named:
+        worstH = max(F["misfit"], key=abs)
+        worstU = max(F["uErr"], key=abs)
+        w(f"| {label} | {with_error(F['A'], F['errA'])} | {with_error(F['resting'], F['errRest'])} | "
+          f"{with_error(F['stress'] / amplitude.STRESS_UNIT, F['errStress'] / amplitude.STRESS_UNIT)} | "
+          f"{pct(worstH)}, {sum(abs(m) <= an.GOAL_H for m in F['misfit'])} of {len(F['misfit'])} | "
+          f"{100 * rms(F['uErr']):.1f} %, {pct(worstU)}, {sum(abs(e) <= an.GOAL_U for e in F['uErr'])} of "
+          f"{len(F['uErr'])} |")
+    w("")
+
+
 def main():
     started = time.time()
     calibration = json.load(open(os.path.join(report.nonLocalDir, "calibration.json")))
@@ -94,18 +111,7 @@ def write(named, inputs, closed, seconds):
       "chain's steady surface velocities, relative error, sigma 5 %), with each chain state's u_s, mass height and "
       "bulk phi the mean of its three DEM seeds (10 x 10 d box, the chain's run length; `dem/`) instead of seed 1's. "
       "Errors against the seeds' mean; 1-D layers of 1001 nodes (h_stop: the saddle-node, tolerance 1e-4).\n")
-    w("| constants | A | A_rest | sigma_A / (rho_s g d) | h_stop: worst misfit, within 10 % | "
-      "u_s against the seeds' mean: r.m.s., worst, within 5 % |")
-    w("|---|---|---|---|---|---|")
-    for label, F in named:
-        worstH = max(F["misfit"], key=abs)
-        worstU = max(F["uErr"], key=abs)
-        w(f"| {label} | {with_error(F['A'], F['errA'])} | {with_error(F['resting'], F['errRest'])} | "
-          f"{with_error(F['stress'] / amplitude.STRESS_UNIT, F['errStress'] / amplitude.STRESS_UNIT)} | "
-          f"{pct(worstH)}, {sum(abs(m) <= an.GOAL_H for m in F['misfit'])} of {len(F['misfit'])} | "
-          f"{100 * rms(F['uErr']):.1f} %, {pct(worstU)}, {sum(abs(e) <= an.GOAL_U for e in F['uErr'])} of "
-          f"{len(F['uErr'])} |")
-    w("")
+    constants_table(w, named, "the seeds' mean")
     w("| h [d] | theta | DEM u_s: seeds (seed 1 first) | mean, s.d. | " + " | ".join(
         f"{label}: u_s (against the mean; against seed 1)" for label, _ in named) + " |")
     w("|---|---|---|---|" + "---|" * len(named))
