@@ -98,6 +98,13 @@ def closed_brackets(b):
     return [(a, x["stop"], x["flow"]) for a, x in b.items() if x["stop"] is not None and x["flow"] is not None]
 
 
+def bracket_text(x, mark=""):
+    """A bracket of brackets(rows) as text: lo–hi, > lo, < hi or —; mark follows a flowing end."""
+    lo, hi = (x or {}).get("stop"), (x or {}).get("flow")
+    return (f"{lo:.2f}–{hi:.2f}{mark}" if lo is not None and hi is not None else
+            f"> {lo:.2f}" if lo is not None else f"< {hi:.2f}{mark}" if hi is not None else "—")
+
+
 def stopping(consts, amplitude, ratio, angles=(), heights=(), baseLength=0.0):
     """layerFlowProfile stopping: h_stop [d] at the angles, stopping angles [deg] at the heights [d];
     baseLength: l_b/d of the base condition g = l_b dg/dz (0: g = 0)."""
@@ -619,12 +626,9 @@ def write_boxes(w, boxes, rows, b):
         w("|---|---|" + "---|---|" * len(boxes))
 
         def text(x, trials):
-            lo, hi = x.get("stop"), x.get("flow")
             r = next((r for r in trials if r["verdict"] == "flows" and float(r["height"]) == x.get("flowNominal")
                       and float(r["angle"]) == x.get("angle")), None)
-            mark = " †" if r is not None and r["extended"] else ""
-            return (f"{lo:.2f}–{hi:.2f}{mark}" if lo is not None and hi is not None else
-                    f"> {lo:.2f}" if lo is not None else f"< {hi:.2f}{mark}" if hi is not None else "—")
+            return bracket_text(x, " †" if r is not None and r["extended"] else "")
 
         for a in sorted({a for _, (bb, _) in boxes.items() for a in bb}):
             cells = []

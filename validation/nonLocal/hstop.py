@@ -106,9 +106,7 @@ def next_height(rows, angle, heights, prior=None):
             k = min(kFlow - 1, pStop) if pStop >= 0 else kFlow - 1
         else:
             k = max(kStop + 1, pFlow) if pFlow < len(heights) else kStop + 1
-        if 0 <= k < len(heights):
-            return heights[k]
-        return None
+        return heights[k]  # in the grid: the bracket is open, so a neighbour of a tried end is untried
     return heights[(kStop + kFlow) // 2]
 
 

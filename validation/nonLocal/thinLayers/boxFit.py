@@ -84,7 +84,7 @@ def write(named, inputs, closed, narrowB, seconds):
       f"steady surface velocities, relative error, sigma 5 %), with the DEM of a {BOX:g} x {BOX:g} d box (4 x the "
       f"grains): each chain state's u_s, mass height and bulk phi from its run in that box (seed 1, `dem/`), and the "
       f"brackets that box's lowering trials closed (`../dem/hstop-box{BOX:g}.csv`, at "
-      + ", ".join(f"{a:g}" for a, _, _ in closed) + " deg). Errors against the 20 d box; 1-D layers of 1001 nodes "
+      + ", ".join(f"{a:g}" for a, _, _ in closed) + f" deg). Errors against the {BOX:g} d box; 1-D layers of 1001 nodes "
       "(h_stop: the saddle-node, tolerance 1e-4).\n")
     seedMeanFit.constants_table(w, named, "the box")
     w(f"| h [d] | theta | DEM u_s: {BOX:g} d box (10 d box, seed 1) | " + " | ".join(
@@ -95,18 +95,11 @@ def write(named, inputs, closed, narrowB, seconds):
         w(f"| {x['h']} | {x['angle']} | {x['us']:.3g} ({x['narrow']:.3g}; {pct(x['us'] / x['narrow'] - 1)}{steady}) | "
           + " | ".join(f"{F['us'][k]:.3g} ({pct(F['uErr'][k])})" for _, F in named) + " |")
     w("")
-
-    def bracket_text(x):
-        if x is None:
-            return "—"
-        lo, hi = x["stop"], x["flow"]
-        return (f"{lo:.2f}–{hi:.2f}" if lo is not None and hi is not None else
-                f"> {lo:.2f}" if lo is not None else f"< {hi:.2f}")
     w(f"| theta | {BOX:g} d box bracket [d] | 10 d box bracket [d] | " +
       " | ".join(f"{label}: h_stop (misfit to the {BOX:g} d box) [d]" for label, _ in named) + " |")
     w("|---|---|---|" + "---|" * len(named))
     for k, (a, lo, hi) in enumerate(closed):
-        w(f"| {a:g} | {lo:.2f}–{hi:.2f} | {bracket_text(narrowB.get(a))} | " + " | ".join(
+        w(f"| {a:g} | {lo:.2f}–{hi:.2f} | {an.bracket_text(narrowB.get(a))} | " + " | ".join(
             f"{F['hStop'][k]:.2f} ({pct(F['misfit'][k])})" for _, F in named) + " |")
     cal, refit = named[0][1], named[1][1]
     change = [refit[q] / cal[q] - 1 for q in ("A", "resting", "stress")]

@@ -17,7 +17,6 @@ import os
 import statistics
 import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
 
 import report  # noqa: E402  (this folder: the DEM states and replicas)
 
@@ -83,12 +82,9 @@ def main():
     rMean = calibration["normalStressRatio"]
     consts = an.constants()
     steadyInputs = [x for x in inputs if any(x["steady"])]
-    print(f"seedMeanFit: two fits of (A, A_rest, sigma_A), 8 and {len(steadyInputs)} states, at once; "
-          "each ~10-25 min", file=sys.stderr, flush=True)
-    with ThreadPoolExecutor(max_workers=2) as pool:  # each fit runs layerFlowProfile, one process at a time
-        jobs = [pool.submit(amplitude.fit, consts, rMean, closed, chosen, False, (), True)
-                for chosen in (inputs, steadyInputs)]
-        fits = [j.result() for j in jobs]
+    print(f"seedMeanFit: two fits of (A, A_rest, sigma_A), 8 and {len(steadyInputs)} states, one after the other "
+          "(each runs its layers on every CPU)", file=sys.stderr, flush=True)
+    fits = [amplitude.fit(consts, rMean, closed, chosen, False, (), True) for chosen in (inputs, steadyInputs)]
     near = an.near_threshold(rows, b, rMean)
     named = [("the calibration (seed 1)", calibrated(calibration)),
              ("refit to the seeds' means, 8 states", fits[0]),
