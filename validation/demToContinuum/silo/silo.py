@@ -168,13 +168,14 @@ WINDOW_AVERAGE = """
 
 
 def euler_silo(work, D, width, demW, args, env, maxCo=None, dx=None, headroom=None, startUpMaxCo=None,
-               startUpTime=None, refinement=0, refinementSize=None):
+               startUpTime=None, refinement=0, refinementSize=None, coeffs=None):
     """tutorials/twoPhaseEulerFoam/silo at orifice D and width (both in d), the DEM's W [kg/(m s)]
     as its reference, cells of about dx d (setMeshCounts: whole cells across the orifice and beside
     it), the discharge's maxCo, the start's startUpMaxCo and its end startUpTime [s] (None: the
     tutorial's; its runSolver runs the start, then the discharge), the silo's height above the fill in widths (None: the tutorial's
     0.2), the halvings of the cells around the orifice (the tutorial's orificeRefinement) in a box of refinementSize
-    orifice widths (orificeRefinementSize; None: the tutorial's); returns its summary."""
+    orifice widths (orificeRefinementSize; None: the tutorial's), coeffs = (tag, granularRheologyCoeffs file)
+    instead of the tutorial's constants (None: the tutorial's, the chute chain's fit); returns its summary."""
     dx = args.dx if dx is None else dx
     # the steps: the tutorial's where not given; a value equal to the tutorial's is the same case
     tutorial = tutorial_steps()
@@ -184,7 +185,7 @@ def euler_silo(work, D, width, demW, args, env, maxCo=None, dx=None, headroom=No
     name = f"D{D:g}-eulerEuler-dx{dx:g}" + "".join(f"-{k}{v:g}" for k, v in changed.items()) + \
         ("" if headroom is None else f"-headroom{headroom:g}") + (f"-orificeRefinement{refinement}" if refinement else "") + \
         ("" if refinementSize is None or abs(refinementSize - tutorial_parameter("orificeRefinementSize")) < 1e-12
-         else f"-size{refinementSize:g}")
+         else f"-size{refinementSize:g}") + ("" if coeffs is None else f"-{coeffs[0]}")
     case = os.path.join(work, name)
     t0, t1 = args.window
     if os.path.exists(os.path.join(case, "summary.json")):
@@ -195,6 +196,8 @@ def euler_silo(work, D, width, demW, args, env, maxCo=None, dx=None, headroom=No
         return json.load(open(failedFile))
     if not os.path.exists(cpuFile):  # not solved yet (a solved case is only post-processed again)
         fresh_case(case, EULER_TUTORIAL)
+        if coeffs is not None:
+            shutil.copy(coeffs[1], os.path.join(case, "constant", "granularRheologyCoeffs"))
         fill = args.fill_ratio * width * D_SI
         set_entries(os.path.join(case, "constant", "caseParameters"), dict(
             orifice=f"{D * D_SI:.10g}", width=f"{width * D_SI:.10g}", fill=f"{fill:.10g}",
