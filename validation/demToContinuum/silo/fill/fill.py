@@ -44,7 +44,7 @@ def dem_fills():
 def mass_height_series(summary, fillRatio):
     """(t, W [kg/(m s)], fill mass height [d] at the bin's middle) per bin of BIN seconds after the start."""
     width = summary["width"] * siloStudy.D_SI
-    fill0 = fillRatio * width * 0.587 / NOMINAL_PHI  # the tutorial's alpha0 0.587
+    fill0 = fillRatio * width * siloStudy.tutorial_parameter("alpha0") / NOMINAL_PHI
     massUnit = siloStudy.RHO_S * NOMINAL_PHI * width  # kg/m per m of mass height
     drained, bins = 0.0, {}
     series = summary["series"]  # 1 ms bins

@@ -77,11 +77,13 @@ def fits(bin, out):
         w.writeheader()
         w.writerows(r for r in rows if float(r["phi"]) >= FIT_PHI_MIN - 1e-9)
     fitDir = os.path.join(here, "fit")
-    run([os.path.join(bin, "granularFit"), CHAIN_SWEEP, inRange] + FIT_ARGS + ["--no-plots", "-o", fitDir],
-        os.path.join(out, "fit.log"))
-    os.replace(os.path.join(fitDir, "fit.json"), os.path.join(out, "fit.json"))  # kept: dictionary and report
-    chain, extended = read_coefficients(CHAIN_FIT), read_coefficients(os.path.join(fitDir, "granularRheologyCoeffs"))
-    files = {"extended": os.path.join(fitDir, "granularRheologyCoeffs")}
+    dictionary = os.path.join(fitDir, "granularRheologyCoeffs")
+    if not (os.path.exists(dictionary) and os.path.getmtime(dictionary) > os.path.getmtime(os.path.join(here, "results.csv"))):
+        run([os.path.join(bin, "granularFit"), CHAIN_SWEEP, inRange] + FIT_ARGS + ["--no-plots", "-o", fitDir],
+            os.path.join(out, "fit.log"))
+        os.replace(os.path.join(fitDir, "fit.json"), os.path.join(out, "fit.json"))  # kept: dictionary and report
+    chain, extended = read_coefficients(CHAIN_FIT), read_coefficients(dictionary)
+    files = {"extended": dictionary}
     variants = [(name, dict(chain, **{k: extended[k] for k in taken}), f"the extended fit's {', '.join(taken)}")
                 for name, taken in (("stressRatio", STRESS_RATIO), ("pressure", PRESSURE))]
     variants.append(("etaSLow", dict(chain, etaS=ETA_S_SCALE * chain["etaS"]), f"etaS x {ETA_S_SCALE:g}"))
