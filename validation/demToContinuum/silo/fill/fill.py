@@ -166,7 +166,7 @@ def write_report(dem, runs, orifices):
     for f in fills:
         Ds = [D for D in orifices if D in dem[f]]
         if f != 50 and len(Ds) >= 3:
-            fits(Ds, [50, f])
+            fits(Ds, [f] if Ds == orifices else [50, f])  # fill 50 over the same orifices, unless listed above
     path = os.path.join(here, "results.md")
     with open(path + ".tmp", "w") as f:
         f.write("\n".join(lines) + "\n")
