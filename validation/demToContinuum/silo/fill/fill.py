@@ -2,7 +2,7 @@
 """The fill height in the silo comparison; called by ./run.
 
 The DEM silo keeps its fill at 50 d by re-insertion; the continuum cannot refill and starts at
-three widths (150 d), draining to 108-148 d over its window. Does W depend on the fill there?
+three widths (150 d), draining to 111-145 d over its window. Does W depend on the fill there?
   DEM: validation/demSilo at fill 100 d (runs-fill100: every orifice) and 150 d (runs-fill150:
        D = 12 d) beside the series' 50 d (runs; `validation/demSilo/run --fill H`);
   continuum: tutorials/twoPhaseEulerFoam/silo on cells of 1 d (as ../results.md) filled three
@@ -50,16 +50,16 @@ def mass_height_series(summary, fillRatio):
     series = summary["series"]  # 1 ms bins
     step = series[1][0] - series[0][0]
     for t, W in series:
+        acc = bins.setdefault(int(t / BIN + 1e-9), [0.0, 0, drained, drained])  # sum W, samples, drained at start, end
         drained += W * step
-        b = int(t / BIN + 1e-9)
-        acc = bins.setdefault(b, [0.0, 0, 0.0])
         acc[0] += W
         acc[1] += 1
-        acc[2] = fill0 - (drained - 0.5 * W * step) / massUnit
+        acc[3] = drained
     rows = []
-    for b, (sumW, n, height) in sorted(bins.items()):
+    for b, (sumW, n, before, after) in sorted(bins.items()):
         if (b + 1) * BIN <= START + 1e-9 or n < 0.9 * BIN / step:
             continue
+        height = fill0 - 0.5 * (before + after) / massUnit
         rows.append(((b + 0.5) * BIN, sumW / n, height / siloStudy.D_SI))
     return rows
 
@@ -81,8 +81,8 @@ def main():
         progress.begin(name)
         caseArgs = argparse.Namespace(dx=1.0, window=(0.15, 0.35), fill_ratio=ratio, fall=20.0)
         folder = args.cases if ratio == 3.0 else os.path.join(args.cases, f"fill{ratio:g}")
-        demW = dem[50][D]["results"]["W"]["mean"] * siloStudy.RATE_UNIT
-        runs[(D, ratio)] = siloStudy.euler_silo(folder, D, float(dem[50][D]["input"]["width"]), demW, caseArgs, env)
+        runs[(D, ratio)] = siloStudy.euler_silo(folder, D, float(dem[50][D]["input"]["width"]), dem_W(dem[50][D])[0],
+                                                caseArgs, env)
         progress.end()
     write_report(dem, runs, orifices)
 
